@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.25)
+project(pdbt VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+
+option(PDBT_BUILD_TESTS "Build the test suite" ON)
+option(PDBT_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" OFF)
+option(PDBT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+include(cmake/Dependencies.cmake)
+include(cmake/Warnings.cmake)
+
+# One library per layer; the link graph is the layering: logic <- bt <- checker, bt <- sim, all <- cli.
+foreach(layer logic bt checker sim)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
+    add_subdirectory(${layer})
+  endif()
+endforeach()
+add_subdirectory(cli)
+
+if(PDBT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(PDBT_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,26 @@
+# All dependencies come from Debian packages (scripts/setup.sh installs them).
+find_package(PkgConfig REQUIRED)
+
+# Debian's Z3 ships only z3.pc; other systems may have a CMake config.
+find_package(Z3 CONFIG QUIET)
+if(Z3_FOUND AND TARGET z3::libz3)
+  add_library(pdbt_z3 INTERFACE)
+  target_link_libraries(pdbt_z3 INTERFACE z3::libz3)
+else()
+  pkg_check_modules(Z3 REQUIRED IMPORTED_TARGET z3>=4.8)
+  add_library(pdbt_z3 INTERFACE)
+  target_link_libraries(pdbt_z3 INTERFACE PkgConfig::Z3)
+endif()
+
+find_package(nlohmann_json 3.10 CONFIG REQUIRED)
+find_package(tinyxml2 CONFIG REQUIRED)
+find_package(box2d 2.4 CONFIG REQUIRED)
+find_package(Eigen3 3.3 CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(Threads REQUIRED)
+if(PDBT_BUILD_TESTS)
+  find_package(GTest CONFIG REQUIRED)
+endif()
+if(PDBT_BUILD_BENCH)
+  find_package(benchmark CONFIG REQUIRED)
+endif()

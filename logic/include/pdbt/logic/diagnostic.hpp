@@ -1,0 +1,43 @@
+#pragma once
+// Located diagnostics. Parsers and loaders return these; only the CLI prints them.
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace pdbt::logic {
+
+/// A position in an input file. Lines and columns count from 1; 0 means "unknown".
+struct SourceLocation {
+  std::string file;
+  int line = 0;
+  int column = 0;
+};
+
+enum class Severity { Error, Warning, Note };
+
+struct Diagnostic {
+  Severity severity = Severity::Error;
+  SourceLocation location;
+  std::string message;
+  /// A replacement the user probably meant (shown as "did you mean 'X'?"), empty if none.
+  std::string suggestion;
+};
+
+/// "file:line:col: error: message (did you mean 'X'?)" — the one format every tool prints.
+std::string format(const Diagnostic& diagnostic);
+
+/// True when any diagnostic is an error.
+bool has_errors(const std::vector<Diagnostic>& diagnostics);
+
+/// A value or the reason it could not be made. `value` is empty exactly when `diagnostics`
+/// holds an error; warnings may accompany a value.
+template <class T>
+struct Result {
+  std::optional<T> value;
+  std::vector<Diagnostic> diagnostics;
+
+  bool ok() const { return value.has_value(); }
+};
+
+}  // namespace pdbt::logic

@@ -1,0 +1,25 @@
+#pragma once
+// The policy language parser (docs/policy-language.md). Returns diagnostics; never prints.
+#include <string>
+#include <string_view>
+
+#include "pdbt/logic/diagnostic.hpp"
+#include "pdbt/logic/policy_set.hpp"
+
+namespace pdbt::logic {
+
+/// Parses and resolves a whole policy file's text. On any error the value is empty and the
+/// diagnostics say where and why (unknown names carry a suggestion). `file` names the input in
+/// locations.
+Result<PolicySet> parse_policy_text(std::string_view text, const std::string& file);
+
+/// Reads `path` and parses it; an unreadable file is an error located at `path`.
+Result<PolicySet> parse_policy_file(const std::string& path);
+
+/// Parses a full expression (`expr` of the grammar) over the atoms of `symbols`, e.g. a mission
+/// property or a tree condition. `start` is where the text begins, so locations point into the
+/// enclosing file.
+Result<Expr> parse_expression(std::string_view text, const PolicySet& symbols,
+                              const SourceLocation& start);
+
+}  // namespace pdbt::logic

@@ -1,0 +1,22 @@
+# One test folder per layer, each owned by that layer; gtest_discover_tests names each test.
+include(GoogleTest)
+set(PDBT_SOURCE_DIR ${PROJECT_SOURCE_DIR})
+set(PDBT_CORPUS_DIR ${PROJECT_SOURCE_DIR}/../shared/corpus)
+
+# pdbt_test(NAME SOURCES... DEPS ...): one gtest executable, tests discovered by name.
+function(pdbt_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE PDBT_SOURCE_DIR="${PDBT_SOURCE_DIR}"
+                                             PDBT_BINARY_DIR="${PROJECT_BINARY_DIR}"
+                                             PDBT_CORPUS_DIR="${PDBT_CORPUS_DIR}")
+  pdbt_target_defaults(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+foreach(sub logic bt checker sim cli)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
+    add_subdirectory(${sub})
+  endif()
+endforeach()
