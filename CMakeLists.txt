@@ -17,8 +17,10 @@ include(cmake/Dependencies.cmake)
 include(cmake/Warnings.cmake)
 
 # One library per layer; the link graph is the layering: logic <- bt <- checker, bt <- sim, all <- cli.
+# PDBT_LAYERS lets one build a prefix of the layers (e.g. "logic;checker") while others are in flux.
+set(PDBT_LAYERS "logic;bt;checker;sim" CACHE STRING "Layers to build")
 foreach(layer logic bt checker sim)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
+  if(layer IN_LIST PDBT_LAYERS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()
 endforeach()

@@ -16,7 +16,7 @@ function(pdbt_test name)
 endfunction()
 
 foreach(sub logic bt checker sim cli)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
+  if((sub STREQUAL "cli" OR TARGET pdbt_${sub}) AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()
 endforeach()

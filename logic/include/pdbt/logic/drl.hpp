@@ -92,10 +92,12 @@ struct Import {
   std::vector<std::string> imports;  // the `import` lines, kept as information
 };
 
-/// Imports DRL text. `file` names it in locations. Warnings (unknown class, variable used before
-/// bound, not-understood Java, rule that inserts nothing, ...) accompany a value; errors (syntax
-/// errors, a decision class that cannot be mapped, a variable declared twice in one consequence)
-/// leave it empty.
+/// Imports DRL text. `file` names it in locations. Warnings (unknown class or action, variable
+/// used before it is bound, a variable declared twice in one consequence, not-understood Java, a
+/// rule that inserts nothing, ...) accompany a value: Drools itself would reject some of these,
+/// but the intent is unambiguous and showing what the rules say is the point. Errors (DRL syntax
+/// errors, a mapped level the ontology lacks, an unknown class when unknown_class_is_error) leave
+/// it empty.
 Result<Import> import_text(std::string_view drl, const std::string& file, const PolicySet& ontology,
                            const ImportOptions& options);
 Result<Import> import_file_detailed(const std::string& drl_path, const PolicySet& ontology,

@@ -19,8 +19,8 @@ struct Evaluation {
   std::vector<bool> fired;                  // per policy: its condition holds
   std::vector<std::vector<bool>> defeated;  // per policy, per head literal (false when not fired)
   std::vector<ActionStatus> status;         // per action
-  /// Unresolved conflicts in this situation: pairs (p, q), p < q, of fired policies with clashing
-  /// undefeated literals at the same level.
+  /// Unresolved conflicts in this situation: pairs (p, q), p <= q (p == q when one policy's head
+  /// clashes with itself), of fired policies with clashing undefeated literals at the same level.
   std::vector<std::pair<int, int>> unresolved;
 };
 

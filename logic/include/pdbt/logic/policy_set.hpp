@@ -98,13 +98,15 @@ struct PolicySet {
   std::vector<std::string> action_names() const;
 };
 
-/// Two literals clash: O x / O !x; O x / P !x; O !x / P x; O x / O y for x, y in one exclusive group.
+/// Two literals clash: O x / O !x; O x / P !x; O !x / P x; O x / O y for x, y in one exclusive
+/// group.
 bool clashes(const PolicySet& set, const DeonticLiteral& a, const DeonticLiteral& b);
 
 enum class ClashKind { ObligationProhibition, PermissionProhibition, Exclusive };
 /// The kind of a clash between two literals that clash (precondition: clashes(set, a, b)).
 ClashKind clash_kind(const DeonticLiteral& a, const DeonticLiteral& b);
-const char* to_string(ClashKind kind);  // "obligation-prohibition", "permission-prohibition", "exclusive"
+const char* to_string(
+    ClashKind kind);  // "obligation-prohibition", "permission-prohibition", "exclusive"
 
 /// "O move", "F move", "P !search" — the thesis's notation with F for O-not.
 std::string to_string(const PolicySet& set, const DeonticLiteral& literal);

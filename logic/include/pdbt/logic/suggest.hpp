@@ -6,7 +6,7 @@
 
 namespace pdbt::logic {
 
-/// Levenshtein distance, case-insensitive substitutions cost 0 for a pure case change.
+/// Edit distance with adjacent transpositions; letters compare case-insensitively.
 int edit_distance(std::string_view a, std::string_view b);
 
 /// The candidate closest to `name` when it is close enough to be a plausible typo

@@ -1,0 +1,321 @@
+#include "resolve.hpp"
+
+#include <algorithm>
+#include <functional>
+#include <map>
+#include <set>
+
+#include "pdbt/logic/suggest.hpp"
+
+namespace pdbt::logic::detail {
+
+namespace {
+
+bool is_reserved(const std::string& name) {
+  static const std::set<std::string> kReserved = {
+      "O",  "F",        "P",     "true",    "false",  "exists",     "not",       "and",   "or",
+      "at", "ontology", "atoms", "actions", "levels", "constraint", "exclusive", "policy"};
+  return kReserved.count(name) > 0;
+}
+
+std::string where(const SourceLocation& loc) {
+  return "line " + std::to_string(loc.line);
+}
+
+class Resolver {
+ public:
+  Resolver(const std::string& file, std::vector<Diagnostic>& diagnostics)
+      : diagnostics_(diagnostics) {
+    set_.file = file;
+  }
+
+  PolicySet run(const RawFile& raw) {
+    declare_ontology(raw.classes);
+    for (const auto& atom : raw.atoms) declare_atom(atom, AtomKind::Free);
+    for (const auto& action : raw.actions) declare_action(action);
+    declare_levels(raw.level_blocks);
+    for (const auto& c : raw.constraints) add_constraint(c);
+    for (const auto& group : raw.exclusives) add_exclusive(group);
+    for (const auto& p : raw.policies) add_policy(p);
+    return std::move(set_);
+  }
+
+  // Used for stand-alone expressions against an existing symbol table.
+  static std::optional<Expr> expression(const RawExpr& raw, const PolicySet& symbols,
+                                        std::vector<Diagnostic>& diagnostics) {
+    std::size_t errors_before = count_errors(diagnostics);
+    Expr e = resolve(raw, symbols, diagnostics);
+    if (count_errors(diagnostics) != errors_before) return std::nullopt;
+    return e;
+  }
+
+ private:
+  static std::size_t count_errors(const std::vector<Diagnostic>& ds) {
+    return static_cast<std::size_t>(std::count_if(
+        ds.begin(), ds.end(), [](const Diagnostic& d) { return d.severity == Severity::Error; }));
+  }
+
+  void error(const SourceLocation& at, std::string message, std::string suggestion = {}) {
+    diagnostics_.push_back({Severity::Error, at, std::move(message), std::move(suggestion)});
+  }
+
+  bool check_not_reserved(const RawName& name, const char* what) {
+    if (!is_reserved(name.text)) return true;
+    error(name.location, "'" + name.text + "' is reserved and cannot name " + what);
+    return false;
+  }
+
+  // Classes may be mentioned many times (as super- or subclass); the first mention declares.
+  int class_atom(const RawName& name) {
+    if (auto it = class_index_.find(name.text); it != class_index_.end()) {
+      return set_.classes[static_cast<std::size_t>(it->second)].atom;
+    }
+    check_not_reserved(name, "an ontology class");
+    int atom = static_cast<int>(set_.atoms.size());
+    set_.atoms.push_back({name.text, AtomKind::Class, name.location});
+    class_index_[name.text] = static_cast<int>(set_.classes.size());
+    set_.classes.push_back({name.text, atom, {}, {}, std::nullopt});
+    return atom;
+  }
+
+  int class_of(const std::string& name) const { return class_index_.at(name); }
+
+  void declare_ontology(const std::vector<RawClassDecl>& decls) {
+    for (const auto& decl : decls) {
+      int super_atom = class_atom(decl.name);
+      for (const auto& sub : decl.subclasses) add_subclass(decl.name, sub, super_atom);
+      if (decl.attribute) add_attribute(decl.name, *decl.attribute, super_atom);
+    }
+    check_acyclic(decls);
+  }
+
+  void add_subclass(const RawName& super, const RawName& sub, int super_atom) {
+    if (sub.text == super.text) {
+      error(sub.location, "class '" + sub.text + "' cannot be its own subclass");
+      return;
+    }
+    int sub_atom = class_atom(sub);
+    auto& super_class = set_.classes[static_cast<std::size_t>(class_of(super.text))];
+    int sub_index = class_of(sub.text);
+    if (std::find(super_class.subclasses.begin(), super_class.subclasses.end(), sub_index) !=
+        super_class.subclasses.end()) {
+      return;  // the same edge declared twice says nothing new
+    }
+    super_class.subclasses.push_back(sub_index);
+    auto& sub_class = set_.classes[static_cast<std::size_t>(sub_index)];
+    if (!sub_class.parent) sub_class.parent = class_of(super.text);
+    set_.axioms.push_back({Expr::implication(Expr::atom(sub_atom), Expr::atom(super_atom)),
+                           sub.text + " -> " + super.text, sub.location});
+  }
+
+  void add_attribute(const RawName& cls, const RawName& attribute, int class_atom_index) {
+    if (!check_not_reserved(attribute, "an attribute")) return;
+    std::string full = cls.text + "." + attribute.text;
+    if (auto existing = set_.find_atom(full)) {
+      error(attribute.location,
+            "attribute '" + full + "' is already declared (" +
+                where(set_.atoms[static_cast<std::size_t>(*existing)].location) + ")");
+      return;
+    }
+    int atom = static_cast<int>(set_.atoms.size());
+    set_.atoms.push_back({full, AtomKind::Attribute, attribute.location});
+    set_.classes[static_cast<std::size_t>(class_of(cls.text))].attributes.push_back(atom);
+    set_.axioms.push_back({Expr::implication(Expr::atom(atom), Expr::atom(class_atom_index)),
+                           full + " -> " + cls.text, attribute.location});
+  }
+
+  void check_acyclic(const std::vector<RawClassDecl>& decls) {
+    // Depth-first search for a back edge; report the first cycle found at a declaration of it.
+    std::vector<int> state(set_.classes.size(), 0);  // 0 new, 1 on stack, 2 done
+    std::function<bool(int)> visit = [&](int c) {
+      state[static_cast<std::size_t>(c)] = 1;
+      for (int s : set_.classes[static_cast<std::size_t>(c)].subclasses) {
+        if (state[static_cast<std::size_t>(s)] == 1) return true;
+        if (state[static_cast<std::size_t>(s)] == 0 && visit(s)) return true;
+      }
+      state[static_cast<std::size_t>(c)] = 2;
+      return false;
+    };
+    for (std::size_t c = 0; c < set_.classes.size(); ++c) {
+      if (state[c] == 0 && visit(static_cast<int>(c))) {
+        const std::string& name = set_.classes[c].name;
+        SourceLocation at = set_.atoms[static_cast<std::size_t>(set_.classes[c].atom)].location;
+        for (const auto& d : decls) {
+          if (!d.subclasses.empty() && d.name.text == name) at = d.name.location;
+        }
+        error(at, "the class hierarchy has a cycle through '" + name + "'");
+        return;
+      }
+    }
+  }
+
+  void declare_atom(const RawName& name, AtomKind kind) {
+    if (!check_not_reserved(name, "an atom")) return;
+    if (auto existing = set_.find_atom(name.text)) {
+      error(name.location, "'" + name.text + "' is already declared (" +
+                               where(set_.atoms[static_cast<std::size_t>(*existing)].location) +
+                               ")");
+      return;
+    }
+    set_.atoms.push_back({name.text, kind, name.location});
+  }
+
+  void declare_action(const RawName& name) {
+    if (!check_not_reserved(name, "an action")) return;
+    if (auto existing = set_.find_action(name.text)) {
+      error(name.location, "action '" + name.text + "' is already declared (" +
+                               where(set_.actions[static_cast<std::size_t>(*existing)].location) +
+                               ")");
+      return;
+    }
+    set_.actions.push_back({name.text, name.location});
+  }
+
+  void declare_levels(const std::vector<std::vector<RawName>>& blocks) {
+    if (blocks.size() > 1) {
+      error(blocks[1].front().location,
+            "'levels' is declared twice; declare all levels in one "
+            "block, lowest first");
+    }
+    if (blocks.empty()) {
+      set_.levels.push_back({"default", {set_.file, 0, 0}});
+      return;
+    }
+    for (const auto& level : blocks.front()) {
+      if (!check_not_reserved(level, "a level")) continue;
+      if (set_.find_level(level.text)) {
+        error(level.location, "level '" + level.text + "' appears twice in 'levels'");
+        continue;
+      }
+      set_.levels.push_back({level.text, level.location});
+    }
+    if (set_.levels.empty()) set_.levels.push_back({"default", {set_.file, 0, 0}});
+  }
+
+  void add_constraint(const RawConstraint& c) {
+    auto e = expression(c.formula, set_, diagnostics_);
+    if (e) set_.constraints.push_back({*e, c.text, c.location});
+  }
+
+  std::optional<int> action_ref(const RawName& name) {
+    if (auto a = set_.find_action(name.text)) return a;
+    std::string message = "unknown action '" + name.text + "'";
+    if (set_.find_atom(name.text)) message += " ('" + name.text + "' is an atom, not an action)";
+    error(name.location, message, closest_name(name.text, set_.action_names()));
+    return std::nullopt;
+  }
+
+  void add_exclusive(const std::vector<RawName>& group) {
+    ExclusiveGroup out;
+    out.location = group.front().location;
+    for (const auto& name : group) {
+      auto a = action_ref(name);
+      if (!a) continue;
+      if (std::find(out.actions.begin(), out.actions.end(), *a) != out.actions.end()) {
+        error(name.location, "action '" + name.text + "' appears twice in one exclusive group");
+        continue;
+      }
+      out.actions.push_back(*a);
+    }
+    if (out.actions.size() >= 2) set_.exclusives.push_back(std::move(out));
+  }
+
+  std::optional<int> level_ref(const std::optional<RawName>& level) {
+    if (!level) return 0;
+    if (auto l = set_.find_level(level->text); l && set_.levels[0].name != "default") return l;
+    bool declared = !(set_.levels.size() == 1 && set_.levels[0].name == "default");
+    std::vector<std::string> names;
+    for (const auto& l : set_.levels) names.push_back(l.name);
+    error(level->location,
+          declared ? "unknown level '" + level->text + "'"
+                   : "unknown level '" + level->text + "': declare it in 'levels { ... }'",
+          declared ? closest_name(level->text, names) : std::string());
+    return std::nullopt;
+  }
+
+  void add_policy(const RawPolicy& raw) {
+    if (!check_not_reserved(raw.name, "a policy")) return;
+    if (auto existing = set_.find_policy(raw.name.text)) {
+      error(raw.name.location,
+            "policy '" + raw.name.text + "' is already defined (" +
+                where(set_.policies[static_cast<std::size_t>(*existing)].location) + ")");
+      return;
+    }
+    auto level = level_ref(raw.level);
+    auto condition = expression(raw.condition, set_, diagnostics_);
+    Policy policy{raw.name.text,     level.value_or(0), condition.value_or(Expr()), {},
+                  raw.name.location, raw.source_text};
+    bool ok = level && condition;
+    for (const auto& deon : raw.head) {
+      auto action = action_ref(deon.action);
+      if (!action) {
+        ok = false;
+        continue;
+      }
+      // F x is O !x, so F !x is O x.
+      Modality modality = deon.modality == 'P' ? Modality::Permission : Modality::Obligation;
+      bool positive = deon.modality == 'F' ? deon.negated : !deon.negated;
+      policy.head.push_back({modality, *action, positive});
+    }
+    if (ok) set_.policies.push_back(std::move(policy));
+  }
+
+  static Expr resolve(const RawExpr& raw, const PolicySet& symbols,
+                      std::vector<Diagnostic>& diagnostics) {
+    switch (raw.op) {
+      case Op::True:
+      case Op::False:
+        return Expr::constant(raw.op == Op::True);
+      case Op::Atom:
+        return resolve_atom(raw, symbols, diagnostics);
+      default:
+        break;
+    }
+    ExprList kids;
+    for (const auto& k : raw.children) kids.push_back(resolve(k, symbols, diagnostics));
+    switch (raw.op) {
+      case Op::Not:
+        return Expr::negation(kids[0]);
+      case Op::And:
+        return Expr::conjunction(std::move(kids));
+      case Op::Or:
+        return Expr::disjunction(std::move(kids));
+      case Op::Implies:
+        return Expr::implication(kids[0], kids[1]);
+      default:
+        return Expr::equivalence(kids[0], kids[1]);
+    }
+  }
+
+  static Expr resolve_atom(const RawExpr& raw, const PolicySet& symbols,
+                           std::vector<Diagnostic>& diagnostics) {
+    if (auto atom = symbols.find_atom(raw.name)) return Expr::atom(*atom);
+    std::string message = "unknown name '" + raw.name + "'";
+    if (symbols.find_action(raw.name)) {
+      message = "'" + raw.name +
+                "' is an action; conditions speak of atoms (use it in a head: 'O " + raw.name +
+                "')";
+    }
+    diagnostics.push_back(
+        {Severity::Error, raw.location, message, closest_name(raw.name, symbols.atom_names())});
+    return Expr::constant(false);
+  }
+
+  PolicySet set_;
+  std::map<std::string, int> class_index_;
+  std::vector<Diagnostic>& diagnostics_;
+};
+
+}  // namespace
+
+PolicySet resolve_file(const RawFile& raw, const std::string& file,
+                       std::vector<Diagnostic>& diagnostics) {
+  return Resolver(file, diagnostics).run(raw);
+}
+
+std::optional<Expr> resolve_expression(const RawExpr& raw, const PolicySet& symbols,
+                                       std::vector<Diagnostic>& diagnostics) {
+  return Resolver::expression(raw, symbols, diagnostics);
+}
+
+}  // namespace pdbt::logic::detail

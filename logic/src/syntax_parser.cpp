@@ -1,0 +1,295 @@
+// Recursive-descent parser for the policy language (grammar in docs/policy-language.md).
+#include <stdexcept>
+
+#include "syntax.hpp"
+
+namespace pdbt::logic::detail {
+
+namespace {
+
+// Thrown inside the parser only, to abandon the current item after a syntax error.
+struct SyntaxError {};
+
+bool is_deontic_operator(const Token& t) {
+  return t.kind == Tok::Name && (t.text == "O" || t.text == "F" || t.text == "P");
+}
+
+class Parser {
+ public:
+  Parser(std::string_view text, std::vector<Token> tokens, std::vector<Diagnostic>& diagnostics)
+      : text_(text), tokens_(std::move(tokens)), diagnostics_(diagnostics) {}
+
+  RawFile file() {
+    RawFile out;
+    while (peek().kind != Tok::End) {
+      std::size_t before = pos_;
+      try {
+        item(out);
+      } catch (const SyntaxError&) {
+        recover(before);
+      }
+    }
+    return out;
+  }
+
+  std::optional<RawExpr> whole_expression() {
+    try {
+      RawExpr e = expression();
+      if (peek().kind != Tok::End)
+        fail(peek(), "expected end of expression, found '" + peek().text + "'");
+      return e;
+    } catch (const SyntaxError&) {
+      return std::nullopt;
+    }
+  }
+
+ private:
+  const Token& peek(std::size_t ahead = 0) const {
+    return tokens_[std::min(pos_ + ahead, tokens_.size() - 1)];
+  }
+  const Token& take() {
+    const Token& t = tokens_[pos_];
+    if (pos_ + 1 < tokens_.size()) ++pos_;
+    return t;
+  }
+  bool accept(Tok kind) {
+    if (peek().kind != kind) return false;
+    take();
+    return true;
+  }
+
+  [[noreturn]] void fail(const Token& at, std::string message, std::string suggestion = {}) {
+    if (at.kind == Tok::Invalid) message = "unexpected character '" + at.text + "'";
+    diagnostics_.push_back(
+        {Severity::Error, at.location, std::move(message), std::move(suggestion)});
+    throw SyntaxError{};
+  }
+
+  const Token& expect(Tok kind, const char* context) {
+    if (peek().kind != kind) {
+      std::string found = peek().kind == Tok::End ? "end of input" : "'" + peek().text + "'";
+      fail(peek(), std::string("expected ") + describe(kind) + " " + context + ", found " + found);
+    }
+    return take();
+  }
+
+  RawName name(const char* context) {
+    const Token& t = expect(Tok::Name, context);
+    return {t.text, t.location};
+  }
+
+  // Skips to just after the next ';' (or before the next item keyword) after a syntax error.
+  void recover(std::size_t item_start) {
+    if (pos_ == item_start) take();
+    while (peek().kind != Tok::End) {
+      if (peek().kind == Tok::Semicolon || peek().kind == Tok::RBrace) {
+        take();
+        return;
+      }
+      if (peek().kind == Tok::Name && is_item_keyword(peek().text) && peek(1).kind != Tok::Comma)
+        return;
+      take();
+    }
+  }
+
+  static bool is_item_keyword(const std::string& w) {
+    return w == "ontology" || w == "atoms" || w == "actions" || w == "levels" ||
+           w == "constraint" || w == "exclusive" || w == "policy";
+  }
+
+  void item(RawFile& out) {
+    const Token& t = peek();
+    if (t.kind != Tok::Name || !is_item_keyword(t.text)) {
+      fail(t,
+           "expected 'ontology', 'atoms', 'actions', 'levels', 'constraint', 'exclusive' or "
+           "'policy', found '" +
+               t.text + "'");
+    }
+    std::string keyword = take().text;
+    if (keyword == "ontology") return ontology(out);
+    if (keyword == "atoms") return name_block(out.atoms, "in 'atoms'");
+    if (keyword == "actions") return name_block(out.actions, "in 'actions'");
+    if (keyword == "levels") return levels(out);
+    if (keyword == "constraint") return constraint(out);
+    if (keyword == "exclusive") return exclusive(out);
+    policy(out);
+  }
+
+  void ontology(RawFile& out) {
+    expect(Tok::LBrace, "after 'ontology'");
+    while (!accept(Tok::RBrace)) {
+      RawClassDecl decl;
+      decl.name = name("for an ontology class");
+      if (accept(Tok::Dot)) {
+        decl.attribute = name("for an attribute after '.'");
+      } else if (accept(Tok::Greater)) {
+        do decl.subclasses.push_back(name("for a subclass after '>'"));
+        while (accept(Tok::Comma));
+      }
+      expect(Tok::Semicolon, "after a class declaration");
+      out.classes.push_back(std::move(decl));
+    }
+  }
+
+  void name_block(std::vector<RawName>& into, const char* context) {
+    expect(Tok::LBrace, context);
+    if (accept(Tok::RBrace)) return;
+    do into.push_back(name(context));
+    while (accept(Tok::Comma));
+    expect(Tok::RBrace, context);
+  }
+
+  void levels(RawFile& out) {
+    expect(Tok::LBrace, "after 'levels'");
+    std::vector<RawName> block;
+    do block.push_back(name("in 'levels'"));
+    while (accept(Tok::Less));
+    expect(Tok::RBrace,
+           "after the levels (write them lowest first: 'levels { operator < safety }')");
+    out.level_blocks.push_back(std::move(block));
+  }
+
+  void constraint(RawFile& out) {
+    std::size_t begin = peek().offset;
+    SourceLocation at = peek().location;
+    RawExpr formula = expression();
+    std::string text(text_.substr(begin, peek().offset - begin));
+    expect(Tok::Semicolon, "after the constraint");
+    out.constraints.push_back({std::move(formula), trim(text), at});
+  }
+
+  void exclusive(RawFile& out) {
+    std::vector<RawName> group;
+    group.push_back(name("in 'exclusive'"));
+    expect(Tok::Comma, "in 'exclusive' (a group needs at least two actions)");
+    do group.push_back(name("in 'exclusive'"));
+    while (accept(Tok::Comma));
+    expect(Tok::Semicolon, "after the exclusive group");
+    out.exclusives.push_back(std::move(group));
+  }
+
+  void policy(RawFile& out) {
+    RawPolicy p;
+    p.name = name("for the policy name");
+    if (peek().kind == Tok::Name && peek().text == "at") {
+      take();
+      p.level = name("for the level after 'at'");
+    }
+    expect(Tok::Colon, "after the policy name");
+    std::size_t begin = peek().offset;
+    p.condition = disjunction();
+    if (peek().kind == Tok::Iff)
+      fail(peek(), "'<->' cannot follow a policy condition; use parentheses");
+    expect(Tok::Implies, "between the condition and the head (the policy arrow '->', '=>' or '⊃')");
+    do p.head.push_back(deon());
+    while (accept(Tok::And));
+    p.source_text = trim(std::string(text_.substr(begin, peek().offset - begin)));
+    expect(Tok::Semicolon, "after the policy head");
+    out.policies.push_back(std::move(p));
+  }
+
+  RawDeon deon() {
+    const Token& op = peek();
+    if (!is_deontic_operator(op)) {
+      fail(op, "expected a deontic literal 'O x', 'F x' or 'P x' in the policy head, found '" +
+                   op.text + "'");
+    }
+    take();
+    RawDeon d;
+    d.modality = op.text[0];
+    bool parens = accept(Tok::LParen);
+    d.negated = accept(Tok::Not);
+    d.action = name("for the action of a deontic literal");
+    if (parens) expect(Tok::RParen, "after the action");
+    return d;
+  }
+
+  // expr := iff; iff := implies ('<->' implies)*; implies := or ('->' implies)?
+  RawExpr expression() {
+    RawExpr lhs = implication();
+    while (peek().kind == Tok::Iff) {
+      SourceLocation at = take().location;
+      RawExpr rhs = implication();
+      lhs = RawExpr{Op::Iff, {}, at, {std::move(lhs), std::move(rhs)}};
+    }
+    return lhs;
+  }
+
+  RawExpr implication() {
+    RawExpr lhs = disjunction();
+    if (peek().kind != Tok::Implies) return lhs;
+    SourceLocation at = take().location;
+    RawExpr rhs = implication();
+    return RawExpr{Op::Implies, {}, at, {std::move(lhs), std::move(rhs)}};
+  }
+
+  RawExpr disjunction() { return chain(Op::Or, Tok::Or, &Parser::conjunction); }
+  RawExpr conjunction() { return chain(Op::And, Tok::And, &Parser::unary); }
+
+  RawExpr chain(Op op, Tok tok, RawExpr (Parser::*operand)()) {
+    SourceLocation at = peek().location;
+    std::vector<RawExpr> items;
+    items.push_back((this->*operand)());
+    while (accept(tok)) items.push_back((this->*operand)());
+    if (items.size() == 1) return std::move(items.front());
+    return RawExpr{op, {}, at, std::move(items)};
+  }
+
+  RawExpr unary() {
+    if (peek().kind == Tok::Not) {
+      SourceLocation at = take().location;
+      return RawExpr{Op::Not, {}, at, {unary()}};
+    }
+    return primary();
+  }
+
+  RawExpr primary() {
+    const Token& t = peek();
+    if (accept(Tok::LParen)) {
+      RawExpr inner = expression();
+      expect(Tok::RParen, "to close '('");
+      return inner;
+    }
+    if (t.kind != Tok::Name) {
+      std::string found = t.kind == Tok::End ? "end of input" : "'" + t.text + "'";
+      fail(t, "expected a name, 'true', 'false', '!' or '(', found " + found);
+    }
+    if (t.text == "true" || t.text == "false") {
+      take();
+      return RawExpr{t.text == "true" ? Op::True : Op::False, {}, t.location, {}};
+    }
+    if (is_deontic_operator(t)) {
+      fail(t, "'" + t.text + "' is a deontic operator and can only appear in a policy head");
+    }
+    if (t.text == "exists") take();  // 'exists C' means the same as C
+    RawName first = name("after 'exists'");
+    std::string full = first.text;
+    if (accept(Tok::Dot)) full += "." + name("for an attribute after '.'").text;
+    return RawExpr{Op::Atom, full, first.location, {}};
+  }
+
+  static std::string trim(std::string s) {
+    auto first = s.find_first_not_of(" \t\r\n");
+    auto last = s.find_last_not_of(" \t\r\n");
+    return first == std::string::npos ? std::string() : s.substr(first, last - first + 1);
+  }
+
+  std::string_view text_;
+  std::vector<Token> tokens_;
+  std::size_t pos_ = 0;
+  std::vector<Diagnostic>& diagnostics_;
+};
+
+}  // namespace
+
+RawFile parse_file_syntax(std::string_view text, const std::string& file,
+                          std::vector<Diagnostic>& diagnostics) {
+  return Parser(text, tokenize(text, {file, 1, 1}), diagnostics).file();
+}
+
+std::optional<RawExpr> parse_expression_syntax(std::string_view text, const SourceLocation& start,
+                                               std::vector<Diagnostic>& diagnostics) {
+  return Parser(text, tokenize(text, start), diagnostics).whole_expression();
+}
+
+}  // namespace pdbt::logic::detail
