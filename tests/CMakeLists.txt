@@ -15,8 +15,17 @@ function(pdbt_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
-foreach(sub logic bt checker sim cli)
-  if((sub STREQUAL "cli" OR TARGET pdbt_${sub}) AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
-    add_subdirectory(${sub})
+# Every sub-folder with a CMakeLists.txt is a test suite. A suite whose layer is not built
+# (PDBT_LAYERS) is skipped: tests/<layer>/ needs pdbt_<layer>; other suites guard themselves
+# with `if(NOT TARGET ...) return()`.
+file(GLOB PDBT_TEST_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir ${PDBT_TEST_DIRS})
+  get_filename_component(sub ${dir} NAME)
+  if(NOT EXISTS ${dir}/CMakeLists.txt)
+    continue()
   endif()
+  if(sub MATCHES "^(logic|bt|checker|sim)$" AND NOT TARGET pdbt_${sub})
+    continue()
+  endif()
+  add_subdirectory(${sub})
 endforeach()
