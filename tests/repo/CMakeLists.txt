@@ -1,0 +1,32 @@
+# Tests of the repository itself.
+
+# Every public header compiles on its own: one generated translation unit per header.
+set(header_sources "")
+foreach(layer logic bt checker sim)
+  if(NOT TARGET pdbt_${layer})
+    continue()
+  endif()
+  file(GLOB_RECURSE headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${layer}/include/*.hpp)
+  foreach(header ${headers})
+    file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR}/${layer}/include ${header})
+    string(REPLACE "/" "_" stem ${rel})
+    set(tu ${CMAKE_CURRENT_BINARY_DIR}/standalone/${stem}.cpp)
+    file(CONFIGURE OUTPUT ${tu} CONTENT "#include \"${rel}\"\n#include \"${rel}\"  // and guarded\n")
+    list(APPEND header_sources ${tu})
+    list(APPEND header_layers ${layer})
+  endforeach()
+endforeach()
+if(header_sources)
+  add_library(pdbt_standalone_headers OBJECT ${header_sources})
+  foreach(layer logic bt checker sim)
+    if(TARGET pdbt_${layer})
+      target_link_libraries(pdbt_standalone_headers PRIVATE pdbt::${layer})
+    endif()
+  endforeach()
+  pdbt_target_defaults(pdbt_standalone_headers)
+endif()
+
+# The README's folder map names every top-level folder, and only folders that exist.
+add_test(NAME Repo.ReadmeFolderMapMatchesTree
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_folders.cmake)
