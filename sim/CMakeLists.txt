@@ -2,7 +2,4 @@
 # never on checker.
 file(GLOB PDBT_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 set(PDBT_SIM_DEPS pdbt::logic box2d::box2d nlohmann_json::nlohmann_json)
-if(TARGET pdbt_bt)
-  list(APPEND PDBT_SIM_DEPS pdbt::bt)
-endif()
 pdbt_library(sim SOURCES ${PDBT_SIM_SOURCES} DEPS ${PDBT_SIM_DEPS} PRIVATE_DEPS Eigen3::Eigen)
