@@ -1,0 +1,67 @@
+#pragma once
+// Internals of build_tree shared by its translation units.
+#include <map>
+#include <memory>
+#include <string>
+
+#include "pdbt/bt/tree.hpp"
+
+namespace pdbt::bt::detail {
+
+/// What a blackboard key of a SubTree scope is bound to.
+struct Binding {
+  bool literal = false;
+  std::string value;  // the literal
+  int slot = -1;      // the slot (also for literals once a script needs them as a value)
+};
+
+/// The blackboard scope of one SubTree instance (BT.CPP v4: each SubTree has its own
+/// blackboard; ports remap its keys to the parent's keys or to literals; _autoremap shares
+/// every other key with the parent; {@key} names the root blackboard).
+struct Scope {
+  Scope* parent = nullptr;
+  bool autoremap = false;
+  std::string prefix;  // slot names: prefix + key
+  std::map<std::string, Binding> keys;
+};
+
+class Builder {
+ public:
+  Builder(const Document& doc, const BuildOptions& options, std::vector<logic::Diagnostic>& diags);
+  bool build(Tree& tree);
+
+  // Used by the parameter parsing (params.cpp).
+  void error(const logic::SourceLocation& at, std::string message, std::string suggestion = {});
+  void warning(const logic::SourceLocation& at, std::string message);
+  Binding& lookup(Scope& scope, const std::string& key);
+  int slot_of(Scope& scope, const std::string& key);
+  std::int32_t literal_value(const std::string& text);
+  int compile(Scope& scope, const std::string& text, const logic::SourceLocation& at);
+  Port resolve_port(Scope& scope, const std::string& name, const std::string& raw);
+
+  Tree* tree_ = nullptr;
+
+ private:
+  int expand(const Element& e, Scope& scope, int parent, const std::string& parent_path,
+             const std::string& tree_id, int depth);
+  void classify(const Element& e, Node& node);
+  void read_attributes(const Element& e, Scope& scope, Node& node);
+  int expand_subtree(const Element& e, Scope& scope, int self, int depth);
+  void remap_subtree(const Element& e, Scope& parent, Scope& child);
+
+  const Document& doc_;
+  const BuildOptions& options_;
+  std::vector<logic::Diagnostic>& diags_;
+  Scope root_;
+  std::vector<std::unique_ptr<Scope>> scopes_;
+  std::vector<std::string> subtree_stack_;
+  std::map<std::string, int> instance_count_;
+  std::vector<std::vector<int>> children_;  // per node, while building
+};
+
+/// Parses the kind's parameters from its ports into node.params (errors through the builder).
+void parse_params(Builder& b, Scope& scope, Node& node);
+/// Words of per-node memory the executor needs for this kind.
+int memory_words(NodeKind kind, int child_count);
+
+}  // namespace pdbt::bt::detail

@@ -1,0 +1,231 @@
+#include "pdbt/bt/json_form.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include "json_locator.hpp"
+#include "pdbt/bt/xml.hpp"
+
+namespace pdbt::bt {
+namespace {
+
+using nlohmann::json;
+
+json element_to_json(const Element& e) {
+  json attrs = json::array();
+  for (const auto& [key, value] : e.attributes) attrs.push_back(json::array({key, value}));
+  json children = json::array();
+  for (const auto& c : e.children) children.push_back(element_to_json(c));
+  json out = {{"tag", e.tag}};
+  if (!attrs.empty()) out["attributes"] = attrs;
+  if (!children.empty()) out["children"] = children;
+  return out;
+}
+
+struct JsonReader {
+  const detail::JsonLocator& where;
+  std::vector<logic::Diagnostic>& diagnostics;
+
+  bool fail(const std::string& pointer, const std::string& message) {
+    diagnostics.push_back({logic::Severity::Error, where.value(pointer), message, {}});
+    return false;
+  }
+  bool string_at(const json& j, const char* key, const std::string& pointer, std::string& out,
+                 bool required) {
+    auto it = j.find(key);
+    if (it == j.end()) return !required || fail(pointer, std::string("missing \"") + key + "\"");
+    if (!it->is_string())
+      return fail(pointer + "/" + key, std::string("\"") + key + "\" must be a string");
+    out = it->get<std::string>();
+    return true;
+  }
+  bool element(const json& j, const std::string& pointer, const std::string& file, Element& out) {
+    if (!j.is_object()) return fail(pointer, "a node must be an object");
+    if (!string_at(j, "tag", pointer, out.tag, true)) return false;
+    out.location = where.value(pointer);
+    out.location.file = file;
+    if (auto it = j.find("attributes"); it != j.end()) {
+      if (!it->is_array())
+        return fail(pointer + "/attributes",
+                    "\"attributes\" must be an array of [name, value] pairs");
+      for (std::size_t i = 0; i < it->size(); ++i) {
+        const json& pair = (*it)[i];
+        if (!pair.is_array() || pair.size() != 2 || !pair[0].is_string() || !pair[1].is_string())
+          return fail(pointer + "/attributes/" + std::to_string(i),
+                      "an attribute must be [\"name\", \"value\"]");
+        out.attributes.emplace_back(pair[0].get<std::string>(), pair[1].get<std::string>());
+      }
+    }
+    if (auto it = j.find("children"); it != j.end()) {
+      if (!it->is_array()) return fail(pointer + "/children", "\"children\" must be an array");
+      for (std::size_t i = 0; i < it->size(); ++i) {
+        Element child;
+        if (!element((*it)[i], pointer + "/children/" + std::to_string(i), file, child))
+          return false;
+        out.children.push_back(std::move(child));
+      }
+    }
+    return true;
+  }
+  bool model(const json& j, const std::string& pointer, NodeModel& out) {
+    if (!j.is_object()) return fail(pointer, "a model must be an object");
+    if (!string_at(j, "category", pointer, out.category, true) ||
+        !string_at(j, "id", pointer, out.id, true))
+      return false;
+    out.location = where.value(pointer);
+    auto it = j.find("ports");
+    if (it == j.end()) return true;
+    if (!it->is_array()) return fail(pointer + "/ports", "\"ports\" must be an array");
+    for (std::size_t i = 0; i < it->size(); ++i) {
+      const json& p = (*it)[i];
+      std::string ptr = pointer + "/ports/" + std::to_string(i), dir;
+      PortModel port;
+      if (!p.is_object()) return fail(ptr, "a port must be an object");
+      if (!string_at(p, "name", ptr, port.name, true) ||
+          !string_at(p, "direction", ptr, dir, true) ||
+          !string_at(p, "type", ptr, port.type, false) ||
+          !string_at(p, "description", ptr, port.description, false))
+        return false;
+      if (p.contains("default")) {
+        port.has_default = true;
+        if (!string_at(p, "default", ptr, port.default_value, true)) return false;
+      }
+      if (dir == "input_port") {
+        port.direction = PortDirection::Input;
+      } else if (dir == "output_port") {
+        port.direction = PortDirection::Output;
+      } else if (dir == "inout_port") {
+        port.direction = PortDirection::InOut;
+      } else {
+        return fail(ptr + "/direction", "direction must be input_port, output_port or inout_port");
+      }
+      out.ports.push_back(std::move(port));
+    }
+    return true;
+  }
+};
+
+}  // namespace
+
+json to_json(const Document& document) {
+  json trees = json::array();
+  for (const auto& tree : document.trees) {
+    if (tree.origin != document.file) continue;
+    json t = {{"id", tree.id}, {"root", element_to_json(tree.root)}};
+    if (!tree.attributes.empty()) {
+      json attrs = json::array();
+      for (const auto& [k, v] : tree.attributes) attrs.push_back(json::array({k, v}));
+      t["attributes"] = attrs;
+    }
+    trees.push_back(t);
+  }
+  json models = json::array();
+  for (const auto& m : document.models) {
+    if (!(m.location.file == document.file || m.location.file.empty())) continue;
+    json ports = json::array();
+    for (const auto& p : m.ports) {
+      json pj = {{"name", p.name}, {"direction", to_string(p.direction)}};
+      if (!p.type.empty()) pj["type"] = p.type;
+      if (p.has_default) pj["default"] = p.default_value;
+      if (!p.description.empty()) pj["description"] = p.description;
+      ports.push_back(pj);
+    }
+    models.push_back({{"category", m.category}, {"id", m.id}, {"ports", ports}});
+  }
+  json out = {{"format", document.format}, {"trees", trees}};
+  if (!document.main_tree.empty()) out["main_tree"] = document.main_tree;
+  if (!document.includes.empty()) out["includes"] = document.includes;
+  if (!models.empty()) out["models"] = models;
+  return out;
+}
+
+logic::Result<Document> load_json_text(std::string_view text, const std::string& file) {
+  logic::Result<Document> result;
+  json j;
+  try {
+    j = json::parse(text.begin(), text.end());
+  } catch (const json::parse_error& e) {
+    result.diagnostics.push_back({logic::Severity::Error,
+                                  detail::location_at(text, e.byte > 0 ? e.byte - 1 : 0, file),
+                                  std::string("JSON: ") + e.what(),
+                                  {}});
+    return result;
+  }
+  detail::JsonLocator where(text, file);
+  JsonReader r{where, result.diagnostics};
+  Document doc;
+  doc.file = file;
+  if (!j.is_object()) {
+    r.fail("", "a tree document must be a JSON object");
+    return result;
+  }
+  doc.format = j.value("format", 4);
+  doc.format_declared = j.contains("format");
+  if (doc.format != 3 && doc.format != 4) r.fail("/format", "format must be 3 or 4");
+  if (j.contains("main_tree") && j["main_tree"].is_string()) doc.main_tree = j["main_tree"];
+  if (j.contains("includes") && j["includes"].is_array()) {
+    for (const auto& inc : j["includes"]) {
+      if (inc.is_string()) doc.includes.push_back(inc);
+    }
+  }
+  if (!j.contains("trees") || !j["trees"].is_array())
+    r.fail("", "missing \"trees\" array");
+  else {
+    for (std::size_t i = 0; i < j["trees"].size(); ++i) {
+      const json& t = j["trees"][i];
+      std::string ptr = "/trees/" + std::to_string(i);
+      TreeDefinition tree;
+      tree.origin = file;
+      tree.location = where.value(ptr);
+      if (!t.is_object() || !r.string_at(t, "id", ptr, tree.id, true)) {
+        if (!t.is_object()) r.fail(ptr, "a tree must be an object");
+        continue;
+      }
+      if (!t.contains("root")) {
+        r.fail(ptr, "missing \"root\"");
+        continue;
+      }
+      if (t.contains("attributes") && t["attributes"].is_array()) {
+        for (const auto& pair : t["attributes"]) {
+          if (pair.is_array() && pair.size() == 2 && pair[0].is_string() && pair[1].is_string())
+            tree.attributes.emplace_back(pair[0], pair[1]);
+        }
+      }
+      if (r.element(t["root"], ptr + "/root", file, tree.root))
+        doc.trees.push_back(std::move(tree));
+    }
+  }
+  if (j.contains("models") && j["models"].is_array()) {
+    for (std::size_t i = 0; i < j["models"].size(); ++i) {
+      NodeModel model;
+      if (r.model(j["models"][i], "/models/" + std::to_string(i), model)) {
+        model.location.file = file;
+        doc.models.push_back(std::move(model));
+      }
+    }
+  }
+  if (doc.trees.empty() && !logic::has_errors(result.diagnostics))
+    r.fail("/trees", "no tree in the document");
+  if (!logic::has_errors(result.diagnostics)) result.value = std::move(doc);
+  return result;
+}
+
+logic::Result<Document> load_json_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    logic::Result<Document> result;
+    result.diagnostics.push_back({logic::Severity::Error, {path, 0, 0}, "cannot read file", {}});
+    return result;
+  }
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return load_json_text(ss.str(), path);
+}
+
+logic::Result<Document> load_tree_file(const std::string& path) {
+  if (path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0)
+    return load_json_file(path);
+  return load_xml_file(path);
+}
+
+}  // namespace pdbt::bt

@@ -1,0 +1,130 @@
+#include "pdbt/bt/node_kind.hpp"
+
+#include <array>
+
+namespace pdbt::bt {
+namespace {
+
+using C = NodeCategory;
+constexpr int kMany = -1;
+
+// Order follows NodeKind.
+const std::array kKinds = {
+    KindInfo{NodeKind::Sequence, "Sequence", C::Control, 1, kMany},
+    KindInfo{NodeKind::SequenceWithMemory, "SequenceWithMemory", C::Control, 1, kMany},
+    KindInfo{NodeKind::ReactiveSequence, "ReactiveSequence", C::Control, 1, kMany},
+    KindInfo{NodeKind::Fallback, "Fallback", C::Control, 1, kMany},
+    KindInfo{NodeKind::ReactiveFallback, "ReactiveFallback", C::Control, 1, kMany},
+    KindInfo{NodeKind::Parallel, "Parallel", C::Control, 1, kMany},
+    KindInfo{NodeKind::ParallelAll, "ParallelAll", C::Control, 1, kMany},
+    KindInfo{NodeKind::IfThenElse, "IfThenElse", C::Control, 2, 3},
+    KindInfo{NodeKind::WhileDoElse, "WhileDoElse", C::Control, 2, 3},
+    KindInfo{NodeKind::PipelineSequence, "PipelineSequence", C::Control, 1, kMany},
+    KindInfo{NodeKind::RecoveryNode, "RecoveryNode", C::Control, 2, 2},
+    KindInfo{NodeKind::RoundRobin, "RoundRobin", C::Control, 1, kMany},
+    KindInfo{NodeKind::Inverter, "Inverter", C::Decorator, 1, 1},
+    KindInfo{NodeKind::ForceSuccess, "ForceSuccess", C::Decorator, 1, 1},
+    KindInfo{NodeKind::ForceFailure, "ForceFailure", C::Decorator, 1, 1},
+    KindInfo{NodeKind::Repeat, "Repeat", C::Decorator, 1, 1},
+    KindInfo{NodeKind::RetryUntilSuccessful, "RetryUntilSuccessful", C::Decorator, 1, 1},
+    KindInfo{NodeKind::KeepRunningUntilFailure, "KeepRunningUntilFailure", C::Decorator, 1, 1},
+    KindInfo{NodeKind::RunOnce, "RunOnce", C::Decorator, 1, 1},
+    KindInfo{NodeKind::Delay, "Delay", C::Decorator, 1, 1},
+    KindInfo{NodeKind::Timeout, "Timeout", C::Decorator, 1, 1},
+    KindInfo{NodeKind::Precondition, "Precondition", C::Decorator, 1, 1},
+    KindInfo{NodeKind::SubTree, "SubTree", C::SubTree, 0, 1},
+    KindInfo{NodeKind::RateController, "RateController", C::Decorator, 1, 1},
+    KindInfo{NodeKind::DistanceController, "DistanceController", C::Decorator, 1, 1},
+    KindInfo{NodeKind::SpeedController, "SpeedController", C::Decorator, 1, 1},
+    KindInfo{NodeKind::GoalUpdatedController, "GoalUpdatedController", C::Decorator, 1, 1},
+    KindInfo{NodeKind::GoalUpdater, "GoalUpdater", C::Decorator, 1, 1},
+    KindInfo{NodeKind::PathLongerOnApproach, "PathLongerOnApproach", C::Decorator, 1, 1},
+    KindInfo{NodeKind::SingleTrigger, "SingleTrigger", C::Decorator, 1, 1},
+    KindInfo{NodeKind::AlwaysSuccess, "AlwaysSuccess", C::Action, 0, 0},
+    KindInfo{NodeKind::AlwaysFailure, "AlwaysFailure", C::Action, 0, 0},
+    KindInfo{NodeKind::Script, "Script", C::Action, 0, 0},
+    KindInfo{NodeKind::ScriptCondition, "ScriptCondition", C::Condition, 0, 0},
+    KindInfo{NodeKind::SetBlackboard, "SetBlackboard", C::Action, 0, 0},
+    KindInfo{NodeKind::Sleep, "Sleep", C::Action, 0, 0},
+    KindInfo{NodeKind::Action, "Action", C::Action, 0, 0},
+    KindInfo{NodeKind::Condition, "Condition", C::Condition, 0, 0},
+    KindInfo{NodeKind::OpaqueControl, "OpaqueControl", C::Control, 0, kMany},
+};
+
+struct Alias {
+  const char* name;
+  NodeKind kind;
+  int only_format;  // 0: every format
+};
+
+const std::array kAliases = {
+    Alias{"SequenceStar", NodeKind::SequenceWithMemory, 0},
+    Alias{"RetryUntilSuccesful", NodeKind::RetryUntilSuccessful, 3},  // v3's misspelling
+    Alias{"SubTreePlus", NodeKind::SubTree, 0},
+};
+
+}  // namespace
+
+const char* to_string(NodeCategory category) {
+  switch (category) {
+    case C::Control:
+      return "Control";
+    case C::Decorator:
+      return "Decorator";
+    case C::Action:
+      return "Action";
+    case C::Condition:
+      return "Condition";
+    case C::SubTree:
+      return "SubTree";
+  }
+  return "?";
+}
+
+const KindInfo& kind_info(NodeKind kind) {
+  return kKinds[static_cast<std::size_t>(kind)];
+}
+
+std::optional<NodeKind> builtin_kind(std::string_view tag, int format) {
+  for (const auto& info : kKinds) {
+    if (info.kind == NodeKind::Action || info.kind == NodeKind::Condition ||
+        info.kind == NodeKind::OpaqueControl)
+      continue;
+    if (tag == info.name) return info.kind;
+  }
+  for (const auto& alias : kAliases) {
+    if (alias.only_format >= 0 && (alias.only_format == 0 || alias.only_format == format) &&
+        tag == alias.name)
+      return alias.kind;
+  }
+  return std::nullopt;
+}
+
+const std::vector<std::string>& builtin_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const auto& info : kKinds) {
+      if (info.kind != NodeKind::Action && info.kind != NodeKind::Condition &&
+          info.kind != NodeKind::OpaqueControl)
+        out.emplace_back(info.name);
+    }
+    out.emplace_back("SequenceStar");
+    return out;
+  }();
+  return names;
+}
+
+bool is_nav2_gated(NodeKind kind) {
+  switch (kind) {
+    case NodeKind::RateController:
+    case NodeKind::DistanceController:
+    case NodeKind::SpeedController:
+    case NodeKind::GoalUpdatedController:
+    case NodeKind::PathLongerOnApproach:
+      return true;
+    default:
+      return false;
+  }
+}
+
+}  // namespace pdbt::bt

@@ -1,0 +1,209 @@
+// Parameters of the built-in kinds, read from their ports with BT.CPP's defaults.
+#include <cmath>
+
+#include "builder.hpp"
+
+namespace pdbt::bt::detail {
+namespace {
+
+struct ParamReader {
+  Builder& b;
+  Scope& scope;
+  Node& node;
+
+  const Port* find(std::initializer_list<const char*> names) const {
+    for (const char* n : names) {
+      if (const Port* p = node.port(n)) return p;
+    }
+    return nullptr;
+  }
+  // A parameter pdbt must know statically: a literal, or a key remapped to a literal.
+  bool literal(const Port* p, std::string& out) {
+    if (p->is_key) {
+      b.error(node.location, "'" + node.id + "' port " + p->name + "=\"" + p->raw +
+                                 "\" reads the blackboard; pdbt needs a literal value here");
+      return false;
+    }
+    out = p->value;
+    return true;
+  }
+  void integer(std::initializer_list<const char*> names, int index, std::optional<int> fallback) {
+    const Port* p = find(names);
+    if (!p) {
+      if (fallback) {
+        node.params[static_cast<std::size_t>(index)] = *fallback;
+      } else {
+        b.error(node.location, "'" + node.id + "' needs the port " + *names.begin());
+      }
+      return;
+    }
+    std::string text;
+    if (!literal(p, text)) return;
+    try {
+      std::size_t used = 0;
+      long v = std::stol(text, &used);
+      if (used != text.size()) throw std::invalid_argument(text);
+      node.params[static_cast<std::size_t>(index)] = static_cast<std::int32_t>(v);
+    } catch (...) {
+      b.error(node.location,
+              "'" + node.id + "' port " + p->name + " must be an integer, not '" + text + "'");
+    }
+  }
+  void ticks(const char* name, int index, bool seconds = false) {
+    const Port* p = find({name});
+    if (!p) return b.error(node.location, std::string("'") + node.id + "' needs the port " + name);
+    std::string text;
+    if (!literal(p, text)) return;
+    try {
+      double ms = std::stod(text) * (seconds ? 1000.0 : 1.0);
+      if (ms < 0 || ms > 1e9) throw std::out_of_range(text);
+      int period = node_period();
+      node.params[static_cast<std::size_t>(index)] =
+          static_cast<std::int32_t>(std::ceil(ms / period - 1e-9));
+    } catch (...) {
+      b.error(node.location,
+              "'" + node.id + "' port " + p->name + " must be a duration, not '" + text + "'");
+    }
+  }
+  int node_period() const { return b.tree_->tick_period_ms > 0 ? b.tree_->tick_period_ms : 100; }
+  void boolean(const char* name, int index, bool fallback) {
+    const Port* p = find({name});
+    node.params[static_cast<std::size_t>(index)] = fallback;
+    if (!p) return;
+    std::string text;
+    if (!literal(p, text)) return;
+    if (text == "true" || text == "1") {
+      node.params[static_cast<std::size_t>(index)] = 1;
+    } else if (text == "false" || text == "0") {
+      node.params[static_cast<std::size_t>(index)] = 0;
+    } else {
+      b.error(node.location, "'" + node.id + "' port " + name + " must be true or false");
+    }
+  }
+  void status(const char* name, int index, Status fallback) {
+    const Port* p = find({name});
+    node.params[static_cast<std::size_t>(index)] = static_cast<std::int32_t>(fallback);
+    if (!p) return;
+    std::string text;
+    if (!literal(p, text)) return;
+    auto s = parse_status(text);
+    if (!s || *s == Status::Idle)
+      return b.error(node.location, "'" + node.id + "' port " + name +
+                                        " must be SUCCESS, FAILURE, RUNNING or SKIPPED");
+    node.params[static_cast<std::size_t>(index)] = static_cast<std::int32_t>(*s);
+  }
+  void script(const char* name, int index) {
+    const Port* p = find({name});
+    if (!p) return b.error(node.location, std::string("'") + node.id + "' needs the port " + name);
+    std::string text;
+    if (!literal(p, text)) return;
+    node.params[static_cast<std::size_t>(index)] = b.compile(scope, text, node.location);
+  }
+  void set_blackboard() {
+    const Port* key = find({"output_key"});
+    const Port* value = find({"value"});
+    if (!key || !value)
+      return b.error(node.location, "'SetBlackboard' needs the ports output_key and value");
+    // output_key names the entry, either directly or as {key}.
+    node.params[0] = key->is_key ? key->slot : b.slot_of(scope, key->value);
+    if (value->is_key) {
+      node.params[1] = 1;
+      node.params[2] = value->slot;
+    } else {
+      node.params[1] = 0;
+      node.params[2] = b.literal_value(value->value);
+    }
+  }
+};
+
+}  // namespace
+
+void parse_params(Builder& b, Scope& scope, Node& node) {
+  ParamReader r{b, scope, node};
+  switch (node.kind) {
+    case NodeKind::Parallel:
+      r.integer({"success_count", "success_threshold"}, 0, -1);
+      r.integer({"failure_count", "failure_threshold"}, 1, 1);
+      break;
+    case NodeKind::ParallelAll:
+      r.integer({"max_failures"}, 0, 1);
+      break;
+    case NodeKind::Repeat:
+      r.integer({"num_cycles"}, 0, std::nullopt);
+      break;
+    case NodeKind::RetryUntilSuccessful:
+      r.integer({"num_attempts"}, 0, std::nullopt);
+      break;
+    case NodeKind::RecoveryNode:
+      r.integer({"number_of_retries"}, 0, 1);
+      break;
+    case NodeKind::RunOnce:
+      r.boolean("then_skip", 0, true);
+      break;
+    case NodeKind::Delay:
+      r.ticks("delay_msec", 0);
+      break;
+    case NodeKind::Timeout:
+      r.ticks("msec", 0);
+      break;
+    case NodeKind::Sleep:
+      r.ticks("msec", 0);
+      break;
+    case NodeKind::Precondition:
+      r.script("if", 0);
+      r.status("else", 1, Status::Failure);
+      break;
+    case NodeKind::Script:
+    case NodeKind::ScriptCondition:
+      r.script("code", 0);
+      break;
+    case NodeKind::SetBlackboard:
+      r.set_blackboard();
+      break;
+    default:
+      break;
+  }
+}
+
+int memory_words(NodeKind kind, int child_count) {
+  switch (kind) {
+    case NodeKind::Sequence:
+    case NodeKind::SequenceWithMemory:
+    case NodeKind::Fallback:
+      return 2;  // current child, skipped count
+    case NodeKind::Parallel:
+      return 2 + child_count;  // successes, failures, completed flags
+    case NodeKind::ParallelAll:
+      return 1 + child_count;  // failures, completed flags
+    case NodeKind::IfThenElse:
+      return 1;  // child index
+    case NodeKind::PipelineSequence:
+      return 1;  // last child ticked
+    case NodeKind::RecoveryNode:
+      return 2;  // current child, retries
+    case NodeKind::RoundRobin:
+      return 2;  // current child, failed count
+    case NodeKind::Repeat:
+    case NodeKind::RetryUntilSuccessful:
+      return 1;  // count
+    case NodeKind::RunOnce:
+      return 2;  // done, returned status
+    case NodeKind::Delay:
+    case NodeKind::Timeout:
+    case NodeKind::Sleep:
+      return 2;  // started, elapsed ticks
+    case NodeKind::Precondition:
+      return 1;  // child running
+    case NodeKind::RateController:
+    case NodeKind::DistanceController:
+    case NodeKind::SpeedController:
+    case NodeKind::GoalUpdatedController:
+    case NodeKind::PathLongerOnApproach:
+    case NodeKind::SingleTrigger:
+      return 1;  // first time
+    default:
+      return 0;
+  }
+}
+
+}  // namespace pdbt::bt::detail
