@@ -7,20 +7,6 @@
 
 #include "command.hpp"
 
-namespace pdbt::cli {
-
-std::vector<CommandInfo>& command_registry() {
-  static std::vector<CommandInfo> registry;
-  return registry;
-}
-
-CommandRegistration::CommandRegistration(std::string name, std::string description,
-                                         CommandSetup setup) {
-  command_registry().push_back({std::move(name), std::move(description), std::move(setup)});
-}
-
-}  // namespace pdbt::cli
-
 int main(int argc, char** argv) {
   using namespace pdbt::cli;
   CLI::App app{"pdbt: verify policy-driven behavior trees before the mission"};
