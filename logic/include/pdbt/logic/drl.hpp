@@ -107,6 +107,15 @@ Result<Import> import_file_detailed(const std::string& drl_path, const PolicySet
 Result<PolicySet> import_file(const std::string& drl_path, const PolicySet& ontology,
                               const ImportOptions& options);
 
+/// True when `path` names a DRL file (ends with `.drl`, any case).
+bool is_drl_path(const std::string& path);
+
+/// Loads either kind of input, for commands that take both (`pdbt check`, `pdbt diff`): a `.drl`
+/// file is imported over the ontology file `ontology_path` (an error if that is empty), any other
+/// file is parsed as the policy language (`ontology_path` unused).
+Result<PolicySet> load_policies(const std::string& path, const std::string& ontology_path,
+                                const ImportOptions& options);
+
 /// `// rules.drl:12: rule "ObligateMove"` — the comment `pdbt import drl` writes above a policy.
 std::string origin_comment(const RuleOrigin& origin);
 

@@ -1,0 +1,106 @@
+// PolicySet -> policy-language text, in the order the parser reads it back: ontology, atoms,
+// actions, levels, constraints, exclusive groups, policies.
+#include "pdbt/logic/policy_writer.hpp"
+
+#include <cctype>
+#include <set>
+#include <sstream>
+
+namespace pdbt::logic {
+namespace {
+
+void write_list(std::ostringstream& out, const char* keyword, const std::vector<std::string>& names,
+                const char* separator) {
+  if (names.empty()) return;
+  out << keyword << " { ";
+  for (std::size_t i = 0; i < names.size(); ++i) out << (i ? separator : "") << names[i];
+  out << " }\n";
+}
+
+void write_ontology(std::ostringstream& out, const PolicySet& set) {
+  if (set.classes.empty()) return;
+  out << "ontology {\n";
+  for (const OntologyClass& c : set.classes) {
+    out << "  " << c.name;
+    for (std::size_t i = 0; i < c.subclasses.size(); ++i) {
+      out << (i ? ", " : " > ") << set.classes[static_cast<std::size_t>(c.subclasses[i])].name;
+    }
+    out << ";\n";
+    for (int a : c.attributes) out << "  " << set.atoms[static_cast<std::size_t>(a)].name << ";\n";
+  }
+  out << "}\n";
+}
+
+void write_comment(std::ostringstream& out, const std::string& text) {
+  std::istringstream lines(text);
+  std::string line;
+  while (std::getline(lines, line)) {
+    out << (line.rfind("//", 0) == 0 ? "" : "// ") << line << "\n";
+  }
+}
+
+std::string head_text(const PolicySet& set, const Policy& p) {
+  std::string text;
+  for (const DeonticLiteral& l : p.head) text += (text.empty() ? "" : " & ") + to_string(set, l);
+  return text;
+}
+
+}  // namespace
+
+std::string sanitize_name(const std::string& name) {
+  static const std::set<std::string> kReserved = {
+      "O",  "F",        "P",     "true",    "false",  "exists",     "not",       "and",   "or",
+      "at", "ontology", "atoms", "actions", "levels", "constraint", "exclusive", "policy"};
+  std::string out;
+  for (char c : name) {
+    bool ok = std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+    out += ok ? c : '_';
+  }
+  if (out.empty() || std::isdigit(static_cast<unsigned char>(out[0]))) out.insert(0, "_");
+  if (kReserved.count(out)) out += '_';
+  return out;
+}
+
+std::string write_policy_text(const PolicySet& set, const WriteOptions& options) {
+  std::ostringstream out;
+  if (!options.header_comment.empty()) write_comment(out, options.header_comment);
+  write_ontology(out, set);
+  std::vector<std::string> free_atoms;
+  for (const AtomInfo& a : set.atoms) {
+    if (a.kind == AtomKind::Free) free_atoms.push_back(a.name);
+  }
+  write_list(out, "atoms", free_atoms, ", ");
+  write_list(out, "actions", set.action_names(), ", ");
+  bool explicit_levels = set.levels.size() > 1 || set.levels.front().name != "default";
+  if (explicit_levels) {
+    std::vector<std::string> levels;
+    for (const LevelInfo& l : set.levels) levels.push_back(l.name);
+    write_list(out, "levels", levels, " < ");
+  }
+  const std::vector<std::string> names = set.atom_names();
+  for (const Constraint& c : set.constraints) {
+    out << "constraint " << c.formula.to_string(names) << ";\n";
+  }
+  for (const ExclusiveGroup& g : set.exclusives) {
+    out << "exclusive ";
+    for (std::size_t i = 0; i < g.actions.size(); ++i) {
+      out << (i ? ", " : "") << set.actions[static_cast<std::size_t>(g.actions[i])].name;
+    }
+    out << ";\n";
+  }
+  for (std::size_t i = 0; i < set.policies.size(); ++i) {
+    const Policy& p = set.policies[i];
+    out << "\n";
+    if (i < options.policy_comments.size()) write_comment(out, options.policy_comments[i]);
+    std::string condition = p.condition.to_string(names);
+    if (p.condition.op() == Op::Implies || p.condition.op() == Op::Iff) {
+      condition = "(" + condition + ")";
+    }
+    out << "policy " << p.name;
+    if (explicit_levels) out << " at " << set.levels[static_cast<std::size_t>(p.level)].name;
+    out << ": " << condition << " -> " << head_text(set, p) << ";\n";
+  }
+  return out.str();
+}
+
+}  // namespace pdbt::logic
