@@ -1,0 +1,110 @@
+#pragma once
+// The mission file (docs/mission-format.md): one JSON schema for the whole project, read by
+// `pdbt run`, `pdbt verify`, `pdbt sim` and `pdbt lint --mission`. `load_mission_file` reads
+// and checks the file itself; `load_mission` also loads the policies and the tree it names,
+// builds the executable tree and applies the bindings. Every error is located (file:line:col,
+// semantic errors at the offending key or value).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "pdbt/bt/document.hpp"
+#include "pdbt/bt/property.hpp"
+#include "pdbt/bt/status.hpp"
+#include "pdbt/bt/tree.hpp"
+#include "pdbt/logic/diagnostic.hpp"
+#include "pdbt/logic/policy_set.hpp"
+
+namespace pdbt::bt {
+
+/// How the environment may change an atom from tick to tick (issue 5, "Semantics").
+enum class Dynamics : std::uint8_t {
+  Free,      // any value at any tick
+  Sticky,    // once true, stays true
+  Fixed,     // chosen at tick 1, kept
+  Operator,  // an operator order: any value at any tick
+  Never,     // always false
+};
+const char* to_string(Dynamics dynamics);  // "free", "sticky", ...
+
+/// `"effects": { "Weapon": false, "location": "{target}" }`: one entry.
+struct EffectSpec {
+  std::string target;    // an atom or a variable
+  nlohmann::json value;  // true/false for atoms; a value name, an integer or "{port}" for variables
+  logic::SourceLocation location;
+};
+
+/// `"bindings": { "MoveTowardsLocation": { ... } }`: what the leaves with this ID mean.
+struct BindingSpec {
+  std::string node_id;
+  std::string performs;  // policy action, may be "{port}"; empty: none
+  std::optional<StatusMask> outcomes;
+  std::string reads;  // atom, may be "{port}"; empty: none
+  bool gated = true;
+  std::vector<EffectSpec> effects;
+  logic::SourceLocation location;  // of the key
+  logic::SourceLocation performs_location, reads_location, outcomes_location;
+};
+
+/// `"variables": { "location": { "values": [...], "initial": "StartPoint" } }` or
+/// `{ "range": [0, 10], "initial": 0 }`: a finite variable, kept on the root blackboard.
+struct VariableSpec {
+  std::string name;
+  std::vector<std::string> values;  // enum values (value i is the integer i); empty: a range
+  std::int32_t min = 0, max = 0;    // the range (for enums: 0 .. values.size()-1)
+  std::int32_t initial = 0;
+  logic::SourceLocation location;
+};
+
+struct Mission {
+  std::string file;      // the mission file
+  std::string dir;       // its folder: relative paths resolve against it
+  std::string policies;  // resolved paths ("" when absent)
+  std::string tree;
+  std::string world;
+  int tick_period_ms = 100;
+  std::vector<BindingSpec> bindings;
+  std::vector<std::pair<std::string, Dynamics>> environment;  // atom name -> dynamics
+  std::vector<logic::SourceLocation> environment_locations;
+  std::vector<VariableSpec> variables;
+  int obligation_deadline = 5;
+  bool repeat = false;
+  std::vector<PropertySource> properties;
+  BuiltinSelection builtins;
+  nlohmann::json operator_script;  // "operator": raw, for the simulation (null when absent)
+  nlohmann::json raw;              // the whole file, for other layers' extensions
+  logic::SourceLocation policies_location, tree_location;
+
+  const BindingSpec* find_binding(const std::string& node_id) const;
+  const VariableSpec* find_variable(const std::string& name) const;
+  /// The dynamics of an atom; atoms the environment does not list are `free`.
+  Dynamics dynamics_of(const std::string& atom) const;
+};
+
+/// Reads and checks the mission file alone (names are checked against the policies and the
+/// tree by load_mission).
+logic::Result<Mission> load_mission_text(std::string_view text, const std::string& file);
+logic::Result<Mission> load_mission_file(const std::string& path);
+
+/// Everything a mission names, loaded and cross-checked.
+struct LoadedMission {
+  Mission mission;
+  logic::PolicySet policies;
+  Document document;
+  Tree tree;  // built with the mission's variables as root keys, bindings applied
+  std::vector<Dynamics> dynamics;        // per policy atom
+  PropertyScope property_scope() const;  // policies, tree, variables and enums
+};
+
+/// Loads the mission, its policies and its tree; builds the tree (tick period, variables as
+/// blackboard keys 0..n-1, their values as enums, policy atoms readable by scripts) and
+/// applies the bindings. Leaves without a binding stay opaque and get a warning.
+logic::Result<LoadedMission> load_mission(const std::string& path);
+
+/// Applies `mission`'s bindings to `tree` (exposed for tests and for lint).
+void apply_bindings(const Mission& mission, const logic::PolicySet& policies, Tree& tree,
+                    std::vector<logic::Diagnostic>& diagnostics);
+
+}  // namespace pdbt::bt

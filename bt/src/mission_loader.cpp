@@ -1,0 +1,392 @@
+// mission.json -> Mission: shape and value checks, located by JsonLocator.
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "json_locator.hpp"
+#include "pdbt/bt/mission.hpp"
+#include "pdbt/logic/suggest.hpp"
+
+namespace pdbt::bt {
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+const std::vector<std::string> kTopKeys = {"policies",
+                                           "tree",
+                                           "world",
+                                           "tick_period_ms",
+                                           "bindings",
+                                           "environment",
+                                           "variables",
+                                           "obligation_deadline",
+                                           "repeat",
+                                           "properties",
+                                           "builtin_properties",
+                                           "operator",
+                                           "description"};
+const std::vector<std::string> kBindingKeys = {"performs", "outcomes", "effects",
+                                               "reads",    "gated",    "description"};
+const std::vector<std::string> kDynamics = {"free", "sticky", "fixed", "operator", "never"};
+
+struct Reader {
+  const detail::JsonLocator& where;
+  std::vector<logic::Diagnostic>& diags;
+
+  void error_at(const logic::SourceLocation& at, std::string message, std::string suggestion = {}) {
+    diags.push_back({logic::Severity::Error, at, std::move(message), std::move(suggestion)});
+  }
+  void error(const std::string& pointer, std::string message, std::string suggestion = {}) {
+    error_at(where.value(pointer), std::move(message), std::move(suggestion));
+  }
+  void key_error(const std::string& pointer, std::string message, std::string suggestion = {}) {
+    error_at(where.key(pointer), std::move(message), std::move(suggestion));
+  }
+  // A string's first character (inside the quotes), for formulas parsed later.
+  logic::SourceLocation inside(const std::string& pointer) {
+    auto loc = where.value(pointer);
+    ++loc.column;
+    return loc;
+  }
+  bool string(const json& j, const std::string& pointer, std::string& out) {
+    if (!j.is_string()) {
+      error(pointer, "expected a string");
+      return false;
+    }
+    out = j.get<std::string>();
+    return true;
+  }
+  bool integer(const json& j, const std::string& pointer, int& out, int min) {
+    if (!j.is_number_integer() || j.get<long long>() < min || j.get<long long>() > 1000000000) {
+      error(pointer, "expected an integer >= " + std::to_string(min));
+      return false;
+    }
+    out = j.get<int>();
+    return true;
+  }
+};
+
+std::string path_of(const std::string& dir, const std::string& relative) {
+  if (relative.empty()) return {};
+  fs::path p(relative);
+  return (p.is_absolute() ? p : fs::path(dir) / p).lexically_normal().string();
+}
+
+void read_binding(Reader& r, const std::string& id, const json& j, const std::string& ptr,
+                  Mission& m) {
+  BindingSpec b;
+  b.node_id = id;
+  b.location = r.where.key(ptr);
+  if (!j.is_object()) return r.error(ptr, "a binding must be an object");
+  for (const auto& [key, value] : j.items()) {
+    std::string kp = ptr + "/" + detail::pointer_escape(key);
+    if (key == "performs") {
+      r.string(value, kp, b.performs);
+      b.performs_location = r.inside(kp);
+    } else if (key == "reads") {
+      r.string(value, kp, b.reads);
+      b.reads_location = r.inside(kp);
+    } else if (key == "gated") {
+      if (!value.is_boolean())
+        r.error(kp, "\"gated\" must be true or false");
+      else
+        b.gated = value.get<bool>();
+    } else if (key == "outcomes") {
+      b.outcomes_location = r.where.value(kp);
+      if (!value.is_array() || value.empty()) {
+        r.error(kp, "\"outcomes\" must be a non-empty array of SUCCESS, FAILURE, RUNNING");
+        continue;
+      }
+      StatusMask mask = 0;
+      for (std::size_t i = 0; i < value.size(); ++i) {
+        std::string ip = kp + "/" + std::to_string(i), text;
+        if (!r.string(value[i], ip, text)) continue;
+        auto s = parse_status(text);
+        if (!s || (*s != Status::Success && *s != Status::Failure && *s != Status::Running)) {
+          r.error(ip, "unknown outcome '" + text + "'",
+                  logic::closest_name(text, {"SUCCESS", "FAILURE", "RUNNING"}));
+          continue;
+        }
+        mask |= mask_of(*s);
+      }
+      b.outcomes = mask;
+    } else if (key == "effects") {
+      if (!value.is_object()) {
+        r.error(kp, "\"effects\" must be an object: { \"atom\": true, \"variable\": \"value\" }");
+        continue;
+      }
+      for (const auto& [target, v] : value.items()) {
+        std::string ep = kp + "/" + detail::pointer_escape(target);
+        if (!v.is_boolean() && !v.is_string() && !v.is_number_integer()) {
+          r.error(ep, "an effect sets an atom to true/false or a variable to a value");
+          continue;
+        }
+        b.effects.push_back({target, v, r.where.value(ep)});
+      }
+    } else if (key != "description") {
+      r.key_error(kp, "unknown binding field '" + key + "'",
+                  logic::closest_name(key, kBindingKeys));
+    }
+  }
+  m.bindings.push_back(std::move(b));
+}
+
+void read_variable(Reader& r, const std::string& name, const json& j, const std::string& ptr,
+                   Mission& m) {
+  VariableSpec v;
+  v.name = name;
+  v.location = r.where.key(ptr);
+  if (!j.is_object())
+    return r.error(ptr, "a variable is { \"values\": [...] } or { \"range\": [lo, hi] }");
+  if (j.contains("values")) {
+    const json& vals = j["values"];
+    if (!vals.is_array() || vals.empty())
+      return r.error(ptr + "/values", "\"values\" must be a non-empty array of names");
+    for (std::size_t i = 0; i < vals.size(); ++i) {
+      std::string s;
+      if (r.string(vals[i], ptr + "/values/" + std::to_string(i), s)) v.values.push_back(s);
+    }
+    v.min = 0;
+    v.max = static_cast<std::int32_t>(v.values.size()) - 1;
+  } else if (j.contains("range")) {
+    const json& range = j["range"];
+    if (!range.is_array() || range.size() != 2 || !range[0].is_number_integer() ||
+        !range[1].is_number_integer() || range[0].get<long long>() > range[1].get<long long>())
+      return r.error(ptr + "/range", "\"range\" must be [lo, hi] with integers lo <= hi");
+    v.min = range[0].get<std::int32_t>();
+    v.max = range[1].get<std::int32_t>();
+  } else {
+    return r.error(ptr, "a variable needs \"values\" or \"range\"");
+  }
+  v.initial = v.min;
+  if (j.contains("initial")) {
+    const json& init = j["initial"];
+    std::string ip = ptr + "/initial";
+    if (init.is_string() && !v.values.empty()) {
+      auto it = std::find(v.values.begin(), v.values.end(), init.get<std::string>());
+      if (it == v.values.end())
+        return r.error(ip, "unknown value '" + init.get<std::string>() + "'",
+                       logic::closest_name(init.get<std::string>(), v.values));
+      v.initial = static_cast<std::int32_t>(it - v.values.begin());
+    } else if (init.is_number_integer() && init.get<long long>() >= v.min &&
+               init.get<long long>() <= v.max) {
+      v.initial = init.get<std::int32_t>();
+    } else {
+      return r.error(ip, "the initial value must be one of the variable's values");
+    }
+  }
+  m.variables.push_back(std::move(v));
+}
+
+void read_property(Reader& r, const json& j, const std::string& ptr, Mission& m) {
+  PropertySource p;
+  p.location = r.where.value(ptr);
+  if (!j.is_object())
+    return r.error(ptr,
+                   "a property is an object with \"name\" and one of always / reachable / respond");
+  if (!j.contains("name") || !r.string(j["name"], ptr + "/name", p.name)) {
+    if (!j.contains("name")) r.error(ptr, "a property needs a \"name\"");
+    return;
+  }
+  int forms = 0;
+  for (const char* form : {"always", "reachable", "respond"}) {
+    if (!j.contains(form)) continue;
+    ++forms;
+    std::string fp = ptr + "/" + form;
+    if (!r.string(j[form], fp, p.formula)) return;
+    p.formula_location = r.inside(fp);
+    p.form = std::string(form) == "always"      ? PropertyForm::Always
+             : std::string(form) == "reachable" ? PropertyForm::Reachable
+                                                : PropertyForm::Respond;
+  }
+  if (forms != 1)
+    return r.error(ptr, "a property needs exactly one of \"always\", \"reachable\", \"respond\"");
+  if (p.form == PropertyForm::Respond) {
+    if (!j.contains("with") || !r.string(j["with"], ptr + "/with", p.response)) {
+      if (!j.contains("with")) r.error(ptr, "\"respond\" needs \"with\"");
+      return;
+    }
+    p.response_location = r.inside(ptr + "/with");
+    if (!j.contains("within") || !r.integer(j["within"], ptr + "/within", p.within, 0)) {
+      if (!j.contains("within")) r.error(ptr, "\"respond\" needs \"within\"");
+      return;
+    }
+  }
+  for (const auto& [key, value] : j.items()) {
+    static const std::vector<std::string> known = {"name", "always", "reachable",  "respond",
+                                                   "with", "within", "description"};
+    if (std::find(known.begin(), known.end(), key) == known.end())
+      r.key_error(ptr + "/" + detail::pointer_escape(key), "unknown property field '" + key + "'",
+                  logic::closest_name(key, known));
+  }
+  m.properties.push_back(std::move(p));
+}
+
+void read_builtins(Reader& r, const json& j, const std::string& ptr, Mission& m) {
+  if (!j.is_object())
+    return r.error(ptr, "\"builtin_properties\" maps built-in names to true/false");
+  static const std::vector<std::string> names = {"prohibition-respected", "obligation-discharged",
+                                                 "no-reachable-conflict", "tick-terminates"};
+  for (const auto& [key, value] : j.items()) {
+    std::string kp = ptr + "/" + detail::pointer_escape(key);
+    if (!value.is_boolean()) {
+      r.error(kp, "expected true or false");
+      continue;
+    }
+    bool on = value.get<bool>();
+    if (key == names[0])
+      m.builtins.prohibition_respected = on;
+    else if (key == names[1])
+      m.builtins.obligation_discharged = on;
+    else if (key == names[2])
+      m.builtins.no_reachable_conflict = on;
+    else if (key == names[3])
+      m.builtins.tick_terminates = on;
+    else
+      r.key_error(kp, "unknown built-in property '" + key + "'", logic::closest_name(key, names));
+  }
+}
+
+void read_top(Reader& r, const json& j, Mission& m) {
+  for (const auto& [key, value] : j.items()) {
+    std::string kp = "/" + detail::pointer_escape(key);
+    if (key == "policies" || key == "tree" || key == "world") {
+      std::string rel;
+      if (!r.string(value, kp, rel)) continue;
+      std::string resolved = path_of(m.dir, rel);
+      if (key == "policies") {
+        m.policies = resolved;
+        m.policies_location = r.inside(kp);
+      } else if (key == "tree") {
+        m.tree = resolved;
+        m.tree_location = r.inside(kp);
+      } else {
+        m.world = resolved;
+      }
+    } else if (key == "tick_period_ms") {
+      r.integer(value, kp, m.tick_period_ms, 1);
+    } else if (key == "obligation_deadline") {
+      if (r.integer(value, kp, m.obligation_deadline, 0))
+        m.builtins.obligation_deadline = m.obligation_deadline;
+    } else if (key == "repeat") {
+      if (!value.is_boolean())
+        r.error(kp, "\"repeat\" must be true or false");
+      else
+        m.repeat = value.get<bool>();
+    } else if (key == "bindings") {
+      if (!value.is_object()) {
+        r.error(kp, "\"bindings\" maps node IDs to bindings");
+        continue;
+      }
+      for (const auto& [id, b] : value.items())
+        read_binding(r, id, b, kp + "/" + detail::pointer_escape(id), m);
+    } else if (key == "environment") {
+      if (!value.is_object()) {
+        r.error(kp, "\"environment\" maps atoms to free/sticky/fixed/operator/never");
+        continue;
+      }
+      for (const auto& [atom, d] : value.items()) {
+        std::string ap = kp + "/" + detail::pointer_escape(atom), text;
+        if (!r.string(d, ap, text)) continue;
+        auto it = std::find(kDynamics.begin(), kDynamics.end(), text);
+        if (it == kDynamics.end()) {
+          r.error(ap, "unknown dynamics '" + text + "'", logic::closest_name(text, kDynamics));
+          continue;
+        }
+        m.environment.emplace_back(atom, static_cast<Dynamics>(it - kDynamics.begin()));
+        m.environment_locations.push_back(r.where.key(ap));
+      }
+    } else if (key == "variables") {
+      if (!value.is_object()) {
+        r.error(kp, "\"variables\" maps names to { values | range, initial }");
+        continue;
+      }
+      for (const auto& [name, v] : value.items())
+        read_variable(r, name, v, kp + "/" + detail::pointer_escape(name), m);
+    } else if (key == "properties") {
+      if (!value.is_array()) {
+        r.error(kp, "\"properties\" must be an array");
+        continue;
+      }
+      for (std::size_t i = 0; i < value.size(); ++i)
+        read_property(r, value[i], kp + "/" + std::to_string(i), m);
+    } else if (key == "builtin_properties") {
+      read_builtins(r, value, kp, m);
+    } else if (key == "operator") {
+      m.operator_script = value;
+    } else if (key != "description") {
+      // Other layers may add sections; an unknown key is only a warning.
+      r.diags.push_back({logic::Severity::Warning, r.where.key(kp),
+                         "unknown mission field '" + key + "'",
+                         logic::closest_name(key, kTopKeys)});
+    }
+  }
+}
+
+}  // namespace
+
+const char* to_string(Dynamics dynamics) {
+  return kDynamics[static_cast<std::size_t>(dynamics)].c_str();
+}
+
+const BindingSpec* Mission::find_binding(const std::string& node_id) const {
+  for (const auto& b : bindings) {
+    if (b.node_id == node_id) return &b;
+  }
+  return nullptr;
+}
+
+const VariableSpec* Mission::find_variable(const std::string& name) const {
+  for (const auto& v : variables) {
+    if (v.name == name) return &v;
+  }
+  return nullptr;
+}
+
+Dynamics Mission::dynamics_of(const std::string& atom) const {
+  for (const auto& [name, d] : environment) {
+    if (name == atom) return d;
+  }
+  return Dynamics::Free;
+}
+
+logic::Result<Mission> load_mission_text(std::string_view text, const std::string& file) {
+  logic::Result<Mission> result;
+  Mission m;
+  m.file = file;
+  m.dir = fs::path(file).parent_path().string();
+  try {
+    m.raw = json::parse(text.begin(), text.end());
+  } catch (const json::parse_error& e) {
+    result.diagnostics.push_back({logic::Severity::Error,
+                                  detail::location_at(text, e.byte > 0 ? e.byte - 1 : 0, file),
+                                  std::string("JSON: ") + e.what(),
+                                  {}});
+    return result;
+  }
+  detail::JsonLocator where(text, file);
+  Reader r{where, result.diagnostics};
+  if (!m.raw.is_object()) {
+    r.error("", "a mission is a JSON object");
+    return result;
+  }
+  read_top(r, m.raw, m);
+  if (m.tree.empty()) r.error("", "the mission needs a \"tree\"");
+  if (!logic::has_errors(result.diagnostics)) result.value = std::move(m);
+  return result;
+}
+
+logic::Result<Mission> load_mission_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    logic::Result<Mission> result;
+    result.diagnostics.push_back({logic::Severity::Error, {path, 0, 0}, "cannot read file", {}});
+    return result;
+  }
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return load_mission_text(ss.str(), path);
+}
+
+}  // namespace pdbt::bt
