@@ -189,7 +189,11 @@ void Builder::classify(const Element& e, Node& node) {
   std::string near = logic::closest_name(type, builtin_names());
   bool case_only = !near.empty() && logic::edit_distance(type, near) == 0;
   if (!e.children.empty() || case_only) {
-    return error(e.location, "unknown node '" + type + "'", near);
+    std::string hint = near.empty() && !e.children.empty()
+                           ? " (a control or decorator pdbt does not know: declare it in a "
+                             "<TreeNodesModel> to load it as an opaque node)"
+                           : "";
+    return error(e.location, "unknown node '" + type + "'" + hint, near);
   }
   node.kind = generic && e.tag == "Condition" ? NodeKind::Condition : NodeKind::Action;
   if (node.kind == NodeKind::Condition) node.leaf.outcomes = kConditionOutcomes;
@@ -298,7 +302,11 @@ int Builder::expand(const Element& e, Scope& scope, int parent, const std::strin
       if (!id) error(e.location, "<SubTree> without an ID attribute");
       node.id = id ? *id : "?";
     } else {
+      const std::size_t before = diags_.size();
       classify(e, node);
+      for (std::size_t i = before; i < diags_.size(); ++i) {
+        if (diags_[i].severity == logic::Severity::Error) return self;  // reported; skip the rest
+      }
     }
     read_attributes(e, scope, node);
   }

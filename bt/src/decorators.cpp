@@ -176,6 +176,21 @@ Status path_longer(Context& c, int n, Status prev) {
   return Status::Success;
 }
 
+Status blackboard_check(Context& c, int n) {
+  const Node& nd = c.node(n);
+  const std::int32_t* bb = c.blackboard();
+  std::int32_t a = nd.params[2] & (1 << 8) ? bb[nd.params[0]] : nd.params[0];
+  std::int32_t b = nd.params[2] & (1 << 9) ? bb[nd.params[1]] : nd.params[1];
+  const int child = c.child(n, 0);
+  if (a != b) {
+    c.reset(child);
+    return static_cast<Status>(nd.params[2] & 0xff);
+  }
+  Status s = c.execute(child);
+  if (is_completed(s)) c.reset(child);
+  return s;
+}
+
 Status single_trigger(Context& c, int n) {
   std::int32_t* m = c.mem(n);  // [0] triggered already
   if (m[0]) return Status::Failure;
@@ -220,6 +235,8 @@ Status tick_decorator(Context& c, int n, Status prev) {
       return path_longer(c, n, prev);
     case NodeKind::SingleTrigger:
       return single_trigger(c, n);
+    case NodeKind::BlackboardCheck:
+      return blackboard_check(c, n);
     default:
       return c.fail(n, "not a decorator");
   }

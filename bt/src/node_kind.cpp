@@ -33,6 +33,7 @@ const std::array kKinds = {
     KindInfo{NodeKind::Timeout, "Timeout", C::Decorator, 1, 1},
     KindInfo{NodeKind::Precondition, "Precondition", C::Decorator, 1, 1},
     KindInfo{NodeKind::SubTree, "SubTree", C::SubTree, 0, 1},
+    KindInfo{NodeKind::BlackboardCheck, "BlackboardCheckString", C::Decorator, 1, 1},
     KindInfo{NodeKind::RateController, "RateController", C::Decorator, 1, 1},
     KindInfo{NodeKind::DistanceController, "DistanceController", C::Decorator, 1, 1},
     KindInfo{NodeKind::SpeedController, "SpeedController", C::Decorator, 1, 1},
@@ -61,6 +62,8 @@ const std::array kAliases = {
     Alias{"SequenceStar", NodeKind::SequenceWithMemory, 0},
     Alias{"RetryUntilSuccesful", NodeKind::RetryUntilSuccessful, 3},  // v3's misspelling
     Alias{"SubTreePlus", NodeKind::SubTree, 0},
+    Alias{"BlackboardCheckInt", NodeKind::BlackboardCheck, 0},
+    Alias{"BlackboardCheckDouble", NodeKind::BlackboardCheck, 0},
 };
 
 }  // namespace

@@ -99,6 +99,18 @@ struct ParamReader {
     if (!literal(p, text)) return;
     node.params[static_cast<std::size_t>(index)] = b.compile(scope, text, node.location);
   }
+  // BlackboardCheck: params[0], params[1] are value_A / value_B (a constant, or a slot when
+  // bit 8 / bit 9 of params[2] is set); the low byte of params[2] is return_on_mismatch.
+  void blackboard_check() {
+    const Port* a = find({"value_A"});
+    const Port* v = find({"value_B"});
+    if (!a || !v)
+      return b.error(node.location, "'" + node.id + "' needs the ports value_A and value_B");
+    status("return_on_mismatch", 2, Status::Failure);
+    node.params[0] = a->is_key ? a->slot : b.literal_value(a->value);
+    node.params[1] = v->is_key ? v->slot : b.literal_value(v->value);
+    node.params[2] |= (a->is_key ? 1 << 8 : 0) | (v->is_key ? 1 << 9 : 0);
+  }
   void set_blackboard() {
     const Port* key = find({"output_key"});
     const Port* value = find({"value"});
@@ -159,6 +171,9 @@ void parse_params(Builder& b, Scope& scope, Node& node) {
       break;
     case NodeKind::SetBlackboard:
       r.set_blackboard();
+      break;
+    case NodeKind::BlackboardCheck:
+      r.blackboard_check();
       break;
     default:
       break;

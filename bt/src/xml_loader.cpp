@@ -261,7 +261,11 @@ logic::Result<Document> load_xml_text(std::string_view text, const std::string& 
   }
   if (doc.trees.empty() && !logic::has_errors(result.diagnostics)) {
     result.diagnostics.push_back(
-        {Severity::Error, {file, 1, 1}, "no <BehaviorTree> in the file", {}});
+        {Severity::Error,
+         {file, 1, 1},
+         doc.models.empty() ? "no <BehaviorTree> in the file"
+                            : "no <BehaviorTree> in the file (it only declares node models)",
+         {}});
   }
   if (!logic::has_errors(result.diagnostics)) result.value = std::move(doc);
   return result;

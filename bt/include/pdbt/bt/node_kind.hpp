@@ -40,6 +40,7 @@ enum class NodeKind : std::uint8_t {
   Timeout,                  // msec, measured in ticks
   Precondition,             // if / else
   SubTree,                  // inlined subtree; transparent for statuses
+  BlackboardCheck,          // v3 BlackboardCheckString/Int/Double: value_A == value_B gates
   // Nav2 decorators. Their time/distance/message gate is an input chosen per tick.
   RateController,         // hz: the child is (re)started only when the gate opens
   DistanceController,     // distance
