@@ -1,0 +1,281 @@
+// The semantic diff: per action, enumerate the regions where OLD's and NEW's effective status
+// differ, each as a prime implicant, on one incremental solver shared by both encodings.
+#include "pdbt/checker/diff.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+#include <set>
+
+#include "diff_signature.hpp"
+#include "pdbt/checker/encoding.hpp"
+
+namespace pdbt::checker {
+namespace {
+
+using logic::ActionStatus;
+constexpr ActionStatus kStatuses[] = {ActionStatus::Unregulated, ActionStatus::Permitted,
+                                      ActionStatus::Obliged, ActionStatus::Forbidden,
+                                      ActionStatus::Conflict};
+
+/// One side of the diff: its set, encoding and evaluator.
+struct Side {
+  Side(Solver& solver, const logic::PolicySet& s) : set(s), encoding(solver, s), evaluator(s) {}
+  const logic::PolicySet& set;
+  Encoding encoding;
+  logic::Evaluator evaluator;
+
+  /// Terms "the action's status is s", for every s (constants when the side lacks the action).
+  std::vector<Term> status_terms(int action) {
+    Solver& solver = encoding.solver();
+    std::vector<Term> terms;
+    for (ActionStatus s : kStatuses) {
+      terms.push_back(action < 0 ? solver.constant(s == ActionStatus::Unregulated)
+                                 : encoding.status_is(action, s));
+    }
+    return terms;
+  }
+  /// A vocabulary situation restricted to this side's atoms.
+  logic::Valuation local(const std::vector<bool>& vocabulary) const {
+    logic::Valuation v(set.atoms.size());
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      v[i] = vocabulary[static_cast<std::size_t>(encoding.vocabulary_atom(static_cast<int>(i)))];
+    }
+    return v;
+  }
+  ActionStatus status_at(const std::vector<bool>& vocabulary, int action) const {
+    if (action < 0) return ActionStatus::Unregulated;
+    return evaluator.evaluate(local(vocabulary)).status[static_cast<std::size_t>(action)];
+  }
+  std::vector<FiredPolicy> fired_on(const std::vector<bool>& vocabulary, int action) const {
+    std::vector<FiredPolicy> out;
+    if (action < 0) return out;
+    auto evaluation = evaluator.evaluate(local(vocabulary));
+    for (std::size_t p = 0; p < set.policies.size(); ++p) {
+      if (!evaluation.fired[p]) continue;
+      const auto& head = set.policies[p].head;
+      if (std::any_of(head.begin(), head.end(),
+                      [&](const logic::DeonticLiteral& l) { return l.action == action; })) {
+        out.push_back({set.policies[p].name, set.policies[p].location});
+      }
+    }
+    return out;
+  }
+};
+
+struct UnionAction {
+  std::string name;
+  int old_index = -1, new_index = -1;
+};
+
+std::vector<UnionAction> union_actions(const logic::PolicySet& a, const logic::PolicySet& b) {
+  std::vector<UnionAction> out;
+  for (std::size_t i = 0; i < a.actions.size(); ++i) {
+    auto in_b = b.find_action(a.actions[i].name);
+    out.push_back({a.actions[i].name, static_cast<int>(i), in_b ? *in_b : -1});
+  }
+  for (std::size_t i = 0; i < b.actions.size(); ++i) {
+    if (!a.find_action(b.actions[i].name))
+      out.push_back({b.actions[i].name, -1, static_cast<int>(i)});
+  }
+  return out;
+}
+
+template <class Named>
+std::vector<std::string> names_missing(const std::vector<Named>& mine,
+                                       const std::vector<Named>& theirs) {
+  std::set<std::string> other;
+  for (const auto& n : theirs) other.insert(n.name);
+  std::vector<std::string> out;
+  for (const auto& n : mine) {
+    if (!other.count(n.name)) out.push_back(n.name);
+  }
+  return out;
+}
+
+class DiffRun {
+ public:
+  DiffRun(const logic::PolicySet& old_set, const logic::PolicySet& new_set,
+          const DiffOptions& options, Solver& solver)
+      : options_(options), solver_(solver), old_(solver_, old_set), new_(solver_, new_set) {}
+
+  DiffResult run() {
+    result_.only_old = {names_missing(old_.set.atoms, new_.set.atoms),
+                        names_missing(old_.set.actions, new_.set.actions)};
+    result_.only_new = {names_missing(new_.set.atoms, old_.set.atoms),
+                        names_missing(new_.set.actions, old_.set.actions)};
+    Answer background = solver_.check_background();
+    if (background == Answer::Unsat) {
+      result_.no_situation = true;
+    } else if (background == Answer::Unknown) {
+      incomplete("timeout");
+    } else {
+      for (const UnionAction& action : union_actions(old_.set, new_.set)) {
+        if (!result_.complete || result_.internal_error) break;
+        if (same_status_function(old_.set, action.old_index, new_.set, action.new_index)) continue;
+        enumerate(action);
+      }
+    }
+    finish();
+    return std::move(result_);
+  }
+
+ private:
+  void incomplete(const std::string& reason) {
+    if (!result_.complete) return;
+    result_.complete = false;
+    result_.incomplete_reason = reason;
+  }
+
+  void finish() {
+    result_.queries = solver_.queries();
+    if (!result_.differences.empty()) {
+      result_.status = DiffStatus::Different;
+    } else {
+      result_.status = result_.complete ? DiffStatus::Equivalent : DiffStatus::Unknown;
+    }
+  }
+
+  std::vector<bool> model_situation() const {
+    std::vector<bool> values(static_cast<std::size_t>(solver_.atom_count()));
+    for (std::size_t v = 0; v < values.size(); ++v)
+      values[v] = solver_.model_atom(static_cast<int>(v));
+    return values;
+  }
+
+  static int which(const Solver& solver, const std::vector<Term>& terms) {
+    int found = -1;
+    for (std::size_t i = 0; i < terms.size(); ++i) {
+      if (solver.model_value(terms[i])) found = found < 0 ? static_cast<int>(i) : -2;
+    }
+    return found;
+  }
+
+  // Enumerates the differing regions of one action until none is left.
+  void enumerate(const UnionAction& action) {
+    std::vector<Term> old_is = old_.status_terms(action.old_index);
+    std::vector<Term> new_is = new_.status_terms(action.new_index);
+    std::vector<Term> differs;
+    for (std::size_t s = 0; s < old_is.size(); ++s) {
+      differs.push_back(solver_.all_of({old_is[s], solver_.negate(new_is[s])}));
+    }
+    std::vector<Term> goal{solver_.any_of(differs)};
+    while (true) {
+      if (options_.max_differences && result_.differences.size() >= options_.max_differences) {
+        return incomplete("stopped after " + std::to_string(options_.max_differences) +
+                          " differences");
+      }
+      Answer answer = solver_.check(solver_.all_of(goal));
+      if (answer == Answer::Unknown) return incomplete("timeout");
+      if (answer == Answer::Unsat) return;
+      int s = which(solver_, old_is), t = which(solver_, new_is);
+      if (s < 0 || t < 0 || s == t) {
+        return fail("the solver's statuses for '" + action.name +
+                    "' are not one each and different");
+      }
+      std::vector<bool> example = model_situation();
+      Term property = solver_.all_of(
+          {old_is[static_cast<std::size_t>(s)], new_is[static_cast<std::size_t>(t)]});
+      Implicant implicant =
+          solver_.minimise(property, solver_.model_assignment(solver_.support(property)));
+      if (implicant.answer == Answer::Unknown) return incomplete("timeout");
+      if (implicant.answer == Answer::Sat) {
+        return fail("the example of a difference on '" + action.name + "' does not imply it");
+      }
+      Difference d = make_difference(action, kStatuses[s], kStatuses[t], implicant, example);
+      if (std::string why = recheck(action, d, implicant, example); !why.empty()) return fail(why);
+      result_.differences.push_back(std::move(d));
+      std::vector<Term> escape;  // some literal of the implicant is false: a new region
+      for (const AtomValue& a : implicant.literals) {
+        Term atom = solver_.atom_term(a.atom);
+        escape.push_back(a.value ? solver_.negate(atom) : atom);
+      }
+      goal.push_back(solver_.any_of(escape));
+    }
+  }
+
+  Difference make_difference(const UnionAction& action, ActionStatus s, ActionStatus t,
+                             const Implicant& implicant, const std::vector<bool>& example) const {
+    Difference d;
+    d.action = action.name;
+    d.old_status = s;
+    d.new_status = t;
+    d.kinds = change_kinds(s, t);
+    for (const AtomValue& a : implicant.literals) {
+      d.witness.push_back({solver_.atom_name(a.atom), a.value, atom_kind(a.atom)});
+    }
+    std::sort(d.witness.begin(), d.witness.end(),
+              [](const DiffLiteral& x, const DiffLiteral& y) { return x.atom < y.atom; });
+    d.old_policies = old_.fired_on(example, action.old_index);
+    d.new_policies = new_.fired_on(example, action.new_index);
+    return d;
+  }
+
+  logic::AtomKind atom_kind(int vocabulary_atom) const {
+    for (const Side* side : {&old_, &new_}) {
+      int local = side->encoding.local_atom(vocabulary_atom);
+      if (local >= 0) return side->set.atoms[static_cast<std::size_t>(local)].kind;
+    }
+    return logic::AtomKind::Free;
+  }
+
+  // The concrete evaluators of both sides must agree with the solver on the example and on the
+  // all-false / all-true completions of the witness that are situations of both sides.
+  std::string recheck(const UnionAction& action, const Difference& d, const Implicant& implicant,
+                      const std::vector<bool>& example) const {
+    std::vector<std::vector<bool>> candidates{example};
+    for (bool fill : {false, true}) {
+      std::vector<bool> completion(example.size(), fill);
+      for (const AtomValue& a : implicant.literals)
+        completion[static_cast<std::size_t>(a.atom)] = a.value;
+      if (old_.evaluator.is_situation(old_.local(completion)) &&
+          new_.evaluator.is_situation(new_.local(completion))) {
+        candidates.push_back(std::move(completion));
+      }
+    }
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+      const auto& values = candidates[i];
+      if (i == 0 && (!old_.evaluator.is_situation(old_.local(values)) ||
+                     !new_.evaluator.is_situation(new_.local(values)))) {
+        return "the solver's example for '" + action.name + "' is not a situation of both sides";
+      }
+      ActionStatus s = old_.status_at(values, action.old_index);
+      ActionStatus t = new_.status_at(values, action.new_index);
+      if (s != d.old_status || t != d.new_status) {
+        return std::string("the evaluator disagrees with the solver on '") + action.name +
+               "': solver " + logic::to_string(d.old_status) + "/" +
+               logic::to_string(d.new_status) + ", evaluator " + logic::to_string(s) + "/" +
+               logic::to_string(t);
+      }
+    }
+    return "";
+  }
+
+  void fail(std::string message) {
+    if (!result_.internal_error) result_.internal_error = std::move(message);
+  }
+
+  DiffOptions options_;
+  Solver& solver_;
+  Side old_, new_;
+  DiffResult result_;
+};
+
+}  // namespace
+
+DiffResult diff(const logic::PolicySet& old_set, const logic::PolicySet& new_set,
+                const DiffOptions& options, Solver& solver) {
+  auto start = std::chrono::steady_clock::now();
+  solver.reset(SolverOptions{options.timeout_ms});
+  DiffResult result = DiffRun(old_set, new_set, options, solver).run();
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+DiffResult diff(const logic::PolicySet& old_set, const logic::PolicySet& new_set,
+                const DiffOptions& options) {
+  Solver solver(SolverOptions{options.timeout_ms});
+  return diff(old_set, new_set, options, solver);
+}
+
+}  // namespace pdbt::checker
