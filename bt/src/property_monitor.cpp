@@ -31,7 +31,7 @@ TickOutcome respond_step(const Property& p, const TickView& view, bool last,
 }  // namespace
 
 void monitor_tick(const PropertySet& properties, const TickView& view, bool last,
-                  MonitorState& state, TickResult& result) {
+                  MonitorState& state, MonitorResult& result) {
   result.outcomes.assign(properties.properties.size(), TickOutcome::None);
   result.any_violation = false;
   for (std::size_t i = 0; i < properties.properties.size(); ++i) {

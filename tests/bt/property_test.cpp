@@ -191,7 +191,7 @@ int run_respond(int k, const std::vector<std::pair<bool, bool>>& ticks, bool end
   Fixture f;
   PropertySet set = compile(f, {respond("Bomb", "executing(communicate)", k)}, none());
   MonitorState state = initial_monitor_state(set);
-  TickResult result;
+  MonitorResult result;
   for (std::size_t t = 0; t < ticks.size(); ++t) {
     f.set("Bomb", ticks[t].first);
     f.executing[f.action("communicate")] = ticks[t].second;

@@ -33,7 +33,7 @@ MonitorState initial_monitor_state(const PropertySet& properties);
 /// What one tick did to one property.
 enum class TickOutcome : std::uint8_t { None, Violated, Witnessed };
 
-struct TickResult {
+struct MonitorResult {
   /// Per property (PropertySet::properties order).
   std::vector<TickOutcome> outcomes;
   bool any_violation = false;
@@ -44,7 +44,7 @@ struct TickResult {
 /// turns a pending respond duty into a violation. `result` is overwritten (reused to avoid
 /// allocation).
 void monitor_tick(const PropertySet& properties, const TickView& view, bool last,
-                  MonitorState& state, TickResult& result);
+                  MonitorState& state, MonitorResult& result);
 
 /// Fills `executing` (per action) from the statuses the nodes returned this tick: an action node
 /// performing x that returned RUNNING or SUCCESS executed x.
@@ -76,7 +76,7 @@ class RunMonitor {
   const PropertySet* properties_;
   PropertyScope scope_;
   MonitorState state_;
-  TickResult result_;
+  MonitorResult result_;
   std::vector<Record> records_;
 };
 

@@ -1,0 +1,130 @@
+#pragma once
+// The abstract model of a mission (docs/verification.md, "The abstraction"): a finite
+// transition system whose transitions are ticks of the bt/ executor.
+//
+// A state is a flat vector of int32 words (McModel::layout()):
+//   [ tree state words (bt::TreeState: node statuses, node memory, blackboard incl. variables)
+//   | one word per persistent atom (sticky / fixed / never: the value after the last tick's
+//     effects; free and operator atoms are chosen afresh every tick, so they are not stored)
+//   | one word per respond-property counter (bt::MonitorState)
+//   | the tick word: 0 before tick 1, else the number of the last tick, saturated at the
+//     largest constant `ticks` is compared with + 1 (so `ticks` formulas stay exact) ]
+// One transition = one tick: (1) the environment picks the tick's facts and orders as their
+// dynamics allow, keeping only valuations that satisfy the ontology axioms and constraints;
+// (2) the logic/ evaluator gives the effective statuses; (3) the bt/ executor ticks the root
+// once with the gate, every answer sequence of its oracle (leaf outcomes, Nav2 gates) being a
+// branch (bt::for_each_successor); (4) the property monitor advances; (5) effects become the
+// persistent facts of the next state. A tick whose root returns SUCCESS/FAILURE (without
+// "repeat") or whose tick does not terminate is the run's last: it has no successor state.
+//
+// The tick semantics are the executor's, not re-implemented here: shared code is agreement by
+// construction. Engines (explicit BFS, and Z3-based ones) take their layout from here.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "pdbt/bt/executor.hpp"
+#include "pdbt/bt/mission.hpp"
+#include "pdbt/bt/property.hpp"
+#include "pdbt/bt/property_monitor.hpp"
+#include "pdbt/bt/tree.hpp"
+#include "pdbt/logic/diagnostic.hpp"
+#include "pdbt/logic/evaluator.hpp"
+#include "pdbt/logic/policy_set.hpp"
+
+namespace pdbt::checker {
+
+/// How the environment may change an atom between ticks (the mission's "environment"). In the
+/// abstraction `never` and `fixed` atoms still follow the effects of leaves (a leaf's SUCCESS
+/// may set them); the environment itself never changes them after tick 1.
+using Dynamics = bt::Dynamics;
+
+/// Everything the abstraction needs, however the mission was loaded. Pointers must outlive the
+/// model.
+struct McSpec {
+  const bt::Tree* tree = nullptr;
+  const logic::PolicySet* policies = nullptr;
+  const bt::PropertySet* properties = nullptr;
+  std::vector<Dynamics> dynamics;  // per policy atom
+  bool repeat = false;             // the mission ticks the tree afresh after SUCCESS/FAILURE
+};
+
+/// The spec of a loaded mission with its compiled properties.
+McSpec spec_of(const bt::LoadedMission& mission, const bt::PropertySet& properties);
+
+/// The effective policy situation of one valuation (cached per valuation).
+struct Situation {
+  bool valid = false;  // satisfies axioms and constraints
+  std::vector<logic::ActionStatus> statuses;
+  std::vector<int> fired;  // policies whose condition holds
+  bool any_conflict = false;
+  std::uint64_t status_key = 0;  // statuses packed 3 bits each
+};
+
+/// One transition, as handed to a visitor. References are valid during the visit only.
+struct McTransition {
+  std::uint64_t valuation = 0;  // the tick's facts and orders, bit i = atom i
+  const Situation* situation = nullptr;
+  const std::vector<bt::OracleChoice>* choices = nullptr;  // the oracle's answers
+  bt::Status root = bt::Status::Idle;
+  bool tick_ok = true;  // the tick terminated without an executor error
+  const std::string* tick_error = nullptr;
+  bool last = false;                                // the run ends with this tick (no successor)
+  const bt::MonitorResult* monitor = nullptr;       // per property outcome of this tick
+  const std::vector<std::int32_t>* next = nullptr;  // successor state (nullptr when last)
+};
+
+struct McLayout {
+  int tree_words = 0;
+  int persistent_begin = 0;
+  std::vector<int> persistent_atoms;  // atom index per persistent word
+  int counter_begin = 0;
+  int counter_count = 0;
+  int tick_word = 0;
+  int tick_cap = 1;
+  int words = 0;
+};
+
+class McModel {
+ public:
+  /// Checks the spec (at most 64 atoms, 21 actions; one dynamics entry per atom).
+  static logic::Result<std::shared_ptr<McModel>> create(const McSpec& spec);
+
+  const McSpec& spec() const { return spec_; }
+  const McLayout& layout() const { return layout_; }
+  const bt::Executor& executor() const { return executor_; }
+
+  std::vector<std::int32_t> initial_state() const;
+
+  /// Calls `visit` for every transition from `state` (every allowed valuation × every oracle
+  /// answer sequence); stops when `visit` returns false. Returns false when stopped.
+  bool for_each_transition(const std::vector<std::int32_t>& state,
+                           const std::function<bool(const McTransition&)>& visit) const;
+
+  /// The cached situation of a valuation.
+  const Situation& situation(std::uint64_t valuation) const;
+  /// The valuation as a vector (index = atom).
+  std::vector<bool> facts_of(std::uint64_t valuation) const;
+  /// Per-state counts of valuations/transitions explored so far (for stats).
+  std::uint64_t executor_ticks() const { return executor_ticks_; }
+
+ private:
+  explicit McModel(const McSpec& spec);
+  struct Successor;
+  void successors_for(const std::vector<std::int32_t>& state, std::uint64_t valuation,
+                      const Situation& situation, std::vector<Successor>& out) const;
+
+  McSpec spec_;
+  McLayout layout_;
+  bt::Executor executor_;
+  std::uint64_t tree_relevant_ = 0;  // atoms the tree reads (conditions, scripts)
+  std::uint64_t persistent_mask_ = 0;
+  mutable std::unordered_map<std::uint64_t, Situation> situations_;
+  mutable std::uint64_t executor_ticks_ = 0;
+  logic::Evaluator evaluator_;
+};
+
+}  // namespace pdbt::checker

@@ -1,0 +1,273 @@
+// The abstract transition system of a mission (mc_model.hpp). Successors come from the bt/
+// executor; this file only chooses the environment's values and assembles states.
+#include "pdbt/checker/mc_model.hpp"
+
+#include <algorithm>
+
+namespace pdbt::checker {
+
+McSpec spec_of(const bt::LoadedMission& mission, const bt::PropertySet& properties) {
+  McSpec spec;
+  spec.tree = &mission.tree;
+  spec.policies = &mission.policies;
+  spec.properties = &properties;
+  spec.dynamics = mission.dynamics;
+  spec.repeat = mission.mission.repeat;
+  return spec;
+}
+
+struct McModel::Successor {
+  std::vector<std::int32_t> tree_words;
+  std::vector<bt::Status> returned;
+  std::vector<bool> executing;
+  std::uint64_t next_facts = 0;
+  bt::Status root = bt::Status::Idle;
+  bool ok = true;
+  std::string error;
+  std::vector<bt::OracleChoice> choices;
+};
+
+namespace {
+constexpr std::uint64_t bit(int i) {
+  return std::uint64_t{1} << i;
+}
+
+// The largest constant a `ticks` comparison uses, + 1 (1 when no formula uses ticks).
+int tick_cap(const bt::PropertySet& properties) {
+  int cap = 1;
+  auto scan = [&](const bt::Formula& f) {
+    for (const auto& node : f.nodes) {
+      if (node.op == bt::FormulaOp::Ticks) cap = std::max(cap, node.value + 1);
+    }
+  };
+  for (const auto& p : properties.properties) {
+    scan(p.formula);
+    scan(p.response);
+  }
+  return cap;
+}
+
+std::uint64_t atoms_read_by(const bt::Tree& tree) {
+  std::uint64_t mask = 0;
+  for (const auto& node : tree.nodes) {
+    if (node.leaf.reads >= 0) mask |= bit(node.leaf.reads);
+  }
+  for (const auto& script : tree.scripts) {
+    for (const auto& op : script.code) {
+      if (op.code == bt::ScriptOpCode::LoadFact) mask |= bit(op.arg);
+    }
+  }
+  return mask;
+}
+}  // namespace
+
+McModel::McModel(const McSpec& spec)
+    : spec_(spec),
+      executor_(*spec.tree, static_cast<int>(spec.policies->actions.size())),
+      evaluator_(*spec.policies) {
+  McLayout& l = layout_;
+  l.tree_words = static_cast<int>(spec.tree->state_words());
+  l.persistent_begin = l.tree_words;
+  for (std::size_t a = 0; a < spec.dynamics.size(); ++a) {
+    Dynamics d = spec.dynamics[a];
+    if (d == Dynamics::Sticky || d == Dynamics::Fixed || d == Dynamics::Never) {
+      l.persistent_atoms.push_back(static_cast<int>(a));
+      persistent_mask_ |= bit(static_cast<int>(a));
+    }
+  }
+  l.counter_begin = l.persistent_begin + static_cast<int>(l.persistent_atoms.size());
+  l.counter_count = static_cast<int>(spec.properties->counter_count());
+  l.tick_word = l.counter_begin + l.counter_count;
+  l.tick_cap = tick_cap(*spec.properties);
+  l.words = l.tick_word + 1;
+  tree_relevant_ = atoms_read_by(*spec.tree);
+}
+
+logic::Result<std::shared_ptr<McModel>> McModel::create(const McSpec& spec) {
+  logic::Result<std::shared_ptr<McModel>> result;
+  auto error = [&](std::string message) {
+    result.diagnostics.push_back({logic::Severity::Error, {}, std::move(message), {}});
+    return result;
+  };
+  if (!spec.tree || !spec.policies || !spec.properties) return error("incomplete model spec");
+  if (spec.policies->atoms.size() > 64) {
+    return error("the model checker handles at most 64 atoms; the policies declare " +
+                 std::to_string(spec.policies->atoms.size()));
+  }
+  if (spec.policies->actions.size() > 21)
+    return error("the model checker handles at most 21 actions");
+  if (spec.dynamics.size() != spec.policies->atoms.size()) {
+    return error("the environment must give every atom a dynamics");
+  }
+  result.value = std::shared_ptr<McModel>(new McModel(spec));
+  return result;
+}
+
+std::vector<std::int32_t> McModel::initial_state() const {
+  std::vector<std::int32_t> words = bt::initial_state(*spec_.tree).words;
+  words.resize(static_cast<std::size_t>(layout_.words), 0);
+  return words;
+}
+
+std::vector<bool> McModel::facts_of(std::uint64_t valuation) const {
+  std::vector<bool> facts(spec_.policies->atoms.size());
+  for (std::size_t a = 0; a < facts.size(); ++a) facts[a] = (valuation >> a) & 1;
+  return facts;
+}
+
+const Situation& McModel::situation(std::uint64_t valuation) const {
+  auto it = situations_.find(valuation);
+  if (it != situations_.end()) return it->second;
+  Situation s;
+  std::vector<bool> facts = facts_of(valuation);
+  s.valid = evaluator_.is_situation(facts);
+  if (s.valid) {
+    logic::Evaluation e = evaluator_.evaluate(facts);
+    s.statuses = e.status;
+    s.any_conflict = !e.unresolved.empty();
+    for (std::size_t p = 0; p < e.fired.size(); ++p) {
+      if (e.fired[p]) s.fired.push_back(static_cast<int>(p));
+    }
+    for (std::size_t x = 0; x < s.statuses.size(); ++x) {
+      s.status_key |= std::uint64_t(s.statuses[x]) << (3 * x);
+    }
+  }
+  return situations_.emplace(valuation, std::move(s)).first->second;
+}
+
+void McModel::successors_for(const std::vector<std::int32_t>& state, std::uint64_t valuation,
+                             const Situation& situation, std::vector<Successor>& out) const {
+  out.clear();
+  bt::TreeState tree_state;
+  tree_state.words.assign(state.begin(), state.begin() + layout_.tree_words);
+  std::vector<bool> facts = facts_of(valuation);
+  std::size_t actions = spec_.policies->actions.size();
+  bt::for_each_successor(executor_, tree_state, &facts, &situation.statuses,
+                         [&](const bt::TreeState& next, const bt::TickResult& r,
+                             const std::vector<bt::OracleChoice>& choices) {
+                           Successor s;
+                           s.tree_words = next.words;
+                           s.returned = r.returned;
+                           s.executing.assign(actions, false);
+                           for (std::size_t x = 0; x < actions && x < r.executing.size(); ++x) {
+                             s.executing[x] = r.executing[x] != 0;
+                           }
+                           for (std::size_t a = 0; a < r.next_facts.size(); ++a) {
+                             if (r.next_facts[a]) s.next_facts |= bit(static_cast<int>(a));
+                           }
+                           s.root = r.root;
+                           s.ok = r.ok();
+                           s.error = r.error;
+                           s.choices = choices;
+                           out.push_back(std::move(s));
+                           return true;
+                         });
+  executor_ticks_ += out.size();
+}
+
+bool McModel::for_each_transition(const std::vector<std::int32_t>& state,
+                                  const std::function<bool(const McTransition&)>& visit) const {
+  const McLayout& l = layout_;
+  const int tick = state[static_cast<std::size_t>(l.tick_word)];
+  const bool first = tick == 0;
+  const int view_tick = std::min(tick + 1, l.tick_cap);
+  // Which atoms the environment may choose this tick; the others keep their stored value.
+  std::uint64_t base = 0;
+  std::vector<int> open;
+  for (std::size_t a = 0; a < spec_.dynamics.size(); ++a) {
+    int i = static_cast<int>(a);
+    auto stored = [&] {
+      auto it = std::find(l.persistent_atoms.begin(), l.persistent_atoms.end(), i);
+      return state[static_cast<std::size_t>(l.persistent_begin +
+                                            (it - l.persistent_atoms.begin()))] != 0;
+    };
+    switch (spec_.dynamics[a]) {
+      case Dynamics::Free:
+      case Dynamics::Operator:
+        open.push_back(i);
+        break;
+      case Dynamics::Sticky:
+        if (first || !stored())
+          open.push_back(i);
+        else
+          base |= bit(i);
+        break;
+      case Dynamics::Fixed:
+        if (first)
+          open.push_back(i);
+        else if (stored())
+          base |= bit(i);
+        break;
+      case Dynamics::Never:
+        if (!first && stored()) base |= bit(i);
+        break;
+    }
+  }
+  // Valuations that agree on what the tree reads, on persistent atoms and on the statuses give
+  // the same ticks: run the executor once per such group.
+  const std::uint64_t key_mask = tree_relevant_ | persistent_mask_;
+  std::vector<std::pair<std::pair<std::uint64_t, std::uint64_t>, std::vector<Successor>>> groups;
+  std::vector<bool> facts;
+  bt::MonitorState monitor;
+  bt::MonitorResult outcomes;
+  std::vector<std::int32_t> next(static_cast<std::size_t>(l.words));
+  const std::uint64_t combinations = std::uint64_t{1} << open.size();
+  for (std::uint64_t m = 0; m < combinations; ++m) {
+    std::uint64_t v = base;
+    for (std::size_t j = 0; j < open.size(); ++j) {
+      if ((m >> j) & 1) v |= bit(open[j]);
+    }
+    const Situation& sit = situation(v);
+    if (!sit.valid) continue;
+    std::pair<std::uint64_t, std::uint64_t> key{v & key_mask, sit.status_key};
+    auto group =
+        std::find_if(groups.begin(), groups.end(), [&](auto& g) { return g.first == key; });
+    if (group == groups.end()) {
+      groups.emplace_back(key, std::vector<Successor>{});
+      group = groups.end() - 1;
+      successors_for(state, v, sit, group->second);
+    }
+    facts = facts_of(v);
+    for (const Successor& s : group->second) {
+      bt::TickView view;
+      view.tick = view_tick;
+      view.facts = &facts;
+      view.statuses = &sit.statuses;
+      view.any_conflict = sit.any_conflict;
+      view.executing = &s.executing;
+      view.node_status = s.returned.data();
+      view.blackboard = s.tree_words.data() + (spec_.tree->status_words + spec_.tree->memory_words);
+      view.tick_ended = s.ok;
+      bool last = !s.ok || (!spec_.repeat && bt::is_completed(s.root));
+      monitor.counters.assign(state.begin() + l.counter_begin,
+                              state.begin() + l.counter_begin + l.counter_count);
+      bt::monitor_tick(*spec_.properties, view, last, monitor, outcomes);
+      if (!last) {
+        std::copy(s.tree_words.begin(), s.tree_words.end(), next.begin());
+        for (std::size_t p = 0; p < l.persistent_atoms.size(); ++p) {
+          next[static_cast<std::size_t>(l.persistent_begin) + p] =
+              (s.next_facts >> l.persistent_atoms[p]) & 1;
+        }
+        for (int c = 0; c < l.counter_count; ++c) {
+          next[static_cast<std::size_t>(l.counter_begin + c)] =
+              monitor.counters[static_cast<std::size_t>(c)];
+        }
+        next[static_cast<std::size_t>(l.tick_word)] = view_tick;
+      }
+      McTransition t;
+      t.valuation = v;
+      t.situation = &sit;
+      t.choices = &s.choices;
+      t.root = s.root;
+      t.tick_ok = s.ok;
+      t.tick_error = &s.error;
+      t.last = last;
+      t.monitor = &outcomes;
+      t.next = last ? nullptr : &next;
+      if (!visit(t)) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace pdbt::checker
