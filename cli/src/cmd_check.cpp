@@ -6,6 +6,7 @@
 #include "command.hpp"
 #include "pdbt/checker/checker.hpp"
 #include "pdbt/checker/report.hpp"
+#include "pdbt/logic/drl.hpp"
 #include "pdbt/logic/parser.hpp"
 
 namespace pdbt::cli {
@@ -15,16 +16,43 @@ struct CheckArgs {
   std::string file;
   std::string format = "text";
   std::int64_t timeout_ms = 60000;
+  std::string ontology;  // for .drl input
+  std::string mapping;   // for .drl input
+  bool salience_as_levels = false;
 };
 
 void print(const std::vector<logic::Diagnostic>& diagnostics) {
   for (const auto& d : diagnostics) std::cerr << logic::format(d) << "\n";
 }
 
-// The policy set of FILE. Hook for other input languages (e.g. `.drl` with `--ontology`): add
-// the dispatch here.
+bool is_drl(const std::string& file) {
+  return file.size() > 4 && file.compare(file.size() - 4, 4, ".drl") == 0;
+}
+
+// The policy set of FILE: a .policy file, or Drools rules over the --ontology's vocabulary with
+// locations pointing into the .drl file.
 logic::Result<logic::PolicySet> load(const CheckArgs& args) {
-  return logic::parse_policy_file(args.file);
+  if (!is_drl(args.file)) return logic::parse_policy_file(args.file);
+  logic::Result<logic::PolicySet> failed;
+  auto error = [&](std::string message) {
+    failed.diagnostics.push_back(
+        {logic::Severity::Error, {args.file, 0, 0}, std::move(message), {}});
+    return failed;
+  };
+  if (args.ontology.empty()) return error("checking Drools rules needs --ontology FILE.policy");
+  logic::drl::ImportOptions options;
+  options.salience_as_levels = args.salience_as_levels;
+  if (!args.mapping.empty()) {
+    auto mapping = logic::drl::load_mapping_file(args.mapping);
+    if (!mapping.ok()) return {std::nullopt, mapping.diagnostics};
+    options.mapping = std::move(*mapping.value);
+  }
+  auto ontology = logic::parse_policy_file(args.ontology);
+  if (!ontology.ok()) return ontology;
+  auto imported = logic::drl::import_file(args.file, *ontology.value, options);
+  imported.diagnostics.insert(imported.diagnostics.begin(), ontology.diagnostics.begin(),
+                              ontology.diagnostics.end());
+  return imported;
 }
 
 int exit_code(checker::Status status) {
@@ -64,7 +92,8 @@ int run_check(const CheckArgs& args) {
 const CommandRegistration registration{
     "check", "Check a policy file for unresolved deontic conflicts (Z3)", [](CLI::App& app) {
       auto args = std::make_shared<CheckArgs>();
-      app.add_option("FILE", args->file, "policy file (.policy)")->required();
+      app.add_option("FILE", args->file, "policy file (.policy) or Drools rules (.drl)")
+          ->required();
       app.add_option("--format", args->format, "output format")
           ->check(CLI::IsMember({"text", "json", "sarif"}))
           ->capture_default_str();
@@ -72,6 +101,13 @@ const CommandRegistration registration{
                      "total solver time in ms; 0 = unlimited; running out gives status unknown")
           ->check(CLI::NonNegativeNumber)
           ->capture_default_str();
+      app.add_option("--ontology", args->ontology,
+                     "for .drl input: the policy file whose ontology, atoms, actions and levels "
+                     "the rules use");
+      app.add_option("--mapping", args->mapping,
+                     "for .drl input: mapping file (docs/drools-import.md)");
+      app.add_flag("--salience-as-levels", args->salience_as_levels,
+                   "for .drl input: read distinct salience values as levels");
       return [args] { return run_check(*args); };
     }};
 
