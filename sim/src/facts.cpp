@@ -61,6 +61,16 @@ void FactModel::derive(const World& world, const std::vector<bool>& known,
   close_under_axioms(values);
 }
 
+bool FactModel::is_a(const std::string& cls, const std::string& super) const {
+  if (cls == super) return true;
+  auto a = set_->find_atom(cls), b = set_->find_atom(super);
+  if (!a || !b) return false;
+  logic::Valuation v(set_->atoms.size(), false);
+  v[static_cast<std::size_t>(*a)] = true;
+  close_under_axioms(v);
+  return v[static_cast<std::size_t>(*b)];
+}
+
 void FactModel::close_under_axioms(logic::Valuation& values) const {
   for (bool changed = true; changed;) {
     changed = false;

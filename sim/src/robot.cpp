@@ -105,6 +105,14 @@ void Robot::replan() {
   best_remaining_m_ = remaining_m();
 }
 
+int Robot::next_door() const {
+  if (!path_) return -1;
+  for (std::size_t i = next_; i < path_->steps.size(); ++i) {
+    if (path_->steps[i].via == Via::Door) return path_->steps[i].index;
+  }
+  return -1;
+}
+
 double Robot::remaining_m() const {
   if (!path_ || next_ >= path_->steps.size()) return 0.0;
   double d = distance(position(), path_->steps[next_].at);
@@ -199,7 +207,9 @@ void Robot::before_step(double dt) {
 void Robot::after_step(double dt) {
   Vec2 v = velocity();
   double speed_now = norm(v);
-  if (speed_now > 0.05) {
+  if (drive_ == Drive::Turn) {
+    heading_ = wrap_angle(heading_ + def_->max_turn_rate_radps * dt);
+  } else if (speed_now > 0.05) {
     double turn = wrap_angle(std::atan2(v.y, v.x) - heading_);
     double limit = def_->max_turn_rate_radps * dt;
     heading_ = wrap_angle(heading_ + std::clamp(turn, -limit, limit));

@@ -30,6 +30,9 @@ class FactModel {
   /// Makes `values` satisfy every axiom of the form `lhs -> atom` (fixpoint).
   void close_under_axioms(logic::Valuation& values) const;
 
+  /// True when class `cls` is `super` or one of its subclasses (by the axioms).
+  bool is_a(const std::string& cls, const std::string& super) const;
+
   /// True for atoms the world decides (ontology classes and attributes).
   bool is_sensed(int atom) const { return sensed_[static_cast<std::size_t>(atom)]; }
 

@@ -29,6 +29,7 @@ enum class Drive {
   Stop,           // brake at max_accel_mps2
   EmergencyStop,  // brake at max_brake_mps2 (the policy gate forbade motion)
   Velocity,       // track velocity_command() at max_accel_mps2 (teleoperation, tests)
+  Turn,           // brake to a stop and turn on the spot at max_turn_rate_radps (scanning)
 };
 
 class Robot {
@@ -51,6 +52,12 @@ class Robot {
   const std::string& goal_name() const { return goal_name_; }
   NavStatus nav_status() const { return status_; }
   int blocking_door() const { return blocking_door_; }
+  /// True while a path is being followed or waits at a closed door.
+  bool has_active_path() const {
+    return status_ == NavStatus::Moving || status_ == NavStatus::BlockedByDoor;
+  }
+  /// The next door on the current path (-1 when none is ahead).
+  int next_door() const;
   /// Replans the current goal (after a door opened).
   void replan();
 

@@ -1,0 +1,240 @@
+#include "pdbt/sim/sim_mission.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "json_reader.hpp"
+#include "pdbt/logic/suggest.hpp"
+#include "pdbt/sim/facts.hpp"
+#include "pdbt/sim/world_loader.hpp"
+
+namespace pdbt::sim {
+
+using detail::JsonValue;
+using detail::Range;
+
+namespace {
+
+struct Reader {
+  const logic::PolicySet& policies;
+  const bt::Tree& tree;
+  std::vector<std::string> atom_names = policies.atom_names();
+  std::vector<std::string> node_names;
+
+  Reader(const logic::PolicySet& p, const bt::Tree& t) : policies(p), tree(t) {
+    std::set<std::string> seen;
+    for (const auto& n : tree.nodes) {
+      for (const std::string& x : {n.name, n.id, n.path}) {
+        if (!x.empty() && seen.insert(x).second) node_names.push_back(x);
+      }
+    }
+  }
+
+  Orders orders(const JsonValue& v) const {
+    Orders out;
+    if (!v.json().is_object()) {
+      v.error("expected an object of orders, e.g. {\"operatorSaysMove\": false}");
+      return out;
+    }
+    for (const auto& [key, value] : v.json().items()) {
+      JsonValue item = *v.member(key.c_str());
+      if (!policies.find_atom(key)) {
+        item.error("'" + key + "' is not an atom of the policy set" +
+                   suggestion_text(logic::closest_name(key, atom_names)));
+        continue;
+      }
+      if (auto b = item.as_bool()) out[key] = *b;
+    }
+    return out;
+  }
+
+  std::string node(const JsonValue& v, const char* key) const {
+    auto name = v.required_string(key);
+    if (!name || *name == "*") return name.value_or("");
+    if (std::find(node_names.begin(), node_names.end(), *name) == node_names.end()) {
+      v.member(key)->error("no node of the tree is named '" + *name + "'" +
+                           suggestion_text(logic::closest_name(*name, node_names)));
+    }
+    return *name;
+  }
+
+  static std::string suggestion_text(const std::string& s) {
+    return s.empty() ? "" : " (did you mean '" + s + "'?)";
+  }
+};
+
+AnswerRule read_answer(const Reader& r, const JsonValue& v) {
+  AnswerRule a;
+  a.location = v.location();
+  if (!v.expect_object({"node", "after_s", "outcome", "orders"})) return a;
+  a.node = r.node(v, "node");
+  a.after_s = v.number_or("after_s", a.after_s, Range::non_negative());
+  if (auto o = v.member("outcome")) {
+    std::string s = o->as_string().value_or("SUCCESS");
+    if (s == "never") {
+      a.never = true;
+    } else if (auto st = bt::parse_status(s); st && bt::is_completed(*st)) {
+      a.outcome = *st;
+    } else {
+      o->error("outcome must be \"SUCCESS\", \"FAILURE\" or \"never\", got '" + s + "'");
+    }
+  }
+  if (auto o = v.member("orders")) a.orders = r.orders(*o);
+  return a;
+}
+
+OrderEvent read_event(const Reader& r, const JsonValue& v) {
+  OrderEvent e;
+  e.location = v.location();
+  if (!v.expect_object({"at_s", "on_message", "after_s", "orders"})) return e;
+  if (v.has("on_message")) {
+    e.on_message = r.node(v, "on_message");
+    e.after_s = v.number_or("after_s", 0.0, Range::non_negative());
+    if (v.has("at_s")) v.error("an event has either 'at_s' or 'on_message'");
+  } else {
+    auto at = v.require("at_s");
+    if (at) e.at_s = at->as_number(Range::non_negative()).value_or(0.0);
+  }
+  if (auto o = v.require("orders")) e.orders = r.orders(*o);
+  return e;
+}
+
+void read_operator(const Reader& r, const JsonValue& v, OperatorScript& out) {
+  if (!v.expect_object({"initial", "answer_delay_s", "answers", "events"})) return;
+  if (auto i = v.member("initial")) out.initial = r.orders(*i);
+  out.default_answer_s = v.number_or("answer_delay_s", out.default_answer_s, Range::non_negative());
+  if (auto a = v.member("answers")) {
+    for (const auto& e : a->elements()) out.answers.push_back(read_answer(r, e));
+  }
+  if (auto a = v.member("events")) {
+    for (const auto& e : a->elements()) out.events.push_back(read_event(r, e));
+  }
+}
+
+void read_simulation(const Reader& r, const JsonValue& v, SimSettings& out) {
+  if (!v.expect_object({"time_limit_s", "tree_hz", "physics_hz", "skills"})) return;
+  out.time_limit_s = v.number_or("time_limit_s", out.time_limit_s, Range::positive());
+  out.tree_hz = v.number_or("tree_hz", out.tree_hz, {0.0, 1000.0, true});
+  out.physics_hz = static_cast<int>(v.number_or("physics_hz", out.physics_hz, {1.0, 10000.0}));
+  double ratio = out.physics_hz / out.tree_hz;
+  if (std::abs(ratio - std::round(ratio)) > 1e-9 || ratio < 1) {
+    v.error("physics_hz must be a multiple of tree_hz");
+  }
+  auto skills = v.member("skills");
+  if (!skills) return;
+  if (!skills->json().is_object()) return skills->error("expected an object: node ID -> skill");
+  std::vector<std::string> names;
+  for (SkillKind k :
+       {SkillKind::None, SkillKind::Navigate, SkillKind::OpenDoor, SkillKind::PickUp,
+        SkillKind::Wait, SkillKind::AskOperator, SkillKind::Sense, SkillKind::Search}) {
+    names.push_back(to_string(k));
+  }
+  for (const auto& [id, value] : skills->json().items()) {
+    JsonValue item = *skills->member(id.c_str());
+    bool known_id = std::any_of(r.tree.nodes.begin(), r.tree.nodes.end(),
+                                [&](const bt::Node& n) { return n.id == id; });
+    if (!known_id) item.error("no node of the tree has ID '" + id + "'");
+    auto name = item.as_string();
+    if (!name) continue;
+    if (auto k = parse_skill(*name)) {
+      out.skills[id] = *k;
+    } else {
+      item.error("unknown skill '" + *name + "'" +
+                 Reader::suggestion_text(logic::closest_name(*name, names)));
+    }
+  }
+}
+
+}  // namespace
+
+logic::Result<SimSettings> load_sim_settings(std::string_view mission_text, const std::string& file,
+                                             const logic::PolicySet& policies, const bt::Tree& tree,
+                                             int tick_period_ms) {
+  logic::Result<SimSettings> result;
+  detail::JsonDocument doc{std::string(mission_text), file};
+  if (!doc.ok()) {
+    result.diagnostics.push_back(doc.syntax_error());
+    return result;
+  }
+  detail::JsonContext context{&doc, {}};
+  JsonValue root(doc.root(), "", context);
+  SimSettings settings;
+  if (tick_period_ms > 0) settings.tree_hz = 1000.0 / tick_period_ms;
+  Reader reader(policies, tree);
+  if (auto op = root.member("operator")) read_operator(reader, *op, settings.operator_script);
+  if (auto sim = root.member("simulation")) read_simulation(reader, *sim, settings);
+  result.diagnostics = std::move(context.diagnostics);
+  if (!logic::has_errors(result.diagnostics)) result.value = std::move(settings);
+  return result;
+}
+
+MissionModel SimMission::model() const {
+  MissionModel m;
+  m.loaded = &loaded;
+  m.policies = &loaded.policies;
+  m.tree = &loaded.tree;
+  m.properties = &properties;
+  m.scope = loaded.property_scope();
+  m.world = &world;
+  m.operator_script = settings.operator_script;
+  m.skills = settings.skills;
+  return m;
+}
+
+SimConfig SimMission::config(std::uint64_t seed) const {
+  SimConfig c;
+  c.seed = seed;
+  c.tree_hz = settings.tree_hz;
+  c.physics_substeps = static_cast<int>(std::lround(settings.physics_hz / settings.tree_hz));
+  c.time_limit_s = settings.time_limit_s;
+  c.repeat = loaded.mission.repeat;
+  return c;
+}
+
+namespace {
+template <class T>
+void take(std::vector<logic::Diagnostic>& out, logic::Result<T>& r) {
+  out.insert(out.end(), r.diagnostics.begin(), r.diagnostics.end());
+}
+}  // namespace
+
+logic::Result<std::unique_ptr<SimMission>> load_sim_mission(const std::string& path) {
+  logic::Result<std::unique_ptr<SimMission>> result;
+  auto loaded = bt::load_mission(path);
+  take(result.diagnostics, loaded);
+  if (!loaded.ok()) return result;
+  auto m = std::make_unique<SimMission>();
+  m->loaded = std::move(*loaded.value);
+  const bt::Mission& mission = m->loaded.mission;
+  if (mission.world.empty()) {
+    result.diagnostics.push_back({logic::Severity::Error,
+                                  {path, 1, 1},
+                                  "the mission names no \"world\" to simulate in",
+                                  ""});
+    return result;
+  }
+  auto world = load_world_file(mission.world);
+  take(result.diagnostics, world);
+  if (!world.ok()) return result;
+  m->world = std::move(*world.value);
+  auto classes = FactModel(m->loaded.policies).check_world(m->world);
+  result.diagnostics.insert(result.diagnostics.end(), classes.begin(), classes.end());
+  auto props =
+      bt::compile_properties(mission.properties, m->loaded.property_scope(), mission.builtins);
+  take(result.diagnostics, props);
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  auto settings = load_sim_settings(text.str(), path, m->loaded.policies, m->loaded.tree,
+                                    mission.tick_period_ms);
+  take(result.diagnostics, settings);
+  if (logic::has_errors(result.diagnostics)) return result;
+  m->properties = std::move(*props.value);
+  m->settings = std::move(*settings.value);
+  result.value = std::move(m);
+  return result;
+}
+
+}  // namespace pdbt::sim
