@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 
+#include "diff_lifting.hpp"
 #include "diff_signature.hpp"
 #include "pdbt/checker/encoding.hpp"
 
@@ -176,11 +177,10 @@ class DiffRun {
       std::vector<bool> example = model_situation();
       Term property = solver_.all_of(
           {old_is[static_cast<std::size_t>(s)], new_is[static_cast<std::size_t>(t)]});
-      Implicant implicant =
-          solver_.minimise(property, solver_.model_assignment(solver_.support(property)));
+      Implicant implicant = solver_.minimise(property, forced_start(action, example));
       if (implicant.answer == Answer::Unknown) return incomplete("timeout");
       if (implicant.answer == Answer::Sat) {
-        return fail("the example of a difference on '" + action.name + "' does not imply it");
+        return fail("the forced literals of a difference on '" + action.name + "' do not imply it");
       }
       Difference d = make_difference(action, kStatuses[s], kStatuses[t], implicant, example);
       if (std::string why = recheck(action, d, implicant, example); !why.empty()) return fail(why);
@@ -192,6 +192,27 @@ class DiffRun {
       }
       goal.push_back(solver_.any_of(escape));
     }
+  }
+
+  // The example's literals that force every policy the action's status depends on, on both
+  // sides (diff_lifting.hpp): an implicant, much smaller than the example.
+  std::vector<AtomValue> forced_start(const UnionAction& action, const std::vector<bool>& example) {
+    std::vector<bool> fixed(example.size(), false);
+    for (auto [side, index] :
+         {std::pair{&old_, action.old_index}, std::pair{&new_, action.new_index}}) {
+      std::vector<bool> chosen(side->set.atoms.size(), false);
+      force_conditions(side->set, status_policies(side->set, index), side->local(example), chosen);
+      for (std::size_t i = 0; i < chosen.size(); ++i) {
+        if (chosen[i])
+          fixed[static_cast<std::size_t>(side->encoding.vocabulary_atom(static_cast<int>(i)))] =
+              true;
+      }
+    }
+    std::vector<AtomValue> start;
+    for (std::size_t v = 0; v < fixed.size(); ++v) {
+      if (fixed[v]) start.push_back({static_cast<int>(v), example[v]});
+    }
+    return start;
   }
 
   Difference make_difference(const UnionAction& action, ActionStatus s, ActionStatus t,

@@ -7,24 +7,10 @@
 #include <set>
 #include <string>
 #include <vector>
+#include "diff_lifting.hpp"
 
 namespace pdbt::checker {
 namespace {
-
-std::set<int> exclusive_component(const logic::PolicySet& set, int action) {
-  std::set<int> component{action};
-  bool grew = true;
-  while (grew) {
-    grew = false;
-    for (const auto& group : set.exclusives) {
-      bool touches = std::any_of(group.actions.begin(), group.actions.end(),
-                                 [&](int a) { return component.count(a) > 0; });
-      if (!touches) continue;
-      for (int a : group.actions) grew |= component.insert(a).second;
-    }
-  }
-  return component;
-}
 
 std::string signature(const logic::PolicySet& set, int action) {
   if (action < 0) return "";
