@@ -98,7 +98,15 @@ class DiffRun {
  public:
   DiffRun(const logic::PolicySet& old_set, const logic::PolicySet& new_set,
           const DiffOptions& options, Solver& solver)
-      : options_(options), solver_(solver), old_(solver_, old_set), new_(solver_, new_set) {}
+      : options_(options), solver_(solver), old_(solver_, old_set), new_(solver_, new_set) {
+    for (const Side* side : {&old_, &new_}) {
+      std::vector<int> vocabulary;
+      for (std::size_t i = 0; i < side->set.atoms.size(); ++i) {
+        vocabulary.push_back(side->encoding.vocabulary_atom(static_cast<int>(i)));
+      }
+      implications_.add(side->set, vocabulary);
+    }
+  }
 
   DiffResult run() {
     result_.only_old = {names_missing(old_.set.atoms, new_.set.atoms),
@@ -208,9 +216,14 @@ class DiffRun {
               true;
       }
     }
-    std::vector<AtomValue> start;
+    std::vector<signed char> literals(fixed.size(), -1);
     for (std::size_t v = 0; v < fixed.size(); ++v) {
-      if (fixed[v]) start.push_back({static_cast<int>(v), example[v]});
+      if (fixed[v]) literals[v] = example[v] ? 1 : 0;
+    }
+    implications_.drop_implied(literals);  // the zone chains of an ontology collapse to one atom
+    std::vector<AtomValue> start;
+    for (std::size_t v = 0; v < literals.size(); ++v) {
+      if (literals[v] >= 0) start.push_back({static_cast<int>(v), literals[v] == 1});
     }
     return start;
   }
@@ -279,6 +292,7 @@ class DiffRun {
   DiffOptions options_;
   Solver& solver_;
   Side old_, new_;
+  ImplicationGraph implications_;
   DiffResult result_;
 };
 

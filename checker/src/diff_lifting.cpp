@@ -61,6 +61,51 @@ void force_conditions(const logic::PolicySet& set, const std::vector<int>& polic
   for (int p : policies) force(set.policies[static_cast<std::size_t>(p)].condition, values, chosen);
 }
 
+void ImplicationGraph::add(const logic::PolicySet& set, const std::vector<int>& vocabulary) {
+  auto edge = [&](const Expr& f) {
+    if (f.op() != Op::Implies) return;
+    const Expr& a = f.children()[0];
+    const Expr& b = f.children()[1];
+    if (a.op() != Op::Atom || b.op() != Op::Atom) return;
+    auto from = static_cast<std::size_t>(vocabulary[static_cast<std::size_t>(a.atom_index())]);
+    auto to = static_cast<std::size_t>(vocabulary[static_cast<std::size_t>(b.atom_index())]);
+    std::size_t n = std::max(from, to) + 1;
+    if (implies.size() < n) implies.resize(n), implied_by.resize(n);
+    implies[from].push_back(static_cast<int>(to));
+    implied_by[to].push_back(static_cast<int>(from));
+  };
+  for (const auto& a : set.axioms) edge(a.formula);
+  for (const auto& c : set.constraints) edge(c.formula);
+}
+
+void ImplicationGraph::drop_implied(std::vector<signed char>& literals) const {
+  std::vector<int> seen(literals.size(), -1);
+  for (std::size_t x = 0; x < literals.size() && x < implies.size(); ++x) {
+    if (literals[x] < 0) continue;
+    // x=false follows from a false atom x implies; x=true from a true atom implying x.
+    const auto& next = literals[x] == 0 ? implies : implied_by;
+    std::vector<int> stack{static_cast<int>(x)};
+    seen[x] = static_cast<int>(x);
+    bool found = false;
+    while (!stack.empty() && !found) {
+      auto node = static_cast<std::size_t>(stack.back());
+      stack.pop_back();
+      if (node >= next.size()) continue;
+      for (int y : next[node]) {
+        auto u = static_cast<std::size_t>(y);
+        if (u >= literals.size() || seen[u] == static_cast<int>(x)) continue;
+        seen[u] = static_cast<int>(x);
+        if (literals[u] == literals[x]) {
+          found = true;
+          break;
+        }
+        stack.push_back(y);
+      }
+    }
+    if (found) literals[x] = -1;
+  }
+}
+
 std::set<int> exclusive_component(const logic::PolicySet& set, int action) {
   std::set<int> component{action};
   for (bool grew = true; grew;) {

@@ -17,6 +17,17 @@ namespace pdbt::checker {
 void force_conditions(const logic::PolicySet& set, const std::vector<int>& policies,
                       const std::vector<bool>& values, std::vector<bool>& chosen);
 
+/// The implications `a -> b` between two atoms among the axioms and constraints of a set (the
+/// ontology's Sub -> Super and C.a -> C), by vocabulary index via `vocabulary`.
+struct ImplicationGraph {
+  std::vector<std::vector<int>> implies, implied_by;  // per vocabulary atom
+  void add(const logic::PolicySet& set, const std::vector<int>& vocabulary);
+  /// Removes from `literals` (value per atom, -1 = not fixed) each literal that the others imply
+  /// through the graph: x=false when some y=false with x ->* y, x=true when some y=true with
+  /// y ->* x. What remains implies what was removed modulo the background.
+  void drop_implied(std::vector<signed char>& literals) const;
+};
+
 /// The action and, transitively, the actions sharing an exclusive group with it: clashes and
 /// defeats never leave this component, so the action's status depends on its literals only.
 std::set<int> exclusive_component(const logic::PolicySet& set, int action);
