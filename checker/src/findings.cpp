@@ -18,34 +18,6 @@ const std::string& name_of(const Run& run, int p) {
   return run.set.policies[static_cast<std::size_t>(p)].name;
 }
 
-// Which policies fire somewhere: one query per policy not yet seen firing, and every model
-// marks all the policies that fire in it (so typical sets need far fewer queries than policies).
-std::vector<bool> firing_somewhere(Run& run) {
-  const std::size_t n = run.set.policies.size();
-  std::vector<bool> fires(n, false), asked(n, false);
-  for (std::size_t p = 0; p < n; ++p) {
-    if (fires[p]) continue;
-    Answer answer = run.solver.check(run.encoding.fires(static_cast<int>(p)));
-    run.note(answer);
-    asked[p] = true;
-    if (answer == Answer::Unknown) fires[p] = true;  // unknown: do not claim vacuity
-    if (answer != Answer::Sat) continue;
-    std::vector<std::int8_t> cache(run.set.atoms.size(), -1);
-    auto value = [&](int a) {
-      auto& c = cache[static_cast<std::size_t>(a)];
-      if (c < 0) c = run.solver.model_atom(run.encoding.vocabulary_atom(a)) ? 1 : 0;
-      return c == 1;
-    };
-    for (std::size_t q = p; q < n; ++q) {
-      if (!fires[q] && evaluate(run.set.policies[q].condition, value)) fires[q] = true;
-    }
-    if (!fires[p])
-      run.fail("internal error: the solver's model does not fire " +
-               name_of(run, static_cast<int>(p)));
-  }
-  return fires;
-}
-
 bool is_shadowed(Run& run, int p) {
   const auto& policy = run.set.policies[static_cast<std::size_t>(p)];
   std::vector<Term> escapes;
@@ -98,30 +70,96 @@ bool is_redundant(Run& run, int p) {
 void add(Run& run, Finding::Kind kind, int p, std::string message) {
   run.result.findings.push_back({kind, p, std::move(message)});
 }
+
+// What the models seen so far prove about each policy. Every solver model is a situation; in it
+// the concrete semantics (Encoding::status_in, no solver) shows at once every policy that fires
+// there, every policy whose removal changes a status there (not redundant) and every policy with
+// an undefeated literal there (not shadowed). Only what no model settles costs a solver query.
+struct Evidence {
+  std::vector<bool> fires, not_redundant, not_shadowed;
+  std::vector<std::vector<int>> affected;
+
+  explicit Evidence(const Run& run)
+      : fires(run.set.policies.size()),
+        not_redundant(run.set.policies.size()),
+        not_shadowed(run.set.policies.size()),
+        affected(run.set.policies.size()) {}
+
+  void examine_model(const Run& run) {
+    const std::size_t n = run.set.policies.size();
+    std::vector<std::int8_t> atoms(run.set.atoms.size(), -1), fired(n, -1);
+    auto atom = [&](int a) {
+      auto& v = atoms[static_cast<std::size_t>(a)];
+      if (v < 0) v = run.solver.model_atom(run.encoding.vocabulary_atom(a)) ? 1 : 0;
+      return v == 1;
+    };
+    auto fires_now = [&](int q) {
+      auto& v = fired[static_cast<std::size_t>(q)];
+      if (v < 0)
+        v = evaluate(run.set.policies[static_cast<std::size_t>(q)].condition, atom) ? 1 : 0;
+      return v == 1;
+    };
+    for (std::size_t q = 0; q < n; ++q) {
+      int policy = static_cast<int>(q);
+      if (!fires_now(policy)) continue;
+      fires[q] = true;
+      if (!not_redundant[q]) {
+        if (affected[q].empty()) affected[q] = affected_actions(run, policy);
+        for (int z : affected[q]) {
+          if (run.encoding.status_in(z, fires_now) !=
+              run.encoding.status_in(z, fires_now, policy)) {
+            not_redundant[q] = true;
+            break;
+          }
+        }
+      }
+      const auto& head = run.set.policies[q].head;
+      for (std::size_t i = 0; !not_shadowed[q] && i < head.size(); ++i) {
+        if (!run.encoding.defeater_in(policy, static_cast<int>(i), fires_now))
+          not_shadowed[q] = true;
+      }
+    }
+  }
+};
 }  // namespace
 
 void find_findings(Run& run) {
-  std::vector<bool> fires = firing_somewhere(run);
-  for (std::size_t i = 0; i < run.set.policies.size(); ++i) {
+  Evidence evidence(run);
+  const std::size_t n = run.set.policies.size();
+  for (std::size_t i = 0; i < n; ++i) {
     int p = static_cast<int>(i);
     const std::string& name = name_of(run, p);
-    if (!fires[i]) {
-      add(run, Finding::Kind::Vacuous, p,
-          name +
-              " never fires: its condition is false in every situation the axioms and constraints "
-              "allow");
-      continue;
+    if (!evidence.fires[i]) {
+      Answer answer = run.solver.check(run.encoding.fires(p));
+      run.note(answer);
+      if (answer == Answer::Sat) evidence.examine_model(run);
+      if (answer == Answer::Unknown) continue;  // no claim either way
+      if (answer == Answer::Unsat) {
+        add(run, Finding::Kind::Vacuous, p,
+            name +
+                " never fires: its condition is false in every situation the axioms and "
+                "constraints allow");
+        continue;
+      }
+      if (!evidence.fires[i]) {
+        run.fail("internal error: the solver's model does not fire " + name);
+        return;
+      }
     }
-    if (is_shadowed(run, p)) {
+    if (!evidence.not_shadowed[i] && is_shadowed(run, p)) {
       add(run, Finding::Kind::Shadowed, p,
           name +
               " is always overridden: wherever it fires, a higher-level policy defeats each of its "
               "literals");
     }
-    if (is_redundant(run, p)) {
-      add(run, Finding::Kind::Redundant, p,
-          name +
-              " is redundant: removing it changes no action's effective status in any situation");
+    if (!evidence.not_redundant[i]) {
+      if (is_redundant(run, p)) {
+        add(run, Finding::Kind::Redundant, p,
+            name +
+                " is redundant: removing it changes no action's effective status in any situation");
+      } else if (!run.unknown) {
+        evidence.examine_model(run);
+      }
     }
   }
 }

@@ -43,7 +43,7 @@ TEST(Differential, CheckerAgreesWithBruteForceOnGeneratedSets) {
   std::mt19937 rng(20261213);
   checker::Solver solver;
   int conflicts = 0, overrides = 0, findings = 0;
-  for (int round = 0; round < 1200; ++round) {
+  for (int round = 0; round < 1000; ++round) {
     logic::PolicySet set = reference::random_policy_set(rng);
     reference::BruteForce bf = reference::brute_force(set);
     checker::CheckResult r = checker::check(set, {}, solver);

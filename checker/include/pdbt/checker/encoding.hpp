@@ -160,6 +160,15 @@ class Encoding {
   Term fired_group(int action, LiteralKind kind, int level, int removed_policy = -1);
   Term undefeated_group(int action, LiteralKind kind, int level, int removed_policy = -1);
 
+  /// The same semantics evaluated concretely from which policies fire (`fired(policy)`), without
+  /// the solver: the status status_is describes. Reads only the policies with literals on the
+  /// action and its exclusive partners; `removed_policy` as for status_is.
+  template <class Fired>
+  logic::ActionStatus status_in(int action, const Fired& fired, int removed_policy = -1) const;
+  /// Concretely: some literal clashing with the policy's literal fires at a higher level.
+  template <class Fired>
+  bool defeater_in(int policy, int literal, const Fired& fired) const;
+
   /// Actions sharing an exclusive group with `action` (sorted, without `action`).
   const std::vector<int>& exclusive_partners(int action) const;
   /// Policies with a literal of `kind` on `action` at `level`.
@@ -174,6 +183,12 @@ class Encoding {
   Term defeater_group(int action, LiteralKind kind, int level, int removed_policy);
   Term active(int action, LiteralKind kind, int removed_policy);
   std::vector<std::pair<int, LiteralKind>> clashing_kinds(int action, LiteralKind kind) const;
+  template <class Fired>
+  bool any_fired(int action, LiteralKind kind, int level, const Fired& fired, int removed) const;
+  template <class Fired>
+  bool defeated_in(int action, LiteralKind kind, int level, const Fired& fired, int removed) const;
+  template <class Fired>
+  bool active_in(int action, LiteralKind kind, const Fired& fired, int removed) const;
 
   Solver* solver_;
   const logic::PolicySet* set_;
@@ -188,5 +203,61 @@ class Encoding {
   Term situation_{};
   int levels_ = 1;
 };
+
+template <class Fired>
+bool Encoding::any_fired(int action, LiteralKind kind, int level, const Fired& fired,
+                         int removed) const {
+  for (int p : group(action, kind, level)) {
+    if (p != removed && fired(p)) return true;
+  }
+  return false;
+}
+
+template <class Fired>
+bool Encoding::defeated_in(int action, LiteralKind kind, int level, const Fired& fired,
+                           int removed) const {
+  for (auto [x, k] : clashing_kinds(action, kind)) {
+    for (int higher = level + 1; higher < levels_; ++higher) {
+      if (any_fired(x, k, higher, fired, removed)) return true;
+    }
+  }
+  return false;
+}
+
+template <class Fired>
+bool Encoding::active_in(int action, LiteralKind kind, const Fired& fired, int removed) const {
+  for (int level = 0; level < levels_; ++level) {
+    if (any_fired(action, kind, level, fired, removed) &&
+        !defeated_in(action, kind, level, fired, removed)) {
+      return true;
+    }
+  }
+  return false;
+}
+
+template <class Fired>
+bool Encoding::defeater_in(int policy, int literal, const Fired& fired) const {
+  const auto& p = set_->policies.at(static_cast<std::size_t>(policy));
+  const auto& l = p.head.at(static_cast<std::size_t>(literal));
+  return defeated_in(l.action, kind_of(l), p.level, fired, -1);
+}
+
+template <class Fired>
+logic::ActionStatus Encoding::status_in(int action, const Fired& fired, int removed) const {
+  using K = LiteralKind;
+  bool o_do = active_in(action, K::ObligedDo, fired, removed);
+  bool o_not = active_in(action, K::ObligedNot, fired, removed);
+  bool p_do = active_in(action, K::PermittedDo, fired, removed);
+  bool p_not = active_in(action, K::PermittedNot, fired, removed);
+  bool partner = false;
+  for (int y : exclusive_partners(action))
+    partner = partner || active_in(y, K::ObligedDo, fired, removed);
+  if ((o_do && (o_not || p_not || partner)) || (o_not && p_do))
+    return logic::ActionStatus::Conflict;
+  if (o_do) return logic::ActionStatus::Obliged;
+  if (o_not) return logic::ActionStatus::Forbidden;
+  if (p_do) return logic::ActionStatus::Permitted;
+  return logic::ActionStatus::Unregulated;
+}
 
 }  // namespace pdbt::checker

@@ -1,0 +1,33 @@
+# Golden tests of the `pdbt` program: run it from the source directory, compare its stdout (or
+# stderr) with a file under golden/ and its exit code with the expected one. To refresh a golden
+# file after an intended change: PDBT_UPDATE_GOLDEN=1 ctest -R cli.NAME
+#
+#   pdbt_golden(NAME EXIT code OUTPUT golden/file [STDERR] ARGS arg...)
+function(pdbt_golden name)
+  cmake_parse_arguments(ARG "STDERR" "EXIT;OUTPUT" "ARGS" ${ARGN})
+  string(REPLACE ";" "|" args "${ARG_ARGS}")
+  set(stream stdout)
+  if(ARG_STDERR)
+    set(stream stderr)
+  endif()
+  add_test(NAME cli.${name}
+           COMMAND ${CMAKE_COMMAND} -DPDBT=$<TARGET_FILE:pdbt> "-DARGS=${args}" -DEXIT=${ARG_EXIT}
+                   -DSTREAM=${stream} -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/${ARG_OUTPUT}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_golden.cmake
+           WORKING_DIRECTORY ${PDBT_SOURCE_DIR})
+endfunction()
+
+# pdbt check
+pdbt_golden(check.conflict.text EXIT 1 OUTPUT golden/check_conflict.txt ARGS check examples/policies/conflict.policy)
+pdbt_golden(check.conflict.json EXIT 1 OUTPUT golden/check_conflict.json ARGS check examples/policies/conflict.policy --format json)
+pdbt_golden(check.exclusive.text EXIT 1 OUTPUT golden/check_exclusive.txt ARGS check examples/policies/exclusive.policy)
+pdbt_golden(check.consistent.text EXIT 0 OUTPUT golden/check_consistent.txt ARGS check examples/policies/consistent.policy)
+pdbt_golden(check.consistent.json EXIT 0 OUTPUT golden/check_consistent.json ARGS check examples/policies/consistent.policy --format json)
+pdbt_golden(check.findings.text EXIT 0 OUTPUT golden/check_findings.txt ARGS check examples/policies/findings.policy)
+pdbt_golden(check.findings.sarif EXIT 0 OUTPUT golden/check_findings.sarif ARGS check examples/policies/findings.policy --format sarif)
+pdbt_golden(check.house_search.text EXIT 0 OUTPUT golden/check_house_search.txt ARGS check specs/house_search/policies.policy)
+pdbt_golden(check.house_search.json EXIT 0 OUTPUT golden/check_house_search.json ARGS check specs/house_search/policies.policy --format json)
+pdbt_golden(check.unknown_name EXIT 2 STDERR OUTPUT golden/check_unknown_name.txt ARGS check examples/policies/unknown_name.policy)
+pdbt_golden(check.missing_file EXIT 2 STDERR OUTPUT golden/check_missing_file.txt ARGS check examples/policies/no_such.policy)
+pdbt_golden(check.bad_format EXIT 2 STDERR OUTPUT golden/check_bad_format.txt ARGS check examples/policies/conflict.policy --format yaml)
+pdbt_golden(check.drl_needs_ontology EXIT 2 STDERR OUTPUT golden/check_drl_needs_ontology.txt ARGS check specs/house_search/rules.drl)
