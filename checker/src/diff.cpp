@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <map>
+#include <memory>
 #include <set>
 
 #include "diff_lifting.hpp"
@@ -19,15 +20,28 @@ constexpr ActionStatus kStatuses[] = {ActionStatus::Unregulated, ActionStatus::P
                                       ActionStatus::Obliged, ActionStatus::Forbidden,
                                       ActionStatus::Conflict};
 
-/// One side of the diff: its set, encoding and evaluator.
+/// One side of the diff: its set and encoding, and the slice of the set the current action's
+/// status depends on (its exclusive component's policies, diff_lifting.hpp) with an evaluator:
+/// the concrete re-checks then cost the action's policies, not the whole set.
 struct Side {
-  Side(Solver& solver, const logic::PolicySet& s) : set(s), encoding(solver, s), evaluator(s) {}
+  Side(Solver& solver, const logic::PolicySet& s) : set(s), encoding(solver, s) {}
   const logic::PolicySet& set;
   Encoding encoding;
-  logic::Evaluator evaluator;
+  int action = -1;
+  logic::PolicySet slice;
+  std::unique_ptr<logic::Evaluator> evaluator;
+
+  void focus(int new_action) {
+    action = new_action;
+    slice = set;
+    slice.policies.clear();
+    for (int p : status_policies(set, action))
+      slice.policies.push_back(set.policies[static_cast<std::size_t>(p)]);
+    evaluator = std::make_unique<logic::Evaluator>(slice);
+  }
 
   /// Terms "the action's status is s", for every s (constants when the side lacks the action).
-  std::vector<Term> status_terms(int action) {
+  std::vector<Term> status_terms() {
     Solver& solver = encoding.solver();
     std::vector<Term> terms;
     for (ActionStatus s : kStatuses) {
@@ -44,20 +58,23 @@ struct Side {
     }
     return v;
   }
-  ActionStatus status_at(const std::vector<bool>& vocabulary, int action) const {
-    if (action < 0) return ActionStatus::Unregulated;
-    return evaluator.evaluate(local(vocabulary)).status[static_cast<std::size_t>(action)];
+  bool is_situation(const std::vector<bool>& vocabulary) const {
+    return evaluator->is_situation(local(vocabulary));
   }
-  std::vector<FiredPolicy> fired_on(const std::vector<bool>& vocabulary, int action) const {
+  ActionStatus status_at(const std::vector<bool>& vocabulary) const {
+    if (action < 0) return ActionStatus::Unregulated;
+    return evaluator->evaluate(local(vocabulary)).status[static_cast<std::size_t>(action)];
+  }
+  std::vector<FiredPolicy> fired_on(const std::vector<bool>& vocabulary) const {
     std::vector<FiredPolicy> out;
     if (action < 0) return out;
-    auto evaluation = evaluator.evaluate(local(vocabulary));
-    for (std::size_t p = 0; p < set.policies.size(); ++p) {
+    auto evaluation = evaluator->evaluate(local(vocabulary));
+    for (std::size_t p = 0; p < slice.policies.size(); ++p) {
       if (!evaluation.fired[p]) continue;
-      const auto& head = set.policies[p].head;
+      const auto& head = slice.policies[p].head;
       if (std::any_of(head.begin(), head.end(),
                       [&](const logic::DeonticLiteral& l) { return l.action == action; })) {
-        out.push_back({set.policies[p].name, set.policies[p].location});
+        out.push_back({slice.policies[p].name, slice.policies[p].location});
       }
     }
     return out;
@@ -162,8 +179,10 @@ class DiffRun {
 
   // Enumerates the differing regions of one action until none is left.
   void enumerate(const UnionAction& action) {
-    std::vector<Term> old_is = old_.status_terms(action.old_index);
-    std::vector<Term> new_is = new_.status_terms(action.new_index);
+    old_.focus(action.old_index);
+    new_.focus(action.new_index);
+    std::vector<Term> old_is = old_.status_terms();
+    std::vector<Term> new_is = new_.status_terms();
     std::vector<Term> differs;
     for (std::size_t s = 0; s < old_is.size(); ++s) {
       differs.push_back(solver_.all_of({old_is[s], solver_.negate(new_is[s])}));
@@ -185,7 +204,7 @@ class DiffRun {
       std::vector<bool> example = model_situation();
       Term property = solver_.all_of(
           {old_is[static_cast<std::size_t>(s)], new_is[static_cast<std::size_t>(t)]});
-      Implicant implicant = solver_.minimise(property, forced_start(action, example));
+      Implicant implicant = solver_.minimise(property, forced_start(example));
       if (implicant.answer == Answer::Unknown) return incomplete("timeout");
       if (implicant.answer == Answer::Sat) {
         return fail("the forced literals of a difference on '" + action.name + "' do not imply it");
@@ -204,12 +223,13 @@ class DiffRun {
 
   // The example's literals that force every policy the action's status depends on, on both
   // sides (diff_lifting.hpp): an implicant, much smaller than the example.
-  std::vector<AtomValue> forced_start(const UnionAction& action, const std::vector<bool>& example) {
+  std::vector<AtomValue> forced_start(const std::vector<bool>& example) {
     std::vector<bool> fixed(example.size(), false);
-    for (auto [side, index] :
-         {std::pair{&old_, action.old_index}, std::pair{&new_, action.new_index}}) {
+    for (const Side* side : {&old_, &new_}) {
       std::vector<bool> chosen(side->set.atoms.size(), false);
-      force_conditions(side->set, status_policies(side->set, index), side->local(example), chosen);
+      std::vector<int> all(side->slice.policies.size());
+      for (std::size_t p = 0; p < all.size(); ++p) all[p] = static_cast<int>(p);
+      force_conditions(side->slice, all, side->local(example), chosen);
       for (std::size_t i = 0; i < chosen.size(); ++i) {
         if (chosen[i])
           fixed[static_cast<std::size_t>(side->encoding.vocabulary_atom(static_cast<int>(i)))] =
@@ -240,8 +260,8 @@ class DiffRun {
     }
     std::sort(d.witness.begin(), d.witness.end(),
               [](const DiffLiteral& x, const DiffLiteral& y) { return x.atom < y.atom; });
-    d.old_policies = old_.fired_on(example, action.old_index);
-    d.new_policies = new_.fired_on(example, action.new_index);
+    d.old_policies = old_.fired_on(example);
+    d.new_policies = new_.fired_on(example);
     return d;
   }
 
@@ -262,19 +282,17 @@ class DiffRun {
       std::vector<bool> completion(example.size(), fill);
       for (const AtomValue& a : implicant.literals)
         completion[static_cast<std::size_t>(a.atom)] = a.value;
-      if (old_.evaluator.is_situation(old_.local(completion)) &&
-          new_.evaluator.is_situation(new_.local(completion))) {
+      if (old_.is_situation(completion) && new_.is_situation(completion)) {
         candidates.push_back(std::move(completion));
       }
     }
     for (std::size_t i = 0; i < candidates.size(); ++i) {
       const auto& values = candidates[i];
-      if (i == 0 && (!old_.evaluator.is_situation(old_.local(values)) ||
-                     !new_.evaluator.is_situation(new_.local(values)))) {
+      if (i == 0 && (!old_.is_situation(values) || !new_.is_situation(values))) {
         return "the solver's example for '" + action.name + "' is not a situation of both sides";
       }
-      ActionStatus s = old_.status_at(values, action.old_index);
-      ActionStatus t = new_.status_at(values, action.new_index);
+      ActionStatus s = old_.status_at(values);
+      ActionStatus t = new_.status_at(values);
       if (s != d.old_status || t != d.new_status) {
         return std::string("the evaluator disagrees with the solver on '") + action.name +
                "': solver " + logic::to_string(d.old_status) + "/" +
