@@ -48,6 +48,11 @@ class Terms {
 /// The width in bits of every state word: statuses 3, node memory just wide enough for the
 /// kind's range, blackboard 32 (scripts compute in int32 with wrap-around).
 std::vector<unsigned> word_widths(const bt::Tree& tree, std::string& unsupported);
+/// The largest value each tree word holds in reachable states as far as the executor's code
+/// shows (-1: unknown). Only candidates: the k-induction engine keeps the inductive ones.
+std::vector<std::int64_t> word_maxima(const bt::Tree& tree);
+/// Bits for values 0..max_value.
+unsigned bits_for(std::int64_t max_value);
 
 /// One oracle question of the tick: the k-th time `node` asks in this tick (k = occurrence).
 struct OracleVar {

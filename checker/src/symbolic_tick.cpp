@@ -104,13 +104,13 @@ Expr Terms::narrow(const Expr& v32, unsigned width) const {
 
 // --- Word widths ---------------------------------------------------------------------------
 
-namespace {
 unsigned bits_for(std::int64_t max_value) {
   if (max_value <= 1) return 1;
   return std::min(32u,
                   static_cast<unsigned>(std::bit_width(static_cast<std::uint64_t>(max_value))));
 }
 
+namespace {
 // The largest value each memory word of the kind holds (bt/src/params.cpp memory_words and the
 // executor's updates); empty for kinds without memory. -1: unbounded (32 bits).
 std::vector<std::int64_t> memory_maxima(const bt::Node& n) {
@@ -161,6 +161,19 @@ std::vector<std::int64_t> memory_maxima(const bt::Node& n) {
   }
 }
 }  // namespace
+
+std::vector<std::int64_t> word_maxima(const bt::Tree& tree) {
+  std::vector<std::int64_t> maxima(tree.state_words(), -1);
+  std::fill(maxima.begin(), maxima.begin() + tree.status_words, 3);  // SKIPPED is never stored
+  for (const bt::Node& n : tree.nodes) {
+    auto m = memory_maxima(n);
+    for (std::size_t j = 0; j < m.size(); ++j) {
+      auto word = static_cast<std::size_t>(n.memory) + j;
+      if (word < maxima.size()) maxima[word] = m[j];
+    }
+  }
+  return maxima;
+}
 
 std::vector<unsigned> word_widths(const bt::Tree& tree, std::string& unsupported) {
   std::vector<unsigned> widths(tree.state_words(), 32);

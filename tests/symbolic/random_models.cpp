@@ -197,11 +197,10 @@ class TreeWriter {
       case 2:
         return wrap("ForceFailure", "", depth, 1);
       case 3:
-        return wrap("Repeat", " num_cycles=\"" + std::to_string(pick(rng_, 4) - 1) + "\"", depth,
-                    1);
+        return wrap("Repeat", " num_cycles=\"" + std::to_string(cycles()) + "\"", depth, 1);
       case 4:
-        return wrap("RetryUntilSuccessful",
-                    " num_attempts=\"" + std::to_string(pick(rng_, 4) - 1) + "\"", depth, 1);
+        return wrap("RetryUntilSuccessful", " num_attempts=\"" + std::to_string(cycles()) + "\"",
+                    depth, 1);
       case 5:
         return wrap("KeepRunningUntilFailure", "", depth, 1);
       case 6:
@@ -244,6 +243,8 @@ class TreeWriter {
         return wrap("GoalUpdater", "", depth, 1);
     }
   }
+
+  int cycles() { return s_.bounded ? pick(rng_, 3) : pick(rng_, 4) - 1; }
 
   std::mt19937& rng_;
   const ModelShape& s_;

@@ -30,6 +30,7 @@ struct ModelShape {
   bool nav2 = true;     // Nav2 controls and decorators
   bool timers = true;   // Delay, Timeout, Sleep
   int leaf_bias = 45;   // percent chance that a node below the root is a leaf
+  bool bounded = false;  // no num_cycles/num_attempts = -1 (their counters grow forever)
 };
 
 /// A random model; returns false (and sets `why`) when the generated text does not load, which
