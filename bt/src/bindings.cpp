@@ -176,13 +176,15 @@ PropertyScope LoadedMission::property_scope() const {
   return scope;
 }
 
-logic::Result<LoadedMission> load_mission(const std::string& path) {
+logic::Result<LoadedMission> load_mission(const std::string& path,
+                                          const std::string& tree_override) {
   logic::Result<LoadedMission> result;
   auto& diags = result.diagnostics;
   auto mission = load_mission_file(path);
   if (!absorb(mission, diags)) return result;
   LoadedMission lm;
   lm.mission = std::move(*mission.value);
+  if (!tree_override.empty()) lm.mission.tree = tree_override;
   const Mission& m = lm.mission;
   if (!m.policies.empty()) {
     auto policies = logic::parse_policy_file(m.policies);

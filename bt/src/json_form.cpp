@@ -142,15 +142,9 @@ json to_json(const Document& document) {
 logic::Result<Document> load_json_text(std::string_view text, const std::string& file) {
   logic::Result<Document> result;
   json j;
-  try {
-    j = json::parse(text.begin(), text.end());
-  } catch (const json::parse_error& e) {
-    result.diagnostics.push_back({logic::Severity::Error,
-                                  detail::location_at(text, e.byte > 0 ? e.byte - 1 : 0, file),
-                                  std::string("JSON: ") + e.what(),
-                                  {}});
-    return result;
-  }
+  auto parsed = detail::parse_located(text, file, result.diagnostics);
+  if (!parsed) return result;
+  j = std::move(*parsed);
   detail::JsonLocator where(text, file);
   JsonReader r{where, result.diagnostics};
   Document doc;
@@ -211,15 +205,10 @@ logic::Result<Document> load_json_text(std::string_view text, const std::string&
 }
 
 logic::Result<Document> load_json_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    logic::Result<Document> result;
-    result.diagnostics.push_back({logic::Severity::Error, {path, 0, 0}, "cannot read file", {}});
-    return result;
-  }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return load_json_text(ss.str(), path);
+  logic::Result<Document> result;
+  auto text = detail::read_text(path, result.diagnostics);
+  if (!text) return result;
+  return load_json_text(*text, path);
 }
 
 logic::Result<Document> load_tree_file(const std::string& path) {

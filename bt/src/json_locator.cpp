@@ -1,6 +1,8 @@
 #include "json_locator.hpp"
 
 #include <algorithm>
+#include <fstream>
+#include <sstream>
 
 namespace pdbt::bt::detail {
 
@@ -16,6 +18,31 @@ logic::SourceLocation location_at(std::string_view text, std::size_t offset,
     }
   }
   return {file, line, static_cast<int>(offset - line_start) + 1};
+}
+
+std::optional<nlohmann::json> parse_located(std::string_view text, const std::string& file,
+                                            std::vector<logic::Diagnostic>& diagnostics) {
+  try {
+    return nlohmann::json::parse(text.begin(), text.end());
+  } catch (const nlohmann::json::parse_error& e) {
+    diagnostics.push_back({logic::Severity::Error,
+                           location_at(text, e.byte > 0 ? e.byte - 1 : 0, file),
+                           std::string("JSON: ") + e.what(),
+                           {}});
+    return std::nullopt;
+  }
+}
+
+std::optional<std::string> read_text(const std::string& path,
+                                     std::vector<logic::Diagnostic>& diagnostics) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    diagnostics.push_back({logic::Severity::Error, {path, 0, 0}, "cannot read file", {}});
+    return std::nullopt;
+  }
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
 }
 
 std::string pointer_escape(std::string_view token) {

@@ -2,9 +2,13 @@
 // Source positions inside JSON text. nlohmann-json reports only a byte offset for syntax errors
 // and nothing for values, so this scanner indexes where every value and key starts, by JSON
 // pointer ("/bindings/MoveTowardsLocation/performs"), to locate semantic errors.
+#include <optional>
 #include <string>
 #include <string_view>
 #include <unordered_map>
+#include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "pdbt/logic/diagnostic.hpp"
 
@@ -38,6 +42,13 @@ class JsonLocator {
   std::unordered_map<std::string, std::size_t> values_;
   std::unordered_map<std::string, std::size_t> keys_;
 };
+
+/// Parses JSON text; a syntax error becomes a diagnostic at its line:col and nullopt.
+std::optional<nlohmann::json> parse_located(std::string_view text, const std::string& file,
+                                            std::vector<logic::Diagnostic>& diagnostics);
+/// Reads a whole file; failure becomes "cannot read file" located at the path, and nullopt.
+std::optional<std::string> read_text(const std::string& path,
+                                     std::vector<logic::Diagnostic>& diagnostics);
 
 /// "~" and "/" escaped as JSON pointers require.
 std::string pointer_escape(std::string_view token);

@@ -25,7 +25,9 @@ const std::vector<std::string> kTopKeys = {"policies",
                                            "properties",
                                            "builtin_properties",
                                            "operator",
-                                           "description"};
+                                           "description",
+                                           "simulation",
+                                           "verification"};
 const std::vector<std::string> kBindingKeys = {"performs", "outcomes", "effects",
                                                "reads",    "gated",    "description"};
 const std::vector<std::string> kDynamics = {"free", "sticky", "fixed", "operator", "never"};
@@ -315,7 +317,8 @@ void read_top(Reader& r, const json& j, Mission& m) {
       read_builtins(r, value, kp, m);
     } else if (key == "operator") {
       m.operator_script = value;
-    } else if (key != "description") {
+    } else if (key != "description" && key != "simulation" && key != "verification") {
+      // "simulation" and "verification" are reserved for the sections of those layers.
       // Other layers may add sections; an unknown key is only a warning.
       r.diags.push_back({logic::Severity::Warning, r.where.key(kp),
                          "unknown mission field '" + key + "'",
@@ -356,15 +359,9 @@ logic::Result<Mission> load_mission_text(std::string_view text, const std::strin
   Mission m;
   m.file = file;
   m.dir = fs::path(file).parent_path().string();
-  try {
-    m.raw = json::parse(text.begin(), text.end());
-  } catch (const json::parse_error& e) {
-    result.diagnostics.push_back({logic::Severity::Error,
-                                  detail::location_at(text, e.byte > 0 ? e.byte - 1 : 0, file),
-                                  std::string("JSON: ") + e.what(),
-                                  {}});
-    return result;
-  }
+  auto parsed = detail::parse_located(text, file, result.diagnostics);
+  if (!parsed) return result;
+  m.raw = std::move(*parsed);
   detail::JsonLocator where(text, file);
   Reader r{where, result.diagnostics};
   if (!m.raw.is_object()) {
@@ -378,15 +375,10 @@ logic::Result<Mission> load_mission_text(std::string_view text, const std::strin
 }
 
 logic::Result<Mission> load_mission_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    logic::Result<Mission> result;
-    result.diagnostics.push_back({logic::Severity::Error, {path, 0, 0}, "cannot read file", {}});
-    return result;
-  }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return load_mission_text(ss.str(), path);
+  logic::Result<Mission> result;
+  auto text = detail::read_text(path, result.diagnostics);
+  if (!text) return result;
+  return load_mission_text(*text, path);
 }
 
 }  // namespace pdbt::bt

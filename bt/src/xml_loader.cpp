@@ -271,6 +271,20 @@ logic::Result<Document> load_xml_text(std::string_view text, const std::string& 
   return result;
 }
 
+logic::Result<std::vector<NodeModel>> load_models_file(const std::string& path) {
+  logic::Result<std::vector<NodeModel>> result;
+  auto content = read_file(path);
+  if (!content) {
+    result.diagnostics.push_back({Severity::Error, {path, 0, 0}, "cannot read file", {}});
+    return result;
+  }
+  Document doc;
+  doc.file = path;
+  load_into(*content, path, XmlLoadOptions{}, 0, doc, result.diagnostics, true);
+  if (!logic::has_errors(result.diagnostics)) result.value = std::move(doc.models);
+  return result;
+}
+
 logic::Result<Document> load_xml_file(const std::string& path, const XmlLoadOptions& options) {
   auto content = read_file(path);
   if (!content) {

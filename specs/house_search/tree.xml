@@ -54,18 +54,22 @@
 
   <!-- Figure 19: move towards a room; a door in the way aborts the movement (the thesis's
        lower-priority abort, here a ReactiveFallback re-checked on every tick): tell the
-       operator, open the door, then keep moving. -->
+       operator, open the door, then keep moving. The door branch is a ReactiveSequence so that
+       its conditions are re-checked while it runs (a plain Sequence would resume at the running
+       HumanInstructions without looking at the door again). -->
   <BehaviorTree ID="GoToRoom">
     <ReactiveFallback name="MoveTowardsRoom">
       <ForceFailure name="ThenKeepMoving">
-        <Sequence name="DoorInTheWay">
+        <ReactiveSequence name="DoorInTheWay">
           <WithinSight name="DoorInSight" targetTag="Door"/>
           <Inverter name="DoorNotOpened">
             <IsDoorOpen name="DoorOpened"/>
           </Inverter>
-          <HumanInstructions name="AnnounceDoor" message="A door is in the way. Opening it." button="Open"/>
-          <OpenDoor name="OpenTheDoor"/>
-        </Sequence>
+          <Sequence name="OpenIt">
+            <HumanInstructions name="AnnounceDoor" message="A door is in the way. Opening it." button="Open"/>
+            <OpenDoor name="OpenTheDoor"/>
+          </Sequence>
+        </ReactiveSequence>
       </ForceFailure>
       <MoveTowardsLocation name="MoveTowardsRoom" target="{room}"/>
     </ReactiveFallback>

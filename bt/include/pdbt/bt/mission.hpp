@@ -101,7 +101,9 @@ struct LoadedMission {
 /// Loads the mission, its policies and its tree; builds the tree (tick period, variables as
 /// blackboard keys 0..n-1, their values as enums, policy atoms readable by scripts) and
 /// applies the bindings. Leaves without a binding stay opaque and get a warning.
-logic::Result<LoadedMission> load_mission(const std::string& path);
+/// `tree_override` (non-empty) replaces the mission's tree file (for `pdbt lint TREE --mission M`).
+logic::Result<LoadedMission> load_mission(const std::string& path,
+                                          const std::string& tree_override = {});
 
 /// Applies `mission`'s bindings to `tree` (exposed for tests and for lint).
 void apply_bindings(const Mission& mission, const logic::PolicySet& policies, Tree& tree,

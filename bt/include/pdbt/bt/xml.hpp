@@ -23,6 +23,10 @@ logic::Result<Document> load_xml_text(std::string_view text, const std::string& 
 /// Reads and parses a file.
 logic::Result<Document> load_xml_file(const std::string& path, const XmlLoadOptions& options = {});
 
+/// Reads only the <TreeNodesModel> entries of a file (which may hold no tree, like Nav2's
+/// nav2_tree_nodes.xml), for port directions and categories.
+logic::Result<std::vector<NodeModel>> load_models_file(const std::string& path);
+
 /// Writes the document as BT.CPP v4 XML (the trees of `document.file` plus its <include>s,
 /// then the TreeNodesModel), indented by two spaces. Groot2 opens the result.
 std::string write_xml(const Document& document);

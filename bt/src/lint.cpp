@@ -1,0 +1,297 @@
+// Static checks of built trees (lint.hpp).
+#include "pdbt/bt/lint.hpp"
+
+#include <map>
+#include <set>
+
+#include "pdbt/logic/suggest.hpp"
+
+namespace pdbt::bt {
+namespace {
+
+// What a node can return on some tick, over-approximated (any pre-condition can return
+// anything; a gated action can always fail).
+struct Can {
+  bool run = false, succeed = false, fail = false, skip = false;
+};
+
+class Linter {
+ public:
+  Linter(const Document& doc, const Tree& tree, const LintOptions& options)
+      : doc_(doc), tree_(tree), options_(options), can_(tree.nodes.size()) {}
+
+  std::vector<LintFinding> run() {
+    for (int n = static_cast<int>(tree_.nodes.size()) - 1; n >= 0; --n)
+      can_[static_cast<std::size_t>(n)] = compute(n);
+    for (int n = 0; n < static_cast<int>(tree_.nodes.size()); ++n) {
+      loops(n);
+      reactive(n);
+      unreachable(n);
+      ungated(n);
+    }
+    keys();
+    return std::move(findings_);
+  }
+
+ private:
+  void add(const char* rule, logic::Severity severity, const logic::SourceLocation& at,
+           std::string message, std::string suggestion = {}) {
+    findings_.push_back({rule, {severity, at, std::move(message), std::move(suggestion)}});
+  }
+  const Node& node(int n) const { return tree_.nodes[static_cast<std::size_t>(n)]; }
+  const Can& can(int n) const { return can_[static_cast<std::size_t>(n)]; }
+
+  Can any_child(int n) const {
+    Can c;
+    for (int k : tree_.children(n)) {
+      c.run |= can(k).run;
+      c.succeed |= can(k).succeed;
+      c.fail |= can(k).fail;
+      c.skip |= can(k).skip;
+    }
+    return c;
+  }
+
+  Can leaf(const Node& nd) const {
+    Can c;
+    const LeafBehavior& l = nd.leaf;
+    if (l.reads >= 0) {
+      c.succeed = c.fail = true;
+    } else {
+      c.run = contains(l.outcomes, Status::Running);
+      c.succeed = contains(l.outcomes, Status::Success);
+      c.fail = contains(l.outcomes, Status::Failure);
+    }
+    if (l.performs >= 0 && l.gated && options_.policies) c.fail = true;
+    return c;
+  }
+
+  Can compute(int n) const {
+    const Node& nd = node(n);
+    Can c;
+    Can kids = any_child(n);
+    switch (nd.kind) {
+      case NodeKind::AlwaysSuccess:
+      case NodeKind::Script:
+      case NodeKind::SetBlackboard:
+        c.succeed = true;
+        break;
+      case NodeKind::AlwaysFailure:
+        c.fail = true;
+        break;
+      case NodeKind::ScriptCondition:
+        c.succeed = c.fail = true;
+        break;
+      case NodeKind::Sleep:
+        c.succeed = true;
+        c.run = nd.params[0] > 0;
+        break;
+      case NodeKind::Action:
+      case NodeKind::Condition:
+      case NodeKind::OpaqueControl:
+        c = leaf(nd);
+        break;
+      case NodeKind::Inverter:
+        c = {kids.run, kids.fail, kids.succeed, kids.skip};
+        break;
+      case NodeKind::ForceSuccess:
+        c = {kids.run, kids.succeed || kids.fail, false, kids.skip};
+        break;
+      case NodeKind::ForceFailure:
+        c = {kids.run, false, kids.succeed || kids.fail, kids.skip};
+        break;
+      case NodeKind::KeepRunningUntilFailure:
+        c = {true, false, kids.fail, false};
+        break;
+      case NodeKind::Delay:
+      case NodeKind::Timeout:
+        c = kids;
+        c.run = true;
+        c.fail |= nd.kind == NodeKind::Timeout;
+        break;
+      case NodeKind::Precondition:
+      case NodeKind::BlackboardCheck:
+        c = kids;
+        c.run = c.succeed = c.fail = c.skip = true;
+        break;
+      default:
+        // Controls and the other decorators: whatever the children give, and RUNNING for the
+        // ones that yield or wait.
+        c = kids;
+        if (nd.kind == NodeKind::Repeat || nd.kind == NodeKind::RetryUntilSuccessful ||
+            nd.kind == NodeKind::SequenceWithMemory || nd.kind == NodeKind::RecoveryNode ||
+            is_nav2_gated(nd.kind))
+          c.run |= tree_.format >= 4 || nd.kind == NodeKind::RecoveryNode || is_nav2_gated(nd.kind);
+        if (nd.kind == NodeKind::Parallel || nd.kind == NodeKind::ParallelAll)
+          c.succeed = c.fail = true;
+        if (nd.kind == NodeKind::RunOnce) c.skip = true;
+        break;
+    }
+    bool conditioned = false;
+    for (int s : nd.pre) conditioned |= s >= 0;
+    if (conditioned) c.succeed = c.fail = c.skip = true;
+    return c;
+  }
+
+  void loops(int n) {
+    const Node& nd = node(n);
+    if ((nd.kind != NodeKind::Repeat && nd.kind != NodeKind::RetryUntilSuccessful) ||
+        nd.params[0] != -1)
+      return;
+    int child = tree_.children(n)[0];
+    if (can(child).run) return;
+    bool repeat = nd.kind == NodeKind::Repeat;
+    // The loop only ends when the child returns the other completion status.
+    if (repeat ? can(child).fail || can(child).skip : can(child).succeed || can(child).skip) return;
+    if (tree_.format < 4) {
+      add("endless-loop", logic::Severity::Error, nd.location,
+          "'" + nd.id + "' with -1 over a child that never returns RUNNING: the tick never ends");
+    } else {
+      add("endless-loop", logic::Severity::Warning, nd.location,
+          "'" + nd.id +
+              "' with -1 over a child that can never end it: it loops forever, one cycle per tick");
+    }
+  }
+
+  void reactive(int n) {
+    const Node& nd = node(n);
+    if (nd.kind != NodeKind::ReactiveSequence && nd.kind != NodeKind::ReactiveFallback) return;
+    std::vector<std::string> running;
+    for (int k : tree_.children(n)) {
+      if (can(k).run) running.push_back(node(k).path);
+    }
+    if (running.size() >= 2)
+      add("reactive-running", logic::Severity::Warning, nd.location,
+          "'" + nd.id + "' has " + std::to_string(running.size()) +
+              " children that can be RUNNING (" + running[0] + ", " + running[1] +
+              (running.size() > 2 ? ", ..." : "") + "): each halts the other when it starts");
+  }
+
+  void unreachable(int n) {
+    const Node& nd = node(n);
+    bool fallback = nd.kind == NodeKind::Fallback || nd.kind == NodeKind::ReactiveFallback;
+    bool sequence = nd.kind == NodeKind::Sequence || nd.kind == NodeKind::SequenceWithMemory ||
+                    nd.kind == NodeKind::ReactiveSequence;
+    if (!fallback && !sequence) return;
+    auto kids = tree_.children(n);
+    for (std::size_t i = 0; i + 1 < kids.size(); ++i) {
+      const Can& c = can(kids[i]);
+      bool passes = c.skip || (fallback ? c.fail : c.succeed);
+      if (passes) continue;
+      const Node& blocker = node(kids[i]);
+      add("unreachable", logic::Severity::Warning, node(kids[i + 1]).location,
+          node(kids[i + 1]).path + (kids.size() - i > 2 ? " and the children after it" : "") +
+              " can never be ticked: " + blocker.path + " never " +
+              (fallback ? "fails" : "succeeds"));
+      return;
+    }
+  }
+
+  void ungated(int n) {
+    const Node& nd = node(n);
+    if (nd.leaf.performs < 0 || nd.leaf.gated) return;
+    std::string action =
+        options_.policies
+            ? options_.policies->actions[static_cast<std::size_t>(nd.leaf.performs)].name
+            : std::to_string(nd.leaf.performs);
+    add("ungated-action", logic::Severity::Warning, nd.location,
+        nd.path + " performs '" + action + "' without the policy gate (\"gated\": false)");
+  }
+
+  const PortModel* port_model(const Node& nd, const std::string& port) const {
+    auto find = [&](const std::vector<NodeModel>& models) -> const PortModel* {
+      for (const auto& m : models) {
+        if (m.id != nd.id) continue;
+        for (const auto& p : m.ports) {
+          if (p.name == port) return &p;
+        }
+      }
+      return nullptr;
+    };
+    if (const PortModel* p = find(doc_.models)) return p;
+    return options_.models ? find(*options_.models) : nullptr;
+  }
+
+  void keys() {
+    struct Use {
+      std::vector<int> readers, writers;
+    };
+    std::map<int, Use> uses;
+    std::set<int> unknown;  // slots used through ports of unknown direction
+    for (int n = 0; n < static_cast<int>(tree_.nodes.size()); ++n) {
+      const Node& nd = node(n);
+      for (const auto& p : nd.ports) {
+        if (!p.is_key) continue;
+        if (nd.kind == NodeKind::SetBlackboard && p.name == "output_key") continue;
+        const PortModel* model = port_model(nd, p.name);
+        bool builtin_input = nd.kind != NodeKind::Action && nd.kind != NodeKind::Condition &&
+                             nd.kind != NodeKind::OpaqueControl;
+        if (!model && !builtin_input) {
+          unknown.insert(p.slot);
+          continue;
+        }
+        PortDirection dir = model ? model->direction : PortDirection::Input;
+        if (dir != PortDirection::Output) uses[p.slot].readers.push_back(n);
+        if (dir != PortDirection::Input) uses[p.slot].writers.push_back(n);
+      }
+      if (nd.kind == NodeKind::SetBlackboard) uses[nd.params[0]].writers.push_back(n);
+      auto scripts = [&](int s) {
+        if (s < 0) return;
+        for (int r : tree_.scripts[static_cast<std::size_t>(s)].reads) uses[r].readers.push_back(n);
+        for (int w : tree_.scripts[static_cast<std::size_t>(s)].writes)
+          uses[w].writers.push_back(n);
+      };
+      for (int s : nd.pre) scripts(s);
+      for (int s : nd.post) scripts(s);
+      if (nd.kind == NodeKind::Script || nd.kind == NodeKind::ScriptCondition ||
+          nd.kind == NodeKind::Precondition)
+        scripts(nd.params[0]);
+    }
+    std::vector<std::string> read_names, written_names;
+    auto bare = [&](int slot) {
+      const std::string& k = tree_.keys[static_cast<std::size_t>(slot)];
+      auto slash = k.rfind('/');
+      return slash == std::string::npos ? k : k.substr(slash + 1);
+    };
+    for (const auto& [slot, use] : uses) {
+      if (!use.readers.empty() || unknown.count(slot)) read_names.push_back(bare(slot));
+      if (!use.writers.empty() || unknown.count(slot)) written_names.push_back(bare(slot));
+    }
+    for (const auto& [slot, use] : uses) {
+      if (slot < options_.mission_keys || unknown.count(slot)) continue;
+      if (use.readers.empty() && !use.writers.empty()) {
+        std::vector<std::string> others;
+        for (const auto& r : read_names)
+          if (r != bare(slot)) others.push_back(r);
+        for (const auto& w : written_names)
+          if (w != bare(slot)) others.push_back(w);
+        add("unread-key", logic::Severity::Warning, node(use.writers[0]).location,
+            "blackboard entry '{" + bare(slot) + "}' is written but never read",
+            logic::closest_name(bare(slot), others));
+      } else if (use.writers.empty() && !use.readers.empty() &&
+                 tree_.key_init[static_cast<std::size_t>(slot)] == 0) {
+        std::vector<std::string> others;
+        for (const auto& w : written_names)
+          if (w != bare(slot)) others.push_back(w);
+        add("unwritten-key", logic::Severity::Warning, node(use.readers[0]).location,
+            "blackboard entry '{" + bare(slot) + "}' is read but never written in the tree",
+            logic::closest_name(bare(slot), others));
+      }
+    }
+  }
+
+  const Document& doc_;
+  const Tree& tree_;
+  const LintOptions& options_;
+  std::vector<Can> can_;
+  std::vector<LintFinding> findings_;
+};
+
+}  // namespace
+
+std::vector<LintFinding> lint_tree(const Document& document, const Tree& tree,
+                                   const LintOptions& options) {
+  return Linter(document, tree, options).run();
+}
+
+}  // namespace pdbt::bt

@@ -1,0 +1,251 @@
+// The trace format: writer, reader, and the recorder that names executor results.
+#include "pdbt/bt/trace.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include "json_locator.hpp"
+
+namespace pdbt::bt {
+namespace {
+
+using nlohmann::json;
+
+json pairs_object(const std::vector<std::pair<std::string, std::string>>& pairs) {
+  json out = json::object();
+  for (const auto& [k, v] : pairs) out[k] = v;
+  return out;
+}
+
+json actions_json(const std::vector<TraceAction>& actions, bool with_status) {
+  json out = json::array();
+  for (const auto& a : actions) {
+    json j = {{"action", a.action}, {"id", a.id}, {"path", a.path}};
+    if (with_status) j["status"] = a.status;
+    out.push_back(j);
+  }
+  return out;
+}
+
+json tick_json(const TraceTick& t) {
+  json nodes = json::array();
+  for (const auto& n : t.nodes)
+    nodes.push_back({{"id", n.id}, {"path", n.path}, {"status", to_string(n.status)}});
+  json halted = json::array();
+  for (const auto& h : t.halted) halted.push_back({{"id", h.id}, {"path", h.path}});
+  json conflicts = json::array();
+  for (const auto& [p, q] : t.conflicts) conflicts.push_back(json::array({p, q}));
+  json out = {{"tick", t.tick}};
+  if (t.time) out["time"] = *t.time;
+  out["facts"] = t.facts;
+  out["orders"] = t.orders;
+  out["fired"] = t.fired;
+  out["statuses"] = pairs_object(t.statuses);
+  out["conflicts"] = conflicts;
+  out["root"] = to_string(t.root);
+  out["nodes"] = nodes;
+  out["executed"] = actions_json(t.executed, false);
+  out["gated"] = actions_json(t.gated, true);
+  out["halted"] = halted;
+  out["variables"] = pairs_object(t.variables);
+  if (!t.error.empty()) out["error"] = t.error;
+  if (!t.extra.is_null()) out["extra"] = t.extra;
+  return out;
+}
+
+struct Reader {
+  const detail::JsonLocator& where;
+  std::vector<logic::Diagnostic>& diags;
+  bool fail(const std::string& pointer, const std::string& message) {
+    diags.push_back({logic::Severity::Error, where.value(pointer), message, {}});
+    return false;
+  }
+  bool strings(const json& j, const std::string& p, std::vector<std::string>& out) {
+    if (j.is_null()) return true;
+    if (!j.is_array()) return fail(p, "expected an array of strings");
+    for (const auto& s : j) {
+      if (!s.is_string()) return fail(p, "expected an array of strings");
+      out.push_back(s);
+    }
+    return true;
+  }
+  bool pairs(const json& j, const std::string& p,
+             std::vector<std::pair<std::string, std::string>>& out) {
+    if (j.is_null()) return true;
+    if (!j.is_object()) return fail(p, "expected an object of strings");
+    for (const auto& [k, v] : j.items())
+      out.emplace_back(k, v.is_string() ? v.get<std::string>() : v.dump());
+    return true;
+  }
+  bool actions(const json& j, const std::string& p, std::vector<TraceAction>& out) {
+    if (j.is_null()) return true;
+    if (!j.is_array()) return fail(p, "expected an array");
+    for (std::size_t i = 0; i < j.size(); ++i) {
+      const json& a = j[i];
+      if (!a.is_object() || !a.value("action", json()).is_string())
+        return fail(p + "/" + std::to_string(i), "an action entry needs \"action\"");
+      out.push_back({a["action"], a.value("id", -1), a.value("path", ""), a.value("status", "")});
+    }
+    return true;
+  }
+  bool tick(const json& j, const std::string& p, TraceTick& t) {
+    if (!j.is_object() || !j.contains("tick") || !j["tick"].is_number_integer())
+      return fail(p, "a tick needs an integer \"tick\"");
+    t.tick = j["tick"];
+    if (j.contains("time") && j["time"].is_number()) t.time = j["time"].get<double>();
+    auto status = parse_status(j.value("root", "IDLE"));
+    if (!status) return fail(p + "/root", "unknown status");
+    t.root = *status;
+    if (!strings(j.value("facts", json()), p + "/facts", t.facts) ||
+        !strings(j.value("orders", json()), p + "/orders", t.orders) ||
+        !strings(j.value("fired", json()), p + "/fired", t.fired) ||
+        !pairs(j.value("statuses", json()), p + "/statuses", t.statuses) ||
+        !pairs(j.value("variables", json()), p + "/variables", t.variables) ||
+        !actions(j.value("executed", json()), p + "/executed", t.executed) ||
+        !actions(j.value("gated", json()), p + "/gated", t.gated))
+      return false;
+    for (const auto& c : j.value("conflicts", json::array())) {
+      if (c.is_array() && c.size() == 2 && c[0].is_string() && c[1].is_string())
+        t.conflicts.emplace_back(c[0], c[1]);
+    }
+    const json nodes = j.value("nodes", json::array());
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      const json& n = nodes[i];
+      auto s = n.is_object() ? parse_status(n.value("status", "")) : std::nullopt;
+      if (!s)
+        return fail(p + "/nodes/" + std::to_string(i),
+                    "a node entry needs \"id\" and a \"status\"");
+      t.nodes.push_back({n.value("id", -1), n.value("path", ""), *s});
+    }
+    for (const auto& h : j.value("halted", json::array())) {
+      if (h.is_object()) t.halted.push_back({h.value("id", -1), h.value("path", "")});
+    }
+    t.error = j.value("error", "");
+    if (j.contains("extra")) t.extra = j["extra"];
+    return true;
+  }
+};
+
+}  // namespace
+
+json to_json(const Trace& trace) {
+  json nodes = json::array();
+  for (std::size_t i = 0; i < trace.nodes.size(); ++i) {
+    json n = {{"id", trace.nodes[i].id}, {"path", trace.nodes[i].path}};
+    if (i < trace.node_ids.size()) n["node"] = trace.node_ids[i];
+    nodes.push_back(n);
+  }
+  json ticks = json::array();
+  for (const auto& t : trace.ticks) ticks.push_back(tick_json(t));
+  json out = {{"format", "pdbt-trace"},   {"version", 1},   {"source", trace.source},
+              {"mission", trace.mission}, {"nodes", nodes}, {"ticks", ticks}};
+  out["result"] = {{"root", trace.ticks.empty() ? "IDLE" : to_string(trace.ticks.back().root)},
+                   {"ticks", trace.ticks.size()}};
+  if (!trace.extra.is_null()) out["extra"] = trace.extra;
+  return out;
+}
+
+logic::Result<Trace> read_trace(std::string_view text, const std::string& file) {
+  logic::Result<Trace> result;
+  json j;
+  auto parsed = detail::parse_located(text, file, result.diagnostics);
+  if (!parsed) return result;
+  j = std::move(*parsed);
+  detail::JsonLocator where(text, file);
+  Reader r{where, result.diagnostics};
+  if (!j.is_object() || j.value("format", "") != "pdbt-trace") {
+    r.fail("", "not a pdbt trace (expected \"format\": \"pdbt-trace\")");
+    return result;
+  }
+  if (j.value("version", 0) != 1) {
+    r.fail("/version", "unsupported trace version");
+    return result;
+  }
+  Trace t;
+  t.source = j.value("source", "");
+  t.mission = j.value("mission", "");
+  for (const auto& n : j.value("nodes", json::array())) {
+    if (!n.is_object()) continue;
+    t.nodes.push_back({n.value("id", -1), n.value("path", "")});
+    t.node_ids.push_back(n.value("node", ""));
+  }
+  const json ticks = j.value("ticks", json::array());
+  for (std::size_t i = 0; i < ticks.size(); ++i) {
+    TraceTick tick;
+    if (!r.tick(ticks[i], "/ticks/" + std::to_string(i), tick)) return result;
+    t.ticks.push_back(std::move(tick));
+  }
+  if (j.contains("extra")) t.extra = j["extra"];
+  result.value = std::move(t);
+  return result;
+}
+
+logic::Result<Trace> read_trace_file(const std::string& path) {
+  logic::Result<Trace> result;
+  auto text = detail::read_text(path, result.diagnostics);
+  if (!text) return result;
+  return read_trace(*text, path);
+}
+
+TraceRecorder::TraceRecorder(const LoadedMission& mission, std::string source)
+    : mission_(&mission) {
+  trace_.source = std::move(source);
+  trace_.mission = mission.mission.file;
+  for (std::size_t i = 0; i < mission.tree.nodes.size(); ++i) {
+    trace_.nodes.push_back({static_cast<int>(i), mission.tree.nodes[i].path});
+    trace_.node_ids.push_back(mission.tree.nodes[i].id);
+  }
+}
+
+TraceTick& TraceRecorder::record(int tick, const logic::Valuation& facts,
+                                 const logic::Evaluation& evaluation, const TickResult& result,
+                                 const TreeState& after) {
+  const LoadedMission& m = *mission_;
+  const auto& policies = m.policies;
+  const Tree& tree = m.tree;
+  TraceTick t;
+  t.tick = tick;
+  for (std::size_t a = 0; a < policies.atoms.size() && a < facts.size(); ++a) {
+    if (!facts[a]) continue;
+    bool order = a < m.dynamics.size() && m.dynamics[a] == Dynamics::Operator;
+    (order ? t.orders : t.facts).push_back(policies.atoms[a].name);
+  }
+  for (std::size_t p = 0; p < evaluation.fired.size(); ++p) {
+    if (evaluation.fired[p]) t.fired.push_back(policies.policies[p].name);
+  }
+  for (std::size_t a = 0; a < evaluation.status.size(); ++a)
+    t.statuses.emplace_back(policies.actions[a].name, logic::to_string(evaluation.status[a]));
+  for (const auto& [p, q] : evaluation.unresolved)
+    t.conflicts.emplace_back(policies.policies[static_cast<std::size_t>(p)].name,
+                             policies.policies[static_cast<std::size_t>(q)].name);
+  t.root = result.root;
+  auto path = [&](int id) { return tree.nodes[static_cast<std::size_t>(id)].path; };
+  for (const auto& e : result.events) t.nodes.push_back({e.node, path(e.node), e.status});
+  auto action_of = [&](int id) {
+    int a = tree.nodes[static_cast<std::size_t>(id)].leaf.performs;
+    return a >= 0 ? policies.actions[static_cast<std::size_t>(a)].name : std::string();
+  };
+  for (int id : result.executed) t.executed.push_back({action_of(id), id, path(id), ""});
+  for (int id : result.gated) {
+    int a = tree.nodes[static_cast<std::size_t>(id)].leaf.performs;
+    std::string status = a >= 0 && static_cast<std::size_t>(a) < evaluation.status.size()
+                             ? logic::to_string(evaluation.status[static_cast<std::size_t>(a)])
+                             : "";
+    t.gated.push_back({action_of(id), id, path(id), status});
+  }
+  for (int id : result.halted) t.halted.push_back({id, path(id)});
+  const std::size_t base = static_cast<std::size_t>(tree.status_words + tree.memory_words);
+  for (std::size_t i = 0; i < m.mission.variables.size(); ++i) {
+    const auto& v = m.mission.variables[i];
+    std::int32_t value = after.words[base + i];
+    t.variables.emplace_back(
+        v.name, !v.values.empty() && value >= 0 && static_cast<std::size_t>(value) < v.values.size()
+                    ? v.values[static_cast<std::size_t>(value)]
+                    : std::to_string(value));
+  }
+  t.error = result.error;
+  trace_.ticks.push_back(std::move(t));
+  return trace_.ticks.back();
+}
+
+}  // namespace pdbt::bt

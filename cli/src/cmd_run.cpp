@@ -1,0 +1,111 @@
+// `pdbt run MISSION --script S.json [--format text|json] [--trace-out FILE] [--nodes
+// all|leaves|none]`: runs the policy-gated tree under a script and prints every tick
+// (docs/mission-format.md). Exit 0: the run ended normally; 1: a tick hit a BT.CPP logic error or
+// never ended; 2: input.
+#include <CLI/CLI.hpp>
+#include <fstream>
+#include <iostream>
+
+#include "command.hpp"
+#include "pdbt/bt/mission.hpp"
+#include "pdbt/bt/run_script.hpp"
+#include "pdbt/bt/trace.hpp"
+
+namespace pdbt::cli {
+namespace {
+
+struct RunArgs {
+  std::string mission;
+  std::string script;
+  std::string format = "text";
+  std::string trace_out;
+  std::string nodes = "all";
+};
+
+void print(const std::vector<logic::Diagnostic>& diagnostics) {
+  for (const auto& d : diagnostics) std::cerr << logic::format(d) << "\n";
+}
+
+std::string joined(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& s : items) out += (out.empty() ? "" : " ") + s;
+  return out.empty() ? "-" : out;
+}
+
+void print_tick(const bt::TraceTick& t, const bt::Tree& tree, const std::string& nodes) {
+  std::cout << "tick " << t.tick << "  root " << bt::to_string(t.root) << "\n";
+  std::cout << "  facts: " << joined(t.facts) << "   orders: " << joined(t.orders) << "\n";
+  std::cout << "  fired: " << joined(t.fired) << "\n";
+  std::string statuses;
+  for (const auto& [a, s] : t.statuses) statuses += (statuses.empty() ? "" : " ") + a + "=" + s;
+  std::cout << "  statuses: " << (statuses.empty() ? "-" : statuses) << "\n";
+  for (const auto& [p, q] : t.conflicts) std::cout << "  conflict: " << p << " vs " << q << "\n";
+  for (const auto& e : t.executed)
+    std::cout << "  executed: " << e.action << " by " << e.path << "\n";
+  for (const auto& g : t.gated)
+    std::cout << "  gated: " << g.action << " (" << g.status << ") at " << g.path << "\n";
+  for (const auto& h : t.halted) std::cout << "  halted: " << h.path << "\n";
+  if (!t.variables.empty()) {
+    std::string vars;
+    for (const auto& [k, v] : t.variables) vars += (vars.empty() ? "" : " ") + k + "=" + v;
+    std::cout << "  variables: " << vars << "\n";
+  }
+  if (nodes != "none") {
+    for (const auto& n : t.nodes) {
+      if (nodes == "leaves" && tree.nodes[static_cast<std::size_t>(n.id)].child_count != 0)
+        continue;
+      std::cout << "    " << bt::to_string(n.status)
+                << std::string(9 - std::string(bt::to_string(n.status)).size(), ' ') << n.path
+                << "\n";
+    }
+  }
+  if (!t.error.empty()) std::cout << "  error: " << t.error << "\n";
+}
+
+int run(const RunArgs& args) {
+  auto mission = bt::load_mission(args.mission);
+  print(mission.diagnostics);
+  if (!mission.ok()) return kExitInput;
+  auto script = bt::load_run_script_file(args.script, *mission.value);
+  print(script.diagnostics);
+  if (!script.ok()) return kExitInput;
+  bt::Trace trace = bt::run_mission(*mission.value, **script.value);
+  if (!args.trace_out.empty()) {
+    std::ofstream out(args.trace_out);
+    if (!out) {
+      std::cerr << args.trace_out << ": error: cannot write the trace\n";
+      return kExitInput;
+    }
+    out << bt::to_json(trace).dump(2) << "\n";
+  }
+  if (args.format == "json") {
+    std::cout << bt::to_json(trace).dump(2) << "\n";
+  } else {
+    for (const auto& t : trace.ticks) print_tick(t, mission.value->tree, args.nodes);
+    const auto& last = trace.ticks.back();
+    std::cout << "run ended at tick " << last.tick << ": root " << bt::to_string(last.root) << "\n";
+  }
+  return !trace.ticks.empty() && !trace.ticks.back().error.empty() ? kExitFindings : kExitOk;
+}
+
+const CommandRegistration registration{
+    "run", "Run a mission's policy-gated tree under a script and print every tick",
+    [](CLI::App& app) {
+      auto args = std::make_shared<RunArgs>();
+      app.add_option("MISSION", args->mission, "mission file (.json)")->required();
+      app.add_option("--script", args->script,
+                     "run script: facts, orders and leaf outcomes per tick")
+          ->required();
+      app.add_option("--format", args->format, "output format")
+          ->check(CLI::IsMember({"text", "json"}))
+          ->capture_default_str();
+      app.add_option("--trace-out", args->trace_out,
+                     "also write the trace (docs/trace-format.md) to FILE");
+      app.add_option("--nodes", args->nodes, "which node returns to print in text")
+          ->check(CLI::IsMember({"all", "leaves", "none"}))
+          ->capture_default_str();
+      return [args] { return run(*args); };
+    }};
+
+}  // namespace
+}  // namespace pdbt::cli

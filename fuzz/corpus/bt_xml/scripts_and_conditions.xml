@@ -1,0 +1,1 @@
+<root BTCPP_format="4"><BehaviorTree ID="T"><Sequence><Script code="a := 1; b := a + 2"/><Repeat num_cycles="3"><ScriptCondition code="a == 1 && b != 2"/></Repeat><Go _while="a > 0" _onSuccess="a -= 1"/><Parallel success_count="-1" failure_count="1"><X/><Y/></Parallel></Sequence></BehaviorTree></root>
