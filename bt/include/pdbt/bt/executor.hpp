@@ -24,7 +24,8 @@
 //  * Effects of leaves that return SUCCESS are collected in TickResult::next_facts (atoms) and
 //    applied to mission variables in the state at the end of the tick: a condition ticked later
 //    in the same tick still sees the tick's facts.
-//  * The tick does not allocate once a TickResult has been used with the same tree.
+//  * The tick does not allocate once a TickResult has been used with the same tree (except a
+//    small buffer on ticks where a leaf with variable effects succeeds).
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -78,7 +79,7 @@ struct TickResult {
   Status root = Status::Idle;
   std::vector<TickEvent> events;        // every return of every ticked node
   std::vector<Status> returned;         // per node: its last return this tick, Idle if not ticked
-  std::vector<int> halted;              // nodes halted while RUNNING this tick
+  std::vector<int> halted;              // leaves halted while RUNNING this tick
   std::vector<int> gated;               // action nodes the policy gate stopped this tick
   std::vector<int> executed;            // leaves performing an action that ran (RUNNING/SUCCESS)
   std::vector<std::uint8_t> executing;  // per action: performed (RUNNING or SUCCESS) this tick
