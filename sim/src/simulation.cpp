@@ -144,7 +144,7 @@ Simulation::Impl::Impl(const MissionModel& m, const SimConfig& c, SimResult& res
   std::sort(motion_actions.begin(), motion_actions.end());
   motion_actions.erase(std::unique(motion_actions.begin(), motion_actions.end()),
                        motion_actions.end());
-  if (m.loaded) recorder.emplace(*m.loaded, "sim");
+  if (m.loaded && c.record_trace) recorder.emplace(*m.loaded, "sim");
   auto gate = std::make_unique<MotionGateMonitor>(m.world->robot);
   gate_monitor = gate.get();
   if (m.properties) {

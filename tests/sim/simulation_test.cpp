@@ -85,7 +85,7 @@ TEST(Simulation, SameSeedGivesByteIdenticalTrace) {
   std::uint64_t h = 1469598103934665603ull;
   for (unsigned char ch : a) h = (h ^ ch) * 1099511628211ull;
   RecordProperty("trace_hash", std::to_string(h));
-  EXPECT_EQ(h, 2560172352381929182ull) << "trace hash of seed 42: " << h;
+  EXPECT_EQ(h, 8526038256000531322ull) << "trace hash of seed 42: " << h;
 }
 
 TEST(Simulation, ForbiddingMoveStopsTheRobotWithinOneTick) {

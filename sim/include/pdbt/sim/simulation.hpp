@@ -56,6 +56,7 @@ struct SimConfig {
   double time_limit_s = 900.0;  // simulation time limit (s)
   bool repeat = false;          // tick the tree afresh after SUCCESS/FAILURE until the limit
   bool spawn = true;            // draw the spawn areas' objects from the seed
+  bool record_trace = true;     // build the shared trace (campaigns switch it off)
 };
 
 /// The record of one tree tick.
