@@ -78,16 +78,27 @@ void add(Run& run, Finding::Kind kind, int p, std::string message) {
 struct Evidence {
   std::vector<bool> fires, not_redundant, not_shadowed;
   std::vector<std::vector<int>> affected;
+  std::vector<int> open;  // policies some question is still open for; shrinks as models come
 
   explicit Evidence(const Run& run)
       : fires(run.set.policies.size()),
         not_redundant(run.set.policies.size()),
         not_shadowed(run.set.policies.size()),
-        affected(run.set.policies.size()) {}
+        affected(run.set.policies.size()) {
+    for (std::size_t q = 0; q < run.set.policies.size(); ++q) {
+      const auto& policy = run.set.policies[q];
+      // A literal nothing can defeat keeps the policy from ever being shadowed.
+      for (const auto& lit : policy.head) {
+        if (run.encoding.potential_defeaters(lit.action, kind_of(lit), policy.level).empty()) {
+          not_shadowed[q] = true;
+        }
+      }
+      open.push_back(static_cast<int>(q));
+    }
+  }
 
   void examine_model(const Run& run) {
-    const std::size_t n = run.set.policies.size();
-    std::vector<std::int8_t> atoms(run.set.atoms.size(), -1), fired(n, -1);
+    std::vector<std::int8_t> atoms(run.set.atoms.size(), -1), fired(run.set.policies.size(), -1);
     auto atom = [&](int a) {
       auto& v = atoms[static_cast<std::size_t>(a)];
       if (v < 0) v = run.solver.model_atom(run.encoding.vocabulary_atom(a)) ? 1 : 0;
@@ -99,26 +110,30 @@ struct Evidence {
         v = evaluate(run.set.policies[static_cast<std::size_t>(q)].condition, atom) ? 1 : 0;
       return v == 1;
     };
-    for (std::size_t q = 0; q < n; ++q) {
-      int policy = static_cast<int>(q);
-      if (!fires_now(policy)) continue;
-      fires[q] = true;
-      if (!not_redundant[q]) {
-        if (affected[q].empty()) affected[q] = affected_actions(run, policy);
-        for (int z : affected[q]) {
-          if (run.encoding.status_in(z, fires_now) !=
-              run.encoding.status_in(z, fires_now, policy)) {
-            not_redundant[q] = true;
-            break;
+    std::size_t kept = 0;
+    for (int policy : open) {
+      auto q = static_cast<std::size_t>(policy);
+      if (fires_now(policy)) {
+        fires[q] = true;
+        if (!not_redundant[q]) {
+          if (affected[q].empty()) affected[q] = affected_actions(run, policy);
+          for (int z : affected[q]) {
+            if (run.encoding.status_in(z, fires_now) !=
+                run.encoding.status_in(z, fires_now, policy)) {
+              not_redundant[q] = true;
+              break;
+            }
           }
         }
+        const auto& head = run.set.policies[q].head;
+        for (std::size_t i = 0; !not_shadowed[q] && i < head.size(); ++i) {
+          if (!run.encoding.defeater_in(policy, static_cast<int>(i), fires_now))
+            not_shadowed[q] = true;
+        }
       }
-      const auto& head = run.set.policies[q].head;
-      for (std::size_t i = 0; !not_shadowed[q] && i < head.size(); ++i) {
-        if (!run.encoding.defeater_in(policy, static_cast<int>(i), fires_now))
-          not_shadowed[q] = true;
-      }
+      if (!(fires[q] && not_redundant[q] && not_shadowed[q])) open[kept++] = policy;
     }
+    open.resize(kept);
   }
 };
 }  // namespace
