@@ -152,14 +152,12 @@ TraceStep make_step(const McModel& model, const std::vector<std::int32_t>& state
   step.any_conflict = sit.any_conflict;
   step.choices = *t.choices;
   // The full executor answer for this choice: tick the bt/ executor again, replaying it.
-  const bt::Tree& tree = *model.spec().tree;
   bt::TreeState ts;
   ts.words.assign(state.begin(), state.begin() + model.layout().tree_words);
   ChoiceOracle oracle(step.choices);
   bt::TickInput in{&step.facts, &step.statuses, &oracle};
   model.executor().tick(ts, in, step.result);
-  auto bb = ts.words.begin() + tree.status_words + tree.memory_words;
-  step.blackboard.assign(bb, ts.words.end());
+  step.after = std::move(ts);
   return step;
 }
 }  // namespace
@@ -176,6 +174,13 @@ std::optional<Counterexample> rebuild_trace(const McModel& model,
                               : t.next && *t.next == path[i + 1];
       if (!match) return true;
       trace.steps.push_back(make_step(model, path[i], t));
+      if (final_step) {
+        const auto& p = model.spec().properties->properties[static_cast<std::size_t>(property)];
+        bt::PropertyScope scope;
+        scope.policies = model.spec().policies;
+        scope.tree = model.spec().tree;
+        trace.cause = bt::explain(p, *t.view, scope, outcome);
+      }
       trace.steps.back().tick = static_cast<int>(i) + 1;
       found = true;
       return false;

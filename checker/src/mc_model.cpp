@@ -3,6 +3,7 @@
 #include "pdbt/checker/mc_model.hpp"
 
 #include <algorithm>
+#include <tuple>
 
 namespace pdbt::checker {
 
@@ -15,17 +16,6 @@ McSpec spec_of(const bt::LoadedMission& mission, const bt::PropertySet& properti
   spec.repeat = mission.mission.repeat;
   return spec;
 }
-
-struct McModel::Successor {
-  std::vector<std::int32_t> tree_words;
-  std::vector<bt::Status> returned;
-  std::vector<bool> executing;
-  std::uint64_t next_facts = 0;
-  bt::Status root = bt::Status::Idle;
-  bool ok = true;
-  std::string error;
-  std::vector<bt::OracleChoice> choices;
-};
 
 namespace {
 constexpr std::uint64_t bit(int i) {
@@ -81,6 +71,13 @@ McModel::McModel(const McSpec& spec)
   l.tick_cap = tick_cap(*spec.properties);
   l.words = l.tick_word + 1;
   tree_relevant_ = atoms_read_by(*spec.tree);
+  for (const auto& p : spec.properties->properties) {
+    for (const bt::Formula* f : {&p.formula, &p.response}) {
+      for (const auto& node : f->nodes) {
+        if (node.op == bt::FormulaOp::Atom) property_atoms_ |= bit(node.index);
+      }
+    }
+  }
 }
 
 logic::Result<std::shared_ptr<McModel>> McModel::create(const McSpec& spec) {
@@ -165,6 +162,36 @@ void McModel::successors_for(const std::vector<std::int32_t>& state, std::uint64
   executor_ticks_ += out.size();
 }
 
+const std::vector<McModel::Choice>& McModel::choices(std::uint64_t base, std::uint64_t open) const {
+  auto key = std::make_pair(base, open);
+  auto it = choice_cache_.find(key);
+  if (it != choice_cache_.end()) return it->second;
+  std::vector<int> bits;
+  for (int i = 0; i < 64; ++i) {
+    if ((open >> i) & 1) bits.push_back(i);
+  }
+  // Valuations that agree on every atom the tree, the properties or the next state look at,
+  // and on the policy statuses, give identical transitions: keep one of each (a quotient, not
+  // an approximation).
+  const std::uint64_t observable = tree_relevant_ | persistent_mask_ | property_atoms_;
+  std::vector<Choice> out;
+  std::vector<std::tuple<std::uint64_t, std::uint64_t, bool>> seen;
+  const std::uint64_t combinations = std::uint64_t{1} << bits.size();
+  for (std::uint64_t m = 0; m < combinations; ++m) {
+    std::uint64_t v = base;
+    for (std::size_t j = 0; j < bits.size(); ++j) {
+      if ((m >> j) & 1) v |= bit(bits[j]);
+    }
+    const Situation& sit = situation(v);
+    if (!sit.valid) continue;
+    auto signature = std::make_tuple(v & observable, sit.status_key, sit.any_conflict);
+    if (std::find(seen.begin(), seen.end(), signature) != seen.end()) continue;
+    seen.push_back(signature);
+    out.push_back({v, &sit, facts_of(v)});
+  }
+  return choice_cache_.emplace(key, std::move(out)).first->second;
+}
+
 bool McModel::for_each_transition(const std::vector<std::int32_t>& state,
                                   const std::function<bool(const McTransition&)>& visit) const {
   const McLayout& l = layout_;
@@ -172,66 +199,57 @@ bool McModel::for_each_transition(const std::vector<std::int32_t>& state,
   const bool first = tick == 0;
   const int view_tick = std::min(tick + 1, l.tick_cap);
   // Which atoms the environment may choose this tick; the others keep their stored value.
-  std::uint64_t base = 0;
-  std::vector<int> open;
+  std::uint64_t base = 0, open = 0;
   for (std::size_t a = 0; a < spec_.dynamics.size(); ++a) {
-    int i = static_cast<int>(a);
-    auto stored = [&] {
+    const int i = static_cast<int>(a);
+    bool stored = false;
+    if ((persistent_mask_ >> i) & 1) {
       auto it = std::find(l.persistent_atoms.begin(), l.persistent_atoms.end(), i);
-      return state[static_cast<std::size_t>(l.persistent_begin +
-                                            (it - l.persistent_atoms.begin()))] != 0;
-    };
+      stored =
+          state[static_cast<std::size_t>(l.persistent_begin + (it - l.persistent_atoms.begin()))] !=
+          0;
+    }
     switch (spec_.dynamics[a]) {
       case Dynamics::Free:
       case Dynamics::Operator:
-        open.push_back(i);
+        open |= bit(i);
         break;
       case Dynamics::Sticky:
-        if (first || !stored())
-          open.push_back(i);
-        else
-          base |= bit(i);
+        (first || !stored ? open : base) |= bit(i);
         break;
       case Dynamics::Fixed:
         if (first)
-          open.push_back(i);
-        else if (stored())
+          open |= bit(i);
+        else if (stored)
           base |= bit(i);
         break;
       case Dynamics::Never:
-        if (!first && stored()) base |= bit(i);
+        if (!first && stored) base |= bit(i);
         break;
     }
   }
-  // Valuations that agree on what the tree reads, on persistent atoms and on the statuses give
+  // Choices that agree on what the tree reads, on persistent atoms and on the statuses give
   // the same ticks: run the executor once per such group.
   const std::uint64_t key_mask = tree_relevant_ | persistent_mask_;
-  std::vector<std::pair<std::pair<std::uint64_t, std::uint64_t>, std::vector<Successor>>> groups;
-  std::vector<bool> facts;
-  bt::MonitorState monitor;
-  bt::MonitorResult outcomes;
-  std::vector<std::int32_t> next(static_cast<std::size_t>(l.words));
-  const std::uint64_t combinations = std::uint64_t{1} << open.size();
-  for (std::uint64_t m = 0; m < combinations; ++m) {
-    std::uint64_t v = base;
-    for (std::size_t j = 0; j < open.size(); ++j) {
-      if ((m >> j) & 1) v |= bit(open[j]);
-    }
-    const Situation& sit = situation(v);
-    if (!sit.valid) continue;
+  groups_.clear();
+  bt::MonitorState& monitor = monitor_scratch_;
+  bt::MonitorResult& outcomes = outcome_scratch_;
+  std::vector<std::int32_t>& next = next_scratch_;
+  next.assign(static_cast<std::size_t>(l.words), 0);
+  for (const Choice& choice : choices(base, open)) {
+    const std::uint64_t v = choice.valuation;
+    const Situation& sit = *choice.situation;
     std::pair<std::uint64_t, std::uint64_t> key{v & key_mask, sit.status_key};
-    auto group =
-        std::find_if(groups.begin(), groups.end(), [&](auto& g) { return g.first == key; });
-    if (group == groups.end()) {
-      groups.emplace_back(key, std::vector<Successor>{});
-      group = groups.end() - 1;
-      successors_for(state, v, sit, group->second);
+    std::size_t g = 0;
+    while (g < groups_.size() && groups_[g].first != key) ++g;
+    if (g == groups_.size()) {
+      groups_.emplace_back(key, std::vector<Successor>{});
+      successors_for(state, v, sit, groups_[g].second);
     }
-    facts = facts_of(v);
-    for (const Successor& s : group->second) {
+    for (const Successor& s : groups_[g].second) {
       bt::TickView view;
       view.tick = view_tick;
-      view.facts = &facts;
+      view.facts = &choice.facts;
       view.statuses = &sit.statuses;
       view.any_conflict = sit.any_conflict;
       view.executing = &s.executing;
@@ -262,6 +280,7 @@ bool McModel::for_each_transition(const std::vector<std::int32_t>& state,
       t.tick_ok = s.ok;
       t.tick_error = &s.error;
       t.last = last;
+      t.view = &view;
       t.monitor = &outcomes;
       t.next = last ? nullptr : &next;
       if (!visit(t)) return false;

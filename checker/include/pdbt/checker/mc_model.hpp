@@ -73,6 +73,7 @@ struct McTransition {
   bool tick_ok = true;  // the tick terminated without an executor error
   const std::string* tick_error = nullptr;
   bool last = false;                                // the run ends with this tick (no successor)
+  const bt::TickView* view = nullptr;               // what the properties saw
   const bt::MonitorResult* monitor = nullptr;       // per property outcome of this tick
   const std::vector<std::int32_t>* next = nullptr;  // successor state (nullptr when last)
 };
@@ -100,7 +101,9 @@ class McModel {
   std::vector<std::int32_t> initial_state() const;
 
   /// Calls `visit` for every transition from `state` (every allowed valuation × every oracle
-  /// answer sequence); stops when `visit` returns false. Returns false when stopped.
+  /// answer sequence; valuations indistinguishable by the tree, the properties, the statuses
+  /// and the next state are visited once); stops when `visit` returns false. Returns false when
+  /// stopped. Not reentrant: `visit` must not call it on the same model.
   bool for_each_transition(const std::vector<std::int32_t>& state,
                            const std::function<bool(const McTransition&)>& visit) const;
 
@@ -113,7 +116,29 @@ class McModel {
 
  private:
   explicit McModel(const McSpec& spec);
-  struct Successor;
+  struct Successor {  // one executor tick of a group
+    std::vector<std::int32_t> tree_words;
+    std::vector<bt::Status> returned;
+    std::vector<bool> executing;
+    std::uint64_t next_facts = 0;
+    bt::Status root = bt::Status::Idle;
+    bool ok = true;
+    std::string error;
+    std::vector<bt::OracleChoice> choices;
+  };
+  /// One environment choice: a valid valuation, representative of all valuations with the
+  /// same observable signature.
+  struct Choice {
+    std::uint64_t valuation;
+    const Situation* situation;
+    std::vector<bool> facts;
+  };
+  struct PairHash {
+    std::size_t operator()(const std::pair<std::uint64_t, std::uint64_t>& p) const {
+      return std::hash<std::uint64_t>()(p.first * 0x9e3779b97f4a7c15ull ^ p.second);
+    }
+  };
+  const std::vector<Choice>& choices(std::uint64_t base, std::uint64_t open) const;
   void successors_for(const std::vector<std::int32_t>& state, std::uint64_t valuation,
                       const Situation& situation, std::vector<Successor>& out) const;
 
@@ -122,6 +147,15 @@ class McModel {
   bt::Executor executor_;
   std::uint64_t tree_relevant_ = 0;  // atoms the tree reads (conditions, scripts)
   std::uint64_t persistent_mask_ = 0;
+  std::uint64_t property_atoms_ = 0;  // atoms some property formula reads
+  mutable std::unordered_map<std::pair<std::uint64_t, std::uint64_t>, std::vector<Choice>, PairHash>
+      choice_cache_;
+  // Scratch buffers of for_each_transition (a model is used by one thread at a time).
+  mutable std::vector<std::pair<std::pair<std::uint64_t, std::uint64_t>, std::vector<Successor>>>
+      groups_;
+  mutable bt::MonitorState monitor_scratch_;
+  mutable bt::MonitorResult outcome_scratch_;
+  mutable std::vector<std::int32_t> next_scratch_;
   mutable std::unordered_map<std::uint64_t, Situation> situations_;
   mutable std::uint64_t executor_ticks_ = 0;
   logic::Evaluator evaluator_;

@@ -23,7 +23,7 @@ struct TraceStep {
   bool any_conflict = false;
   std::vector<bt::OracleChoice> choices;  // the oracle's answers (leaf outcomes, gates)
   bt::TickResult result;                  // events, returns, executed actions, effects
-  std::vector<std::int32_t> blackboard;   // after the tick
+  bt::TreeState after;                    // the tree state after the tick
 };
 
 struct Counterexample {
