@@ -14,6 +14,7 @@
 #include "pdbt/checker/mc_explicit.hpp"
 #include "pdbt/checker/mc_model.hpp"
 #include "pdbt/checker/mc_trace.hpp"
+#include "pdbt/checker/symbolic.hpp"
 
 namespace pdbt::cli {
 namespace {
@@ -135,16 +136,21 @@ int run_verify(const VerifyArgs& args) {
     }
     return kExitInput;
   }
-  if (args.engine != "auto" && args.engine != "explicit") {
-    std::cerr << args.mission << ": error: engine '" << args.engine
-              << "' is not available in this build (use --engine explicit)\n";
-    return kExitInput;
+  checker::McResult result;
+  if (args.engine == "bmc" || args.engine == "kind") {
+    checker::SymbolicOptions symbolic;
+    symbolic.engine =
+        args.engine == "kind" ? checker::SymbolicEngine::Kind : checker::SymbolicEngine::Bmc;
+    if (args.depth > 0) symbolic.depth = args.depth;
+    result = checker::verify_symbolic(**model.value, symbolic);
+  } else {
+    // auto = explicit: exact and shortest traces; the Z3 engines are asked for explicitly.
+    checker::ExplicitOptions options;
+    options.max_states = args.max_states;
+    options.max_memory_mb = args.max_memory_mb;
+    options.max_depth = args.depth;
+    result = checker::check_explicit(**model.value, options);
   }
-  checker::ExplicitOptions options;
-  options.max_states = args.max_states;
-  options.max_memory_mb = args.max_memory_mb;
-  options.max_depth = args.depth;
-  checker::McResult result = checker::check_explicit(**model.value, options);
 
   for (std::size_t i = 0; i < result.properties.size(); ++i) {
     const auto& p = properties.value->properties[i];
