@@ -11,11 +11,7 @@ namespace pdbt::checker::detail {
 
 struct Run {
   Run(const logic::PolicySet& s, const CheckOptions& o, Solver& reused)
-      : set(s),
-        options(o),
-        solver(reused),
-        encoding(solver, s),
-        evaluator(s) {}
+      : set(s), options(o), solver(reused), encoding(solver, s), evaluator(s) {}
 
   const logic::PolicySet& set;
   CheckOptions options;

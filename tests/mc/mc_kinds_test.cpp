@@ -186,8 +186,7 @@ TEST(McObligation, UndischargedObligationIsFoundWithTheShortestTrace) {
   // Talking happens only in the fallback's second branch, after `move` failed.
   TestMission m(kPolicies, R"(<Fallback><X name="A"/><X name="T"/></Fallback>)",
                 {{"A", act("move", bt::mask_of(bt::Status::Running))}, {"T", act("talk", kRS)}},
-                kFree,
-                {respond("talk-within-1", "b", "executing(talk)", 1)},
+                kFree, {respond("talk-within-1", "b", "executing(talk)", 1)},
                 {false, true, false, false, 2});
   ASSERT_TRUE(m.ok);
   int ticks = 0;

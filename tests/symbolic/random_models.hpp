@@ -26,10 +26,10 @@ struct ModelShape {
   int policies = 3;
   int max_depth = 3;
   int max_children = 3;
-  bool scripts = true;  // blackboard scripts and pre/post-conditions
-  bool nav2 = true;     // Nav2 controls and decorators
-  bool timers = true;   // Delay, Timeout, Sleep
-  int leaf_bias = 45;   // percent chance that a node below the root is a leaf
+  bool scripts = true;   // blackboard scripts and pre/post-conditions
+  bool nav2 = true;      // Nav2 controls and decorators
+  bool timers = true;    // Delay, Timeout, Sleep
+  int leaf_bias = 45;    // percent chance that a node below the root is a leaf
   bool bounded = false;  // no num_cycles/num_attempts = -1 (their counters grow forever)
 };
 
