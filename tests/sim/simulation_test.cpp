@@ -76,16 +76,23 @@ TEST(Simulation, SameSeedGivesByteIdenticalTrace) {
   auto m = load(
       variant("first_minute", [](nlohmann::json& j) { j["simulation"]["time_limit_s"] = 60; }));
   ASSERT_TRUE(m);
-  std::string a = trace_json(run(*m, 42, true), m->world, 42).dump();
-  std::string b = trace_json(run(*m, 42, true), m->world, 42).dump();
+  // The trace names the mission file, which the test writes below the build folder: pin the
+  // behaviour, not where the checkout happens to live.
+  auto located_here = [&](std::uint64_t seed) {
+    nlohmann::json j = trace_json(run(*m, seed, true), m->world, seed);
+    j["mission"] = "first_minute.json";
+    return j.dump();
+  };
+  std::string a = located_here(42);
+  std::string b = located_here(42);
   EXPECT_EQ(a, b);
-  std::string c = trace_json(run(*m, 43, true), m->world, 43).dump();
+  std::string c = located_here(43);
   EXPECT_NE(a, c);
   // Pinned: a change here means the physics, sensing, skills or trace changed behaviour.
   std::uint64_t h = 1469598103934665603ull;
   for (unsigned char ch : a) h = (h ^ ch) * 1099511628211ull;
   RecordProperty("trace_hash", std::to_string(h));
-  EXPECT_EQ(h, 8526038256000531322ull) << "trace hash of seed 42: " << h;
+  EXPECT_EQ(h, 10696755410961376731ull) << "trace hash of seed 42: " << h;
 }
 
 TEST(Simulation, ForbiddingMoveStopsTheRobotWithinOneTick) {
