@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "executor_context.hpp"
+#include "pdbt/bt/parallel_threshold.hpp"
 
 namespace pdbt::bt::detail {
 namespace {
@@ -80,16 +81,12 @@ Status reactive(Context& c, int n, bool sequence) {
   return all_skipped ? Status::Skipped : (sequence ? Status::Success : Status::Failure);
 }
 
-int threshold(int raw, int size) {
-  return raw < 0 ? std::max(size + raw + 1, 0) : raw;
-}
-
 Status parallel(Context& c, int n) {
   const Node& nd = c.node(n);
   std::int32_t* m = c.mem(n);  // [0] successes, [1] failures, [2..] completed flags
   const int size = nd.child_count;
-  const int need = threshold(nd.params[0], size);
-  const int max_fail = threshold(nd.params[1], size);
+  const int need = parallel_threshold(nd.params[0], size);
+  const int max_fail = parallel_threshold(nd.params[1], size);
   if (size < need)
     return c.fail(n, "Parallel: fewer children than success_count, can never succeed");
   if (size < max_fail)
@@ -136,7 +133,7 @@ Status parallel_all(Context& c, int n) {
   const Node& nd = c.node(n);
   std::int32_t* m = c.mem(n);  // [0] failures, [1..] completed flags
   const int size = nd.child_count;
-  const int max_fail = threshold(nd.params[0], size);
+  const int max_fail = parallel_threshold(nd.params[0], size);
   if (size < max_fail)
     return c.fail(n, "ParallelAll: fewer children than max_failures, can never fail");
   c.set_status(n, Status::Running);

@@ -3,6 +3,7 @@
 // return is recorded under its guard with ret(); guards of different returns are disjoint.
 #include <algorithm>
 
+#include "pdbt/bt/parallel_threshold.hpp"
 #include "symbolic_encoder.hpp"
 
 namespace pdbt::checker::symbolic {
@@ -111,17 +112,11 @@ Expr TickEncoder::reactive(int n, const Expr& g, bool sequence) {
   return result;
 }
 
-namespace {
-int threshold(int raw, int size) {
-  return raw < 0 ? std::max(size + raw + 1, 0) : raw;
-}
-}  // namespace
-
 Expr TickEncoder::parallel(int n, const Expr& g) {
   const bt::Node& nd = node(n);
   const int size = nd.child_count;
-  const int need = threshold(nd.params[0], size);
-  const int max_fail = threshold(nd.params[1], size);
+  const int need = bt::parallel_threshold(nd.params[0], size);
+  const int max_fail = bt::parallel_threshold(nd.params[1], size);
   if (size < need || size < max_fail) {
     fail(g);
     return status(Status::Failure);
@@ -165,7 +160,7 @@ Expr TickEncoder::parallel(int n, const Expr& g) {
 Expr TickEncoder::parallel_all(int n, const Expr& g) {
   const bt::Node& nd = node(n);
   const int size = nd.child_count;
-  const int max_fail = threshold(nd.params[0], size);
+  const int max_fail = bt::parallel_threshold(nd.params[0], size);
   if (size < max_fail) {
     fail(g);
     return status(Status::Failure);
