@@ -11,6 +11,7 @@
 
 #include "command.hpp"
 #include "mission_report.hpp"
+#include "pdbt/bt/lint.hpp"
 #include "pdbt/bt/trace.hpp"
 #include "pdbt/checker/checker.hpp"
 #include "pdbt/checker/mc_explicit.hpp"
@@ -81,6 +82,33 @@ void run_policy_check(MissionRun& run, const logic::PolicySet& policies) {
                std::to_string(result.conflicts.size()) + " conflicts/overrides, " +
                std::to_string(result.findings.size()) + " findings, " +
                std::to_string(result.stats.queries) + " Z3 queries");
+}
+
+// Lint findings are warnings about the tree's design (e.g. two children of a reactive node
+// that can both be RUNNING); they are reported, and only a tree that does not load fails.
+void run_lint(MissionRun& run, const bt::LoadedMission& loaded) {
+  auto start = std::chrono::steady_clock::now();
+  bt::LintOptions options;
+  options.policies = &loaded.policies;
+  options.mission_keys = static_cast<int>(loaded.mission.variables.size());
+  std::vector<bt::LintFinding> findings = bt::lint_tree(loaded.document, loaded.tree, options);
+  json diagnostics = json::array();
+  bool load_error = false;
+  for (const auto& f : findings) {
+    const logic::Diagnostic& d = f.diagnostic;
+    bool error = d.severity == logic::Severity::Error;
+    load_error = load_error || error;
+    diagnostics.push_back({{"rule", f.rule},
+                           {"severity", error ? "error" : "warning"},
+                           {"location", d.location.file + ":" + std::to_string(d.location.line) +
+                                            ":" + std::to_string(d.location.column)},
+                           {"message", d.message + " [" + f.rule + "]"}});
+  }
+  run.report["lint"] = {{"diagnostics", diagnostics}};
+  std::string verdict = load_error ? "failed" : findings.empty() ? "clean" : "warning";
+  run.step("tree lint", verdict, ms_since(start),
+           std::to_string(loaded.tree.nodes.size()) + " nodes, " + std::to_string(findings.size()) +
+               " findings");
 }
 
 void run_model_checking(MissionRun& run, const bt::LoadedMission& loaded,
@@ -216,6 +244,7 @@ int run_mission(const MissionArgs& args) {
   run.report["steps"] = json::array();
   run.report["log"] = json::array();
   run_policy_check(run, mission.loaded.policies);
+  run_lint(run, mission.loaded);
   run_model_checking(run, mission.loaded, mission.properties);
   run_simulation(run, mission);
   return write_and_print(run);
