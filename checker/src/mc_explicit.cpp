@@ -1,8 +1,11 @@
 // Breadth-first explicit-state search (mc_explicit.hpp).
 #include "pdbt/checker/mc_explicit.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <map>
 
+#include "mc_pass.hpp"
 #include "pdbt/checker/mc_store.hpp"
 
 namespace pdbt::checker {
@@ -39,69 +42,112 @@ std::vector<std::vector<std::int32_t>> path_to(const StateStore& store, std::uin
 bool decided_by_finding(const bt::Property& p) {
   return p.form != bt::PropertyForm::Reachable;
 }
-}  // namespace
 
-McResult check_explicit(const McModel& model, const ExplicitOptions& options) {
-  using Clock = std::chrono::steady_clock;
-  const auto start = Clock::now();
-  const auto& properties = model.spec().properties->properties;
-  const std::size_t n = properties.size();
-  StateStore store(model.layout().words);
-  std::vector<Finding> findings(n);
-  std::size_t open_properties = n;
-  McResult result;
-  McStats& stats = result.stats;
-  stats.engine = "explicit";
-
-  store.insert(model.initial_state(), StateStore::kNone);
-  std::uint32_t cursor = 0, level_end = 1;
-  int depth = 0;
-  std::vector<std::int32_t> state;
-  while (cursor < store.size() && open_properties > 0) {
-    if (cursor == level_end) {
-      ++depth;
-      level_end = store.size();
-      if (options.max_depth > 0 && depth >= options.max_depth) break;
-    }
-    store.get(cursor, state);
-    const std::uint32_t parent = cursor++;
-    model.for_each_transition(state, [&](const McTransition& t) {
-      ++stats.transitions;
-      for (std::size_t i = 0; i < n; ++i) {
-        if (findings[i].found || t.monitor->outcomes[i] == bt::TickOutcome::None) continue;
-        findings[i] = {true, parent, depth + 1};
-        --open_properties;
-      }
-      if (t.next) store.insert(*t.next, parent);
-      return true;
-    });
-    if (options.max_states > 0 && store.size() >= options.max_states) {
-      stats.stop_reason = "stopped after " + std::to_string(store.size()) +
-                          " states (--max-states " + std::to_string(options.max_states) + ")";
-      break;
-    }
-    if (options.max_memory_mb > 0 && store.bytes() > options.max_memory_mb * 1024 * 1024) {
-      stats.stop_reason = "stopped at " + std::to_string(store.bytes() >> 20) +
-                          " MB of state store (--max-memory " +
-                          std::to_string(options.max_memory_mb) + ")";
-      break;
+// The passes: every always/reachable property together, then one per respond property.
+std::vector<std::vector<int>> plan_passes(const bt::PropertySet& properties, bool split) {
+  std::vector<std::vector<int>> passes(1);
+  for (std::size_t i = 0; i < properties.properties.size(); ++i) {
+    const bool respond = properties.properties[i].form == bt::PropertyForm::Respond;
+    if (split && respond) {
+      passes.push_back({static_cast<int>(i)});
+    } else {
+      passes.front().push_back(static_cast<int>(i));
     }
   }
-  const bool complete = cursor >= store.size() && stats.stop_reason.empty();
-  stats.complete = complete;
-  stats.depth = complete ? depth : std::max(0, depth - 1);
-  // With all properties decided early the search stops; its verdicts are still exact.
-  const bool bounded = !complete && stats.stop_reason.empty() && open_properties > 0;
+  if (passes.front().empty()) passes.erase(passes.begin());
+  return passes;
+}
 
-  for (std::size_t i = 0; i < n; ++i) {
-    const bt::Property& p = properties[i];
-    PropertyResult& r = result.properties.emplace_back();
+std::optional<Counterexample> rebuild_pass_trace(const McModel& model,
+                                                 const std::vector<int>& properties,
+                                                 const std::vector<std::vector<std::int32_t>>& path,
+                                                 int property, bt::TickOutcome outcome);
+
+// The BFS of one pass: records findings, fills the pass's results and stats.
+class PassSearch final : public detail::PassVisitor {
+ public:
+  PassSearch(const McModel& model, std::vector<int> properties, const ExplicitOptions& options)
+      : model_(model),
+        pass_(model, std::move(properties)),
+        store_(pass_.words()),
+        options_(options) {}
+
+  void run(McResult& result) {
+    const auto start = std::chrono::steady_clock::now();
+    const auto& all = model_.spec().properties->properties;
+    McPassStats& stats = stats_;
+    for (int p : pass_.properties())
+      stats.properties.push_back(all[static_cast<std::size_t>(p)].name);
+    std::size_t open = pass_.properties().size();
+    store_.insert(pass_.initial_state(), StateStore::kNone);
+    std::uint32_t cursor = 0, level_end = 1;
+    std::vector<std::int32_t> state;
+    while (cursor < store_.size() && open > 0) {
+      if (cursor == level_end) {
+        ++depth_;
+        level_end = store_.size();
+        if (options_.max_depth > 0 && depth_ >= options_.max_depth) break;
+      }
+      store_.get(cursor, state);
+      parent_ = cursor++;
+      decided_.clear();
+      pass_.expand(state, *this);
+      for (int p : decided_) {
+        pass_.retire(p);
+        --open;
+      }
+      if (options_.max_states > 0 && store_.size() >= options_.max_states) {
+        stats.stop_reason = "stopped after " + std::to_string(store_.size()) +
+                            " states (--max-states " + std::to_string(options_.max_states) + ")";
+        break;
+      }
+      if (options_.max_memory_mb > 0 && store_.bytes() > options_.max_memory_mb * 1024 * 1024) {
+        stats.stop_reason = "stopped at " + std::to_string(store_.bytes() >> 20) +
+                            " MB of state store (--max-memory " +
+                            std::to_string(options_.max_memory_mb) + ")";
+        break;
+      }
+    }
+    const bool complete = cursor >= store_.size() && stats.stop_reason.empty();
+    // With all properties decided early the search stops; its verdicts are still exact.
+    const bool bounded = !complete && stats.stop_reason.empty() && open > 0;
+    for (int i : pass_.properties())
+      verdict(i, complete, bounded, result.properties[static_cast<std::size_t>(i)]);
+    stats.complete = complete;
+    stats.depth = complete ? depth_ : std::max(0, depth_ - 1);
+    stats.states = store_.size();
+    stats.transitions = pass_.transitions();
+    stats.executor_ticks = pass_.executor_ticks();
+    stats.store_bytes = store_.bytes();
+    stats.bytes_per_state = stats.states ? double(stats.store_bytes) / double(stats.states) : 0;
+    stats.bits_per_state = store_.bits_per_state();
+    stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    result.stats.passes.push_back(stats);
+  }
+
+  bool visit(const detail::PassTransition& t) override {
+    const auto& active = pass_.active();
+    for (std::size_t j = 0; j < active.size(); ++j) {
+      if (t.outcomes->outcomes[j] == bt::TickOutcome::None) continue;
+      Finding& f = findings_[active[j]];
+      if (f.found) continue;
+      f = {true, parent_, depth_ + 1};
+      decided_.push_back(active[j]);
+    }
+    if (t.next) store_.insert(*t.next, parent_);
+    return true;
+  }
+
+ private:
+  void verdict(int i, bool complete, bool bounded, PropertyResult& r) {
+    const bt::Property& p = model_.spec().properties->properties[static_cast<std::size_t>(i)];
     r.name = p.name;
-    const Finding& f = findings[i];
+    const Finding& f = findings_[i];
     if (f.found) {
       r.verdict = decided_by_finding(p) ? Verdict::Violated : Verdict::Holds;
       auto outcome = decided_by_finding(p) ? bt::TickOutcome::Violated : bt::TickOutcome::Witnessed;
-      r.trace = rebuild_trace(model, path_to(store, f.state), static_cast<int>(i), outcome);
+      r.trace =
+          rebuild_pass_trace(model_, pass_.properties(), path_to(store_, f.state), i, outcome);
       if (!r.trace) r.message = "internal error: the trace could not be rebuilt";
       if (!decided_by_finding(p)) r.message = "reached at tick " + std::to_string(f.depth);
     } else if (complete) {
@@ -109,22 +155,55 @@ McResult check_explicit(const McModel& model, const ExplicitOptions& options) {
       if (!decided_by_finding(p)) r.message = "no run reaches it";
     } else if (bounded) {
       r.verdict = decided_by_finding(p) ? Verdict::Holds : Verdict::Violated;
-      r.bound = options.max_depth;
+      r.bound = options_.max_depth;
       r.message = decided_by_finding(p)
-                      ? "holds up to depth " + std::to_string(options.max_depth)
-                      : "not reached within " + std::to_string(options.max_depth) + " ticks";
+                      ? "holds up to depth " + std::to_string(options_.max_depth)
+                      : "not reached within " + std::to_string(options_.max_depth) + " ticks";
     } else {
       r.verdict = Verdict::Unknown;
-      r.message = stats.stop_reason;
+      r.message = stats_.stop_reason;
     }
   }
-  stats.states = store.size();
-  stats.executor_ticks = model.executor_ticks();
+
+  const McModel& model_;
+  detail::PassModel pass_;
+  StateStore store_;
+  const ExplicitOptions& options_;
+  std::map<int, Finding> findings_;
+  std::vector<int> decided_;
+  std::uint32_t parent_ = 0;
+  int depth_ = 0;
+  McPassStats stats_;
+};
+}  // namespace
+
+McResult check_explicit(const McModel& model, const ExplicitOptions& options) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  const bt::PropertySet& properties = *model.spec().properties;
+  McResult result;
+  result.properties.resize(properties.properties.size());
+  McStats& stats = result.stats;
+  stats.engine = "explicit";
+  for (auto& pass : plan_passes(properties, options.split_passes)) {
+    PassSearch(model, std::move(pass), options).run(result);
+  }
+  stats.complete = true;
+  std::uint64_t bytes = 0;
+  for (const McPassStats& p : stats.passes) {
+    stats.states += p.states;
+    stats.transitions += p.transitions;
+    stats.executor_ticks += p.executor_ticks;
+    stats.depth = std::max(stats.depth, p.depth);
+    stats.complete = stats.complete && p.complete;
+    stats.store_bytes = std::max(stats.store_bytes, p.store_bytes);
+    stats.bits_per_state = std::max(stats.bits_per_state, p.bits_per_state);
+    bytes += p.store_bytes;
+    if (stats.stop_reason.empty()) stats.stop_reason = p.stop_reason;
+  }
   stats.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   stats.states_per_second = stats.seconds > 0 ? double(stats.states) / stats.seconds : 0;
-  stats.store_bytes = store.bytes();
-  stats.bytes_per_state = stats.states ? double(stats.store_bytes) / double(stats.states) : 0;
-  stats.bits_per_state = store.bits_per_state();
+  stats.bytes_per_state = stats.states ? double(bytes) / double(stats.states) : 0;
   return result;
 }
 
@@ -143,14 +222,14 @@ class ChoiceOracle final : public bt::Oracle {
 };
 
 TraceStep make_step(const McModel& model, const std::vector<std::int32_t>& state,
-                    const McTransition& t) {
+                    std::uint64_t valuation, const Situation& sit,
+                    const std::vector<bt::OracleChoice>& choices) {
   TraceStep step;
-  const Situation& sit = *t.situation;
-  step.facts = model.facts_of(t.valuation);
+  step.facts = model.facts_of(valuation);
   step.statuses = sit.statuses;
   step.fired = sit.fired;
   step.any_conflict = sit.any_conflict;
-  step.choices = *t.choices;
+  step.choices = choices;
   // The full executor answer for this choice: tick the bt/ executor again, replaying it.
   bt::TreeState ts;
   ts.words.assign(state.begin(), state.begin() + model.layout().tree_words);
@@ -159,6 +238,67 @@ TraceStep make_step(const McModel& model, const std::vector<std::int32_t>& state
   model.executor().tick(ts, in, step.result);
   step.after = std::move(ts);
   return step;
+}
+
+// Rebuilds a trace along a path of pass states (mc_pass.hpp) as rebuild_trace does for model
+// states.
+class PassTraceBuilder final : public detail::PassVisitor {
+ public:
+  PassTraceBuilder(const McModel& model, const std::vector<int>& properties)
+      : model_(model), pass_(model, properties) {}
+
+  std::optional<Counterexample> build(const std::vector<std::vector<std::int32_t>>& path,
+                                      int property, bt::TickOutcome outcome) {
+    const auto& active = pass_.active();
+    slot_ = static_cast<std::size_t>(std::find(active.begin(), active.end(), property) -
+                                     active.begin());
+    property_ = property;
+    outcome_ = outcome;
+    for (std::size_t i = 0; i < path.size(); ++i) {
+      state_ = &path[i];
+      target_ = i + 1 < path.size() ? &path[i + 1] : nullptr;
+      found_ = false;
+      pass_.expand(path[i], *this, true);
+      if (!found_) return std::nullopt;
+      trace_.steps.back().tick = static_cast<int>(i) + 1;
+    }
+    return std::move(trace_);
+  }
+
+  bool visit(const detail::PassTransition& t) override {
+    const bool match =
+        target_ ? t.next && *t.next == *target_ : t.outcomes->outcomes[slot_] == outcome_;
+    if (!match) return true;
+    trace_.steps.push_back(make_step(model_, *state_, t.choice->valuation, *t.choice->situation,
+                                     t.successor->choices));
+    if (!target_) {
+      const auto& p = model_.spec().properties->properties[static_cast<std::size_t>(property_)];
+      bt::PropertyScope scope;
+      scope.policies = model_.spec().policies;
+      scope.tree = model_.spec().tree;
+      trace_.cause = bt::explain(p, *t.view, scope, outcome_);
+    }
+    found_ = true;
+    return false;
+  }
+
+ private:
+  const McModel& model_;
+  detail::PassModel pass_;
+  std::size_t slot_ = 0;
+  int property_ = 0;
+  bt::TickOutcome outcome_ = bt::TickOutcome::None;
+  const std::vector<std::int32_t>* state_ = nullptr;
+  const std::vector<std::int32_t>* target_ = nullptr;
+  bool found_ = false;
+  Counterexample trace_;
+};
+
+std::optional<Counterexample> rebuild_pass_trace(const McModel& model,
+                                                 const std::vector<int>& properties,
+                                                 const std::vector<std::vector<std::int32_t>>& path,
+                                                 int property, bt::TickOutcome outcome) {
+  return PassTraceBuilder(model, properties).build(path, property, outcome);
 }
 }  // namespace
 
@@ -173,7 +313,7 @@ std::optional<Counterexample> rebuild_trace(const McModel& model,
       bool match = final_step ? t.monitor->outcomes[static_cast<std::size_t>(property)] == outcome
                               : t.next && *t.next == path[i + 1];
       if (!match) return true;
-      trace.steps.push_back(make_step(model, path[i], t));
+      trace.steps.push_back(make_step(model, path[i], t.valuation, *t.situation, *t.choices));
       if (final_step) {
         const auto& p = model.spec().properties->properties[static_cast<std::size_t>(property)];
         bt::PropertyScope scope;

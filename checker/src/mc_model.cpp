@@ -192,42 +192,51 @@ const std::vector<McModel::Choice>& McModel::choices(std::uint64_t base, std::ui
   return choice_cache_.emplace(key, std::move(out)).first->second;
 }
 
+std::uint64_t McModel::persistent_values(const std::vector<std::int32_t>& state) const {
+  std::uint64_t values = 0;
+  for (std::size_t p = 0; p < layout_.persistent_atoms.size(); ++p) {
+    if (state[static_cast<std::size_t>(layout_.persistent_begin) + p] != 0)
+      values |= bit(layout_.persistent_atoms[p]);
+  }
+  return values;
+}
+
+McModel::Environment McModel::environment(bool first, std::uint64_t persistent) const {
+  // Which atoms the environment may choose this tick; the others keep their stored value.
+  Environment env;
+  for (std::size_t a = 0; a < spec_.dynamics.size(); ++a) {
+    const int i = static_cast<int>(a);
+    const bool stored = (persistent >> i) & 1;
+    switch (spec_.dynamics[a]) {
+      case Dynamics::Free:
+      case Dynamics::Operator:
+        env.open |= bit(i);
+        break;
+      case Dynamics::Sticky:
+        (first || !stored ? env.open : env.base) |= bit(i);
+        break;
+      case Dynamics::Fixed:
+        if (first)
+          env.open |= bit(i);
+        else if (stored)
+          env.base |= bit(i);
+        break;
+      case Dynamics::Never:
+        if (!first && stored) env.base |= bit(i);
+        break;
+    }
+  }
+  return env;
+}
+
 bool McModel::for_each_transition(const std::vector<std::int32_t>& state,
                                   const std::function<bool(const McTransition&)>& visit) const {
   const McLayout& l = layout_;
   const int tick = state[static_cast<std::size_t>(l.tick_word)];
   const bool first = tick == 0;
   const int view_tick = std::min(tick + 1, l.tick_cap);
-  // Which atoms the environment may choose this tick; the others keep their stored value.
-  std::uint64_t base = 0, open = 0;
-  for (std::size_t a = 0; a < spec_.dynamics.size(); ++a) {
-    const int i = static_cast<int>(a);
-    bool stored = false;
-    if ((persistent_mask_ >> i) & 1) {
-      auto it = std::find(l.persistent_atoms.begin(), l.persistent_atoms.end(), i);
-      stored =
-          state[static_cast<std::size_t>(l.persistent_begin + (it - l.persistent_atoms.begin()))] !=
-          0;
-    }
-    switch (spec_.dynamics[a]) {
-      case Dynamics::Free:
-      case Dynamics::Operator:
-        open |= bit(i);
-        break;
-      case Dynamics::Sticky:
-        (first || !stored ? open : base) |= bit(i);
-        break;
-      case Dynamics::Fixed:
-        if (first)
-          open |= bit(i);
-        else if (stored)
-          base |= bit(i);
-        break;
-      case Dynamics::Never:
-        if (!first && stored) base |= bit(i);
-        break;
-    }
-  }
+  const Environment env = environment(first, persistent_values(state));
+  const std::uint64_t base = env.base, open = env.open;
   // Choices that agree on what the tree reads, on persistent atoms and on the statuses give
   // the same ticks: run the executor once per such group.
   const std::uint64_t key_mask = tree_relevant_ | persistent_mask_;

@@ -14,7 +14,7 @@ std::int32_t unzigzag(std::uint32_t u) {
   return static_cast<std::int32_t>((u >> 1) ^ (~(u & 1) + 1));
 }
 int width_of(std::uint32_t u) {
-  return u == 0 ? 1 : 32 - std::countl_zero(u);
+  return 32 - std::countl_zero(u);  // 0 for 0: a word that stays 0 costs no bit
 }
 
 std::uint64_t mix(std::uint64_t h) {
@@ -40,7 +40,7 @@ void write_bits(std::uint64_t* p, int offset, int width, std::uint32_t value) {
 }  // namespace
 
 StateStore::StateStore(int words) : words_(words) {
-  relayout(std::vector<int>(static_cast<std::size_t>(words), 1));
+  relayout(std::vector<int>(static_cast<std::size_t>(words), 0));
   table_.assign(1024, kNone);
   mask_ = table_.size() - 1;
 }
@@ -53,6 +53,7 @@ std::size_t StateStore::bytes() const {
 void StateStore::pack(const std::vector<std::int32_t>& state, std::uint64_t* out) const {
   std::memset(out, 0, static_cast<std::size_t>(stride_) * sizeof(std::uint64_t));
   for (int i = 0; i < words_; ++i) {
+    if (widths_[static_cast<std::size_t>(i)] == 0) continue;
     write_bits(out, offsets_[static_cast<std::size_t>(i)], widths_[static_cast<std::size_t>(i)],
                zigzag(state[static_cast<std::size_t>(i)]));
   }
@@ -68,15 +69,25 @@ void StateStore::get(std::uint32_t index, std::vector<std::int32_t>& out) const 
   out.resize(static_cast<std::size_t>(words_));
   const std::uint64_t* p = arena_.data() + std::size_t(index) * std::size_t(stride_);
   for (int i = 0; i < words_; ++i) {
+    if (widths_[static_cast<std::size_t>(i)] == 0) {
+      out[static_cast<std::size_t>(i)] = 0;
+      continue;
+    }
     out[static_cast<std::size_t>(i)] = unzigzag(
         read_bits(p, offsets_[static_cast<std::size_t>(i)], widths_[static_cast<std::size_t>(i)]));
   }
 }
 
 bool StateStore::widen_for(const std::vector<std::int32_t>& state) {
+  // Fast path: every word fits (the common case once the first states are in).
+  int i = 0;
+  while (i < words_ && (std::uint64_t{zigzag(state[static_cast<std::size_t>(i)])} >>
+                        widths_[static_cast<std::size_t>(i)]) == 0)
+    ++i;
+  if (i == words_) return false;
   std::vector<int> widths = widths_;
   bool wider = false;
-  for (int i = 0; i < words_; ++i) {
+  for (; i < words_; ++i) {
     int need = width_of(zigzag(state[static_cast<std::size_t>(i)]));
     if (need > widths[static_cast<std::size_t>(i)]) {
       // Grow with headroom so that a counter climbing 1, 2, 3, ... does not repack each time.

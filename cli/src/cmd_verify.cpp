@@ -87,20 +87,51 @@ void print_trace(const bt::Trace& trace) {
   }
 }
 
-nlohmann::json stats_json(const checker::McStats& s) {
+nlohmann::json pass_json(const checker::McPassStats& p) {
   return {
-      {"engine", s.engine},
-      {"states", s.states},
-      {"transitions", s.transitions},
-      {"executor_ticks", s.executor_ticks},
-      {"depth", s.depth},
-      {"complete", s.complete},
-      {"seconds", s.seconds},
-      {"states_per_second", s.states_per_second},
-      {"store_bytes", s.store_bytes},
-      {"bytes_per_state", s.bytes_per_state},
-      {"bits_per_state", s.bits_per_state},
-      {"stop_reason", s.stop_reason.empty() ? nlohmann::json() : nlohmann::json(s.stop_reason)}};
+      {"properties", p.properties},
+      {"states", p.states},
+      {"transitions", p.transitions},
+      {"executor_ticks", p.executor_ticks},
+      {"depth", p.depth},
+      {"complete", p.complete},
+      {"seconds", p.seconds},
+      {"store_bytes", p.store_bytes},
+      {"bytes_per_state", p.bytes_per_state},
+      {"bits_per_state", p.bits_per_state},
+      {"stop_reason", p.stop_reason.empty() ? nlohmann::json() : nlohmann::json(p.stop_reason)}};
+}
+
+nlohmann::json stats_json(const checker::McStats& s) {
+  nlohmann::json passes = nlohmann::json::array();
+  for (const auto& p : s.passes) passes.push_back(pass_json(p));
+  return {{"engine", s.engine},
+          {"states", s.states},
+          {"transitions", s.transitions},
+          {"executor_ticks", s.executor_ticks},
+          {"depth", s.depth},
+          {"complete", s.complete},
+          {"seconds", s.seconds},
+          {"states_per_second", s.states_per_second},
+          {"store_bytes", s.store_bytes},
+          {"bytes_per_state", s.bytes_per_state},
+          {"bits_per_state", s.bits_per_state},
+          {"stop_reason", s.stop_reason.empty() ? nlohmann::json() : nlohmann::json(s.stop_reason)},
+          {"passes", std::move(passes)}};
+}
+
+// One line per search pass when there are several (explicit engine).
+void print_passes(const checker::McStats& s) {
+  if (s.passes.size() < 2) return;
+  for (const auto& p : s.passes) {
+    std::string names;
+    for (const auto& n : p.properties) names += (names.empty() ? "" : ", ") + n;
+    if (names.size() > 60) names = names.substr(0, 57) + "...";
+    std::cout << "  pass [" << names << "]: " << p.states << " states, depth " << p.depth
+              << (p.complete ? " (complete)" : "") << ", " << fixed(p.seconds, 3) << " s, "
+              << fixed(p.seconds > 0 ? double(p.states) / p.seconds : 0, 0) << " states/s, "
+              << fixed(p.bytes_per_state, 1) << " bytes/state\n";
+  }
 }
 
 // A conflict the static checker finds but no run reaches deserves a sentence.
@@ -213,6 +244,7 @@ int run_verify(const VerifyArgs& args) {
               << (s.complete ? " (complete)" : "") << ", " << fixed(s.seconds, 3) << " s, "
               << fixed(s.states_per_second, 0) << " states/s, " << fixed(s.bytes_per_state, 1)
               << " bytes/state (" << s.bits_per_state << " bits packed)\n";
+    print_passes(s);
     if (!s.stop_reason.empty()) std::cout << "search " << s.stop_reason << "\n";
     for (std::size_t i = 0; i < result.properties.size(); ++i) {
       const auto& r = result.properties[i];

@@ -1,8 +1,11 @@
 #pragma once
 // The explicit-state engine: breadth-first search over McModel's states with a packed hashed
-// store (mc_store.hpp). All properties are checked in one search; BFS order makes every
-// counterexample (and witness) one with the fewest ticks. Caps stop the search with `unknown`
-// (never a verdict); a depth bound turns `holds` into "holds up to depth N".
+// store (mc_store.hpp). Properties are checked in separate passes: one for all always and
+// reachable properties, whose states carry no monitor counter, and one per respond property,
+// whose states carry only its own counter (the product of all monitors multiplies the state
+// space; each pass is an exact projection of it). BFS order makes every counterexample (and
+// witness) one with the fewest ticks. Caps (per pass) stop a search with `unknown` (never a
+// verdict); a depth bound turns `holds` into "holds up to depth N".
 #include <cstdint>
 
 #include "pdbt/checker/mc_model.hpp"
@@ -14,6 +17,8 @@ struct ExplicitOptions {
   std::uint64_t max_states = 50'000'000;  // 0: no cap
   std::uint64_t max_memory_mb = 4096;     // store bytes; 0: no cap
   int max_depth = 0;                      // ticks; 0: unbounded
+  /// false: one search over the product of all monitors (the reference for the passes).
+  bool split_passes = true;
 };
 
 /// Runs the search and returns a result per property (McSpec::properties order) with traces.

@@ -114,6 +114,21 @@ class McModel {
   /// Per-state counts of valuations/transitions explored so far (for stats).
   std::uint64_t executor_ticks() const { return executor_ticks_; }
 
+  /// What the environment may choose at the next tick from a state: atoms in `base` are true
+  /// and fixed, atoms in `open` take any value (subject to the ontology), the others are false.
+  struct Environment {
+    std::uint64_t base = 0;
+    std::uint64_t open = 0;
+  };
+  /// `first_tick`: the state is the initial one; `persistent`: bit i = stored value of atom i.
+  Environment environment(bool first_tick, std::uint64_t persistent) const;
+  /// The stored values of the persistent atoms of `state` (bit i = atom i).
+  std::uint64_t persistent_values(const std::vector<std::int32_t>& state) const;
+  /// Atoms stored in states (sticky, fixed, never).
+  std::uint64_t persistent_mask() const { return persistent_mask_; }
+  /// Atoms some condition leaf or script of the tree reads.
+  std::uint64_t tree_atoms() const { return tree_relevant_; }
+
  private:
   explicit McModel(const McSpec& spec);
   struct Successor {  // one executor tick of a group

@@ -42,6 +42,21 @@ struct PropertyResult {
   int k = 0;            // k-induction: the k that proved it
 };
 
+/// One search pass of the explicit engine (a subset of the properties, mc_explicit.hpp).
+struct McPassStats {
+  std::vector<std::string> properties;  // names
+  std::uint64_t states = 0;
+  std::uint64_t transitions = 0;
+  std::uint64_t executor_ticks = 0;
+  int depth = 0;
+  bool complete = false;
+  double seconds = 0;
+  std::uint64_t store_bytes = 0;
+  double bytes_per_state = 0;
+  int bits_per_state = 0;
+  std::string stop_reason;
+};
+
 struct McStats {
   std::string engine;
   std::uint64_t states = 0;
@@ -55,6 +70,9 @@ struct McStats {
   double bytes_per_state = 0;
   int bits_per_state = 0;
   std::string stop_reason;  // non-empty when a cap stopped the search
+  /// Explicit engine: per pass (states, transitions and time above are their sums, store
+  /// bytes the largest pass's, bytes per state the average over passes).
+  std::vector<McPassStats> passes;
 };
 
 struct McResult {

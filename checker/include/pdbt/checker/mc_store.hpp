@@ -1,11 +1,12 @@
 #pragma once
 // A compact hashed store of model states for the explicit engine. Every state is packed into
 // a bit vector: word i of the state takes widths[i] bits (zig-zag encoded, so small negative
-// blackboard values stay small). Widths start at 1 bit and grow the first time a value does
-// not fit, re-packing the states stored so far (this happens a handful of times, early), so
-// the store never needs to know the executor's memory layout. States are kept in insertion
-// order (= BFS order) with the index of their parent, which gives shortest counterexamples
-// without a separate queue. Open addressing with 32-bit slots; load factor <= 1/2.
+// blackboard values stay small). Widths start at 0 bits (a word that is 0 in every state costs
+// nothing) and grow the first time a value does not fit, re-packing the states stored so far (this
+// happens a handful of times, early), so the store never needs to know the executor's memory
+// layout. States are kept in insertion order (= BFS order) with the index of their parent, which
+// gives shortest counterexamples without a separate queue. Open addressing with 32-bit slots; load
+// factor <= 1/2.
 #include <cstdint>
 #include <vector>
 
