@@ -3,6 +3,11 @@
 // one was violated, 2 on input errors.
 // `pdbt sim MISSION --runs N [--jobs J] [--shard K/N] [--campaign-out F]`: a campaign of N seeds.
 // `pdbt sim --merge A.json B.json ...`: combines campaign shards.
+// `pdbt sim MISSION --replay TRACE [--no-force]`: a counterexample of `pdbt verify` as a
+// scenario; exit 1 when its violation reproduces, 0 when the property held on the trace's
+// ticks, 3 when the world departed from the trace and the property held (inconclusive).
+// `--check-conformance` (any run, campaign or replay): every tick of the runs is checked to be a
+// step of the abstract model; a deviation makes the exit code 1.
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -10,12 +15,15 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "command.hpp"
 #include "pdbt/sim/campaign.hpp"
 #include "pdbt/sim/report.hpp"
 #include "pdbt/sim/sim_mission.hpp"
+#include "sim_conformance.hpp"
+#include "sim_replay.hpp"
 
 namespace pdbt::cli {
 namespace {
@@ -31,6 +39,9 @@ struct SimArgs {
   std::string shard = "1/1";
   std::string campaign_out;
   std::vector<std::string> merge;
+  std::string replay;
+  bool no_force = false;
+  bool check_conformance = false;
 };
 
 void print(const std::vector<logic::Diagnostic>& diagnostics) {
@@ -45,29 +56,73 @@ bool write_file(const std::string& path, const std::string& text) {
   return false;
 }
 
-int single_run(const SimArgs& args, const sim::SimMission& mission) {
-  sim::Simulation simulation(mission.model(), mission.config(args.seed));
-  sim::SimResult result = simulation.run();
+// --trace-out and --svg-out of one run; false when a file cannot be written.
+bool write_run_files(const SimArgs& args, const sim::SimMission& mission,
+                     const sim::SimResult& result) {
   if (!args.trace_out.empty() &&
       !write_file(args.trace_out, sim::trace_json(result, mission.world, args.seed).dump(1))) {
-    return kExitInput;
+    return false;
   }
   if (!args.svg_out.empty()) {
     std::filesystem::create_directories(args.svg_out);
     for (std::size_t f = 0; f < mission.world.floors.size(); ++f) {
       std::string path = args.svg_out + "/" + mission.world.floors[f].name + ".svg";
       if (!write_file(path, sim::floor_svg(result, mission.world, static_cast<int>(f)))) {
-        return kExitInput;
+        return false;
       }
     }
   }
+  return true;
+}
+
+// A non-conforming run turns "ok" into "findings".
+int with_conformance(int code, bool conforms) {
+  return code == kExitOk && !conforms ? kExitFindings : code;
+}
+
+int single_run(const SimArgs& args, const sim::SimMission& mission) {
+  sim::Simulation simulation(mission.model(), mission.config(args.seed));
+  sim::SimResult result = simulation.run();
+  if (!write_run_files(args, mission, result)) return kExitInput;
+  std::optional<checker::ConformanceResult> conformance;
+  if (args.check_conformance) conformance = check_run_conformance(mission, result);
   if (args.format == "json") {
-    std::cout << sim::summary_json(result, mission.world, args.seed).dump(2) << "\n";
+    nlohmann::json j = sim::summary_json(result, mission.world, args.seed);
+    if (conformance) j["conformance"] = conformance_json(*conformance);
+    std::cout << j.dump(2) << "\n";
   } else {
     std::cout << sim::summary_text(result, mission.world, args.seed);
+    if (conformance) std::cout << conformance_text(*conformance);
   }
   if (result.summary.ending == sim::Ending::Error) return kExitInternal;
-  return result.summary.any_violation ? kExitFindings : kExitOk;
+  int code = result.summary.any_violation ? kExitFindings : kExitOk;
+  return with_conformance(code, !conformance || conformance->conforms());
+}
+
+int replay_run(const SimArgs& args, const sim::SimMission& mission) {
+  auto trace = sim::load_replay_trace(mission, args.replay);
+  print(trace.diagnostics);
+  if (!trace.ok()) return kExitInput;
+  sim::ReplayOptions options;
+  options.force = !args.no_force;
+  options.seed = args.seed;
+  auto replayed = sim::replay(mission, *trace.value, options);
+  print(replayed.diagnostics);
+  if (!replayed.ok()) return kExitInput;
+  const sim::ReplayResult& r = *replayed.value;
+  if (!write_run_files(args, mission, r.run)) return kExitInput;
+  std::optional<checker::ConformanceResult> conformance;
+  if (args.check_conformance) conformance = check_run_conformance(mission, r.run);
+  if (args.format == "json") {
+    nlohmann::json j = replay_json(r);
+    if (conformance) j["conformance"] = conformance_json(*conformance);
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << replay_text(r);
+    if (conformance) std::cout << conformance_text(*conformance);
+  }
+  if (r.run.summary.ending == sim::Ending::Error) return kExitInternal;
+  return with_conformance(replay_exit_code(r), !conformance || conformance->conforms());
 }
 
 void progress_bar(int done, int total) {
@@ -77,8 +132,10 @@ void progress_bar(int done, int total) {
   if (done == total) std::fprintf(stderr, "\n");
 }
 
-int report_campaign(const SimArgs& args, const sim::CampaignResult& campaign) {
+int report_campaign(const SimArgs& args, const sim::CampaignResult& campaign,
+                    const CampaignConformance* conformance = nullptr) {
   nlohmann::json j = sim::campaign_json(campaign);
+  if (conformance) j["conformance"] = conformance_json(*conformance);
   if (!args.campaign_out.empty() && !write_file(args.campaign_out, j.dump(1) + "\n")) {
     return kExitInput;
   }
@@ -86,10 +143,12 @@ int report_campaign(const SimArgs& args, const sim::CampaignResult& campaign) {
     std::cout << j.dump(2) << "\n";
   } else {
     std::cout << sim::campaign_table(campaign);
+    if (conformance) std::cout << conformance_text(*conformance);
   }
   bool violated = std::any_of(campaign.runs.begin(), campaign.runs.end(),
                               [](const sim::RunSummary& r) { return !r.violated.empty(); });
-  return violated ? kExitFindings : kExitOk;
+  return with_conformance(violated ? kExitFindings : kExitOk,
+                          !conformance || conformance->conforms());
 }
 
 int campaign(const SimArgs& args, const sim::SimMission& mission) {
@@ -108,6 +167,10 @@ int campaign(const SimArgs& args, const sim::SimMission& mission) {
   options.shard = k - 1;
   options.shard_count = n;
   if (isatty(STDERR_FILENO)) options.progress = progress_bar;
+  if (args.check_conformance) {
+    CheckedCampaign checked = run_checked_campaign(mission, args.mission, options);
+    return report_campaign(args, checked.campaign, &checked.conformance);
+  }
   return report_campaign(args, sim::run_campaign(mission, args.mission, options));
 }
 
@@ -142,6 +205,14 @@ int run(const SimArgs& args) {
   print(loaded.diagnostics);
   if (!loaded.ok()) return kExitInput;
   const sim::SimMission& mission = **loaded.value;
+  if (!args.replay.empty()) {
+    if (args.runs > 0) {
+      std::cerr
+          << "pdbt sim: error: --replay replays one trace; it cannot be combined with --runs\n";
+      return kExitInput;
+    }
+    return replay_run(args, mission);
+  }
   return args.runs > 0 ? campaign(args, mission) : single_run(args, mission);
 }
 
@@ -165,6 +236,12 @@ const CommandRegistration registration{
           ->capture_default_str();
       app.add_option("--campaign-out", args->campaign_out, "write the campaign JSON to FILE");
       app.add_option("--merge", args->merge, "merge campaign JSON files (shards)");
+      app.add_option("--replay", args->replay,
+                     "replay a counterexample trace (pdbt verify --trace-out) as a scenario");
+      app.add_flag("--no-force", args->no_force,
+                   "replay without forcing leaf outcomes, gates and facts to the trace's");
+      app.add_flag("--check-conformance", args->check_conformance,
+                   "check that every tick of the runs is a step of the abstract model");
       return [args] { return run(*args); };
     }};
 

@@ -64,9 +64,11 @@ CampaignResult run_campaign(const SimMission& mission, const std::string& missio
   auto worker = [&]() {
     for (std::size_t i; (i = next.fetch_add(1)) < seeds.size();) {
       SimConfig config = mission.config(seeds[i]);
-      config.record_trace = false;
+      config.record_trace = static_cast<bool>(options.on_run);
       Simulation sim(model, config);
-      out.runs[i] = summarize(sim.run(), seeds[i]);
+      const SimResult& result = sim.run();
+      out.runs[i] = summarize(result, seeds[i]);
+      if (options.on_run) options.on_run(i, seeds[i], result);
       int d = ++done;
       if (options.progress) {
         std::lock_guard<std::mutex> lock(progress_lock);

@@ -24,6 +24,8 @@ const char* to_string(Ending ending) {
       return "time-limit";
     case Ending::Error:
       return "error";
+    case Ending::ScenarioEnd:
+      return "scenario-end";
   }
   return "?";
 }
@@ -32,14 +34,20 @@ const char* to_string(Ending ending) {
 class SkillOracle : public bt::Oracle {
  public:
   SkillOracle(Skills& skills, SimResult& result) : skills_(&skills), result_(&result) {}
-  void begin(SkillEnv* env, const bt::TreeState* before, int tick) {
+  void begin(SkillEnv* env, const bt::TreeState* before, int tick, Scenario* scenario) {
     env_ = env;
+    scenario_ = scenario;
     before_ = before;
     tick_ = tick;
     asked_.assign(before->words.size(), false);
   }
-  Status leaf_outcome(int node, bt::StatusMask allowed) override;
-  bool gate_open(int) override { return true; }
+  Status leaf_outcome(int node, bt::StatusMask allowed) override {
+    Status world = skill_outcome(node, allowed);
+    return scenario_ ? scenario_->leaf_outcome(tick_, node, world, allowed) : world;
+  }
+  bool gate_open(int node) override {
+    return scenario_ ? scenario_->gate_open(tick_, node, true) : true;
+  }
 
  private:
   void deviate(int node, std::string what) {
@@ -47,13 +55,15 @@ class SkillOracle : public bt::Oracle {
   }
   Skills* skills_;
   SimResult* result_;
+  Status skill_outcome(int node, bt::StatusMask allowed);
   SkillEnv* env_ = nullptr;
+  Scenario* scenario_ = nullptr;
   const bt::TreeState* before_ = nullptr;
   int tick_ = 0;
   std::vector<bool> asked_;
 };
 
-Status SkillOracle::leaf_outcome(int node, bt::StatusMask allowed) {
+Status SkillOracle::skill_outcome(int node, bt::StatusMask allowed) {
   auto n = static_cast<std::size_t>(node);
   bool fresh = !asked_[n] && bt::stored_status(*before_, node) != Status::Running;
   asked_[n] = true;
@@ -108,6 +118,7 @@ struct Simulation::Impl {
   std::vector<int> motion_actions;
   std::vector<std::unique_ptr<Monitor>> monitors;
   MotionGateMonitor* gate_monitor = nullptr;
+  Scenario* scenario = nullptr;
   std::optional<bt::TraceRecorder> recorder;
   int tick = 0;
   bool move_forbidden = false;
@@ -254,6 +265,10 @@ void Simulation::add_monitor(std::unique_ptr<Monitor> monitor) {
   impl_->monitors.push_back(std::move(monitor));
 }
 
+void Simulation::set_scenario(Scenario* scenario) {
+  impl_->scenario = scenario;
+}
+
 World& Simulation::world() {
   return impl_->world;
 }
@@ -271,6 +286,10 @@ bool Simulation::step() {
   rec.tick = ++s.tick;
   rec.time_s = (s.tick - 1) / s.config.tree_hz;
   s.apply_orders(s.op.due_orders(rec.time_s));
+  if (s.scenario) {
+    ScenarioContext context{s.world, s.robot, s.known, rec.time_s};
+    s.scenario->begin_tick(rec.tick, context);
+  }
   std::vector<int> in_view = s.sensor.sense(s.world, s.robot, rec.time_s, s.detection);
   for (int i : in_view) {
     if (!s.known[static_cast<std::size_t>(i)]) rec.sighted.push_back(i);
@@ -280,6 +299,7 @@ bool Simulation::step() {
   int door = s.door_in_the_way();
   s.fact_model.derive(s.world, s.known, door >= 0 ? std::vector<int>{door} : std::vector<int>{},
                       s.facts);
+  if (s.scenario) s.scenario->adjust_facts(rec.tick, s.facts);
   rec.facts = s.facts;
   rec.evaluation = s.evaluator.evaluate(s.facts);
   rec.move_forbidden = s.move_forbidden = s.motion_forbidden(rec.evaluation.status);
@@ -290,7 +310,7 @@ bool Simulation::step() {
                rec.time_s,       &rec.messages};
   s.before = s.state;
   s.skills.begin_tick();
-  s.oracle.begin(&env, &s.before, rec.tick);
+  s.oracle.begin(&env, &s.before, rec.tick, s.scenario);
   bt::TickInput input{&rec.facts, &rec.evaluation.status, &s.oracle};
   s.executor.tick(s.state, input, s.tick_result);
   const bt::TickResult& tr = s.tick_result;
@@ -311,6 +331,7 @@ bool Simulation::step() {
   bool completed = bt::is_completed(tr.root) && !s.config.repeat;
   bool out_of_time = s.tick / s.config.tree_hz >= s.config.time_limit_s - 1e-9;
   bool last = !tr.ok() || completed || out_of_time;
+  bool scenario_over = !last && s.scenario && s.scenario->stop_after(rec.tick);
   std::vector<bool> executing(tr.executing.begin(), tr.executing.end());
   bt::TickView view;
   view.tick = rec.tick;
@@ -327,15 +348,16 @@ bool Simulation::step() {
   for (auto& m : s.monitors) m->on_tick(context);
   result_.ticks.push_back(std::move(rec));
 
-  if (!last) {
+  if (!last && !scenario_over) {
     s.run_physics(result_);
     return true;
   }
   finished_ = true;
   SimSummary& sum = result_.summary;
-  sum.ending = !tr.ok()    ? Ending::Error
-               : completed ? (tr.root == Status::Success ? Ending::Success : Ending::Failure)
-                           : Ending::TimeLimit;
+  sum.ending = !tr.ok()        ? Ending::Error
+               : completed     ? (tr.root == Status::Success ? Ending::Success : Ending::Failure)
+               : scenario_over ? Ending::ScenarioEnd
+                               : Ending::TimeLimit;
   sum.error = tr.error;
   sum.ticks = s.tick;
   sum.time_s = result_.ticks.back().time_s;

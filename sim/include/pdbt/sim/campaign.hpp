@@ -23,6 +23,9 @@ struct CampaignOptions {
   int shard_count = 1;  // ... of this many: runs i with i % shard_count == shard
   /// Called from worker threads (serialised) after each run: (done, total).
   std::function<void(int, int)> progress;
+  /// When set, every run records its trace and this is called with it from the worker thread
+  /// that ran it (concurrently, not serialised): (index in CampaignResult::runs, seed, result).
+  std::function<void(std::size_t, std::uint64_t, const SimResult&)> on_run;
 };
 
 struct RunSummary {

@@ -84,8 +84,9 @@ struct Deviation {
   std::string what;
 };
 
-enum class Ending { Success, Failure, TimeLimit, Error };
-const char* to_string(Ending ending);  // "success", "failure", "time-limit", "error"
+/// ScenarioEnd: a scenario stopped the run (Scenario::stop_after) before the mission ended.
+enum class Ending { Success, Failure, TimeLimit, Error, ScenarioEnd };
+const char* to_string(Ending ending);  // "success", "failure", "time-limit", "error", ...
 
 struct SimSummary {
   Ending ending = Ending::TimeLimit;
@@ -110,6 +111,32 @@ struct SimResult {
   SimSummary summary;
 };
 
+/// What a scenario may touch at the start of a tick (before sensing).
+struct ScenarioContext {
+  World& world;
+  const Robot& robot;
+  std::vector<bool>& known;  // per World::objects(): known to the robot
+  double time_s = 0.0;
+};
+
+/// A script layered over the world (counterexample replay, replay.hpp). The simulation calls it
+/// at fixed points of every tick; a run without a scenario behaves exactly as before.
+class Scenario {
+ public:
+  virtual ~Scenario() = default;
+  /// Before sensing: may reveal, move or remove objects and mark them known.
+  virtual void begin_tick(int tick, ScenarioContext& context) = 0;
+  /// After the facts are derived (orders included): may change them.
+  virtual void adjust_facts(int tick, logic::Valuation& facts) = 0;
+  /// The outcome of an open leaf: `world` is what its skill gave (within the binding).
+  virtual bt::Status leaf_outcome(int tick, int node, bt::Status world, bt::StatusMask allowed) = 0;
+  /// Whether a Nav2 gate is open: `world` is the simulation's answer.
+  virtual bool gate_open(int tick, int node, bool world) = 0;
+  /// True when the run stops after this tick (the scenario is over; the mission did not end,
+  /// so monitors are not told it is the last tick).
+  virtual bool stop_after(int tick) const = 0;
+};
+
 class Simulation {
  public:
   Simulation(const MissionModel& mission, const SimConfig& config);
@@ -119,6 +146,8 @@ class Simulation {
 
   /// Adds a monitor (before the first tick).
   void add_monitor(std::unique_ptr<Monitor> monitor);
+  /// Layers a scenario over the world (before the first tick); it must outlive the run.
+  void set_scenario(Scenario* scenario);
 
   /// Runs one tree tick and the physics up to the next; false once the run has ended.
   bool step();
