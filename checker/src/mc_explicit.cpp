@@ -347,16 +347,10 @@ bt::TickOutcome replay_trace(const McModel& model, const Counterexample& trace, 
     for (std::size_t x = 0; x < executing.size() && x < result.executing.size(); ++x) {
       executing[x] = result.executing[x] != 0;
     }
-    bt::TickView view;
-    view.tick = std::min(step.tick, model.layout().tick_cap);
-    view.facts = &step.facts;
-    view.statuses = &step.statuses;
-    view.any_conflict = step.any_conflict;
-    view.executing = &executing;
-    view.node_status = result.returned.data();
-    view.blackboard = ts.words.data() + tree.status_words + tree.memory_words;
-    view.tick_ended = result.ok();
-    bool last = !result.ok() || (!spec.repeat && bt::is_completed(result.root));
+    const bt::TickView view = model.tick_view(
+        std::min(step.tick, model.layout().tick_cap), step.facts, step.statuses, step.any_conflict,
+        executing, result.returned.data(), ts.words.data(), result.ok());
+    const bool last = model.ends_run(result.ok(), result.root);
     bt::monitor_tick(*spec.properties, view, last, monitor, outcomes);
     last_outcome = outcomes.outcomes[static_cast<std::size_t>(property)];
   }

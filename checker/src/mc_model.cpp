@@ -192,6 +192,22 @@ const std::vector<McModel::Choice>& McModel::choices(std::uint64_t base, std::ui
   return choice_cache_.emplace(key, std::move(out)).first->second;
 }
 
+bt::TickView McModel::tick_view(int tick, const std::vector<bool>& facts,
+                                const std::vector<logic::ActionStatus>& statuses, bool any_conflict,
+                                const std::vector<bool>& executing, const bt::Status* returned,
+                                const std::int32_t* tree_words, bool tick_ok) const {
+  bt::TickView view;
+  view.tick = tick;
+  view.facts = &facts;
+  view.statuses = &statuses;
+  view.any_conflict = any_conflict;
+  view.executing = &executing;
+  view.node_status = returned;
+  view.blackboard = tree_words + (spec_.tree->status_words + spec_.tree->memory_words);
+  view.tick_ended = tick_ok;
+  return view;
+}
+
 std::uint64_t McModel::persistent_values(const std::vector<std::int32_t>& state) const {
   std::uint64_t values = 0;
   for (std::size_t p = 0; p < layout_.persistent_atoms.size(); ++p) {
@@ -256,16 +272,10 @@ bool McModel::for_each_transition(const std::vector<std::int32_t>& state,
       successors_for(state, v, sit, groups_[g].second);
     }
     for (const Successor& s : groups_[g].second) {
-      bt::TickView view;
-      view.tick = view_tick;
-      view.facts = &choice.facts;
-      view.statuses = &sit.statuses;
-      view.any_conflict = sit.any_conflict;
-      view.executing = &s.executing;
-      view.node_status = s.returned.data();
-      view.blackboard = s.tree_words.data() + (spec_.tree->status_words + spec_.tree->memory_words);
-      view.tick_ended = s.ok;
-      bool last = !s.ok || (!spec_.repeat && bt::is_completed(s.root));
+      const bt::TickView view =
+          tick_view(view_tick, choice.facts, sit.statuses, sit.any_conflict, s.executing,
+                    s.returned.data(), s.tree_words.data(), s.ok);
+      const bool last = ends_run(s.ok, s.root);
       monitor.counters.assign(state.begin() + l.counter_begin,
                               state.begin() + l.counter_begin + l.counter_count);
       bt::monitor_tick(*spec_.properties, view, last, monitor, outcomes);

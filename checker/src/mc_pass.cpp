@@ -2,6 +2,7 @@
 #include "mc_pass.hpp"
 
 #include <algorithm>
+#include <cstring>
 
 namespace pdbt::checker::detail {
 
@@ -121,7 +122,13 @@ const std::vector<PassChoice>& PassModel::choices(std::uint64_t base, std::uint6
     Signature signature{v & observable_, sit.status_key, sit.any_conflict};
     if (std::find(seen.begin(), seen.end(), signature) != seen.end()) continue;
     seen.push_back(signature);
-    out.push_back({v, &sit, model_->facts_of(v)});
+    std::uint64_t blocked = 0;  // the gate only asks whether an action is blocked
+    for (std::size_t x = 0; x < sit.statuses.size(); ++x) {
+      const logic::ActionStatus st = sit.statuses[x];
+      if (st == logic::ActionStatus::Forbidden || st == logic::ActionStatus::Conflict)
+        blocked |= bit(static_cast<int>(x));
+    }
+    out.push_back({v, &sit, model_->facts_of(v), blocked});
   }
   cache_.emplace_back(std::make_pair(base, open), std::move(out));
   return cache_.back().second;
@@ -129,7 +136,7 @@ const std::vector<PassChoice>& PassModel::choices(std::uint64_t base, std::uint6
 
 std::size_t PassModel::class_of(const std::vector<std::int32_t>& state, const PassChoice& choice) {
   const std::uint64_t v = choice.valuation;
-  const std::uint64_t key = choice.situation->status_key;
+  const std::uint64_t key = choice.blocked;
   for (std::size_t c = 0; c < classes_.size(); ++c) {
     const TickClass& k = classes_[c];
     if ((v & k.atom_mask) == k.atoms && (key & k.status_mask) == k.status_key) return c;
@@ -163,8 +170,7 @@ std::size_t PassModel::class_of(const std::vector<std::int32_t>& state, const Pa
                            for (const bt::TickEvent& e : r.events) {
                              const auto n = static_cast<std::size_t>(e.node);
                              k.atom_mask |= node_atoms_[n];
-                             if (node_action_[n] >= 0)
-                               k.status_mask |= std::uint64_t{7} << (3 * node_action_[n]);
+                             if (node_action_[n] >= 0) k.status_mask |= bit(node_action_[n]);
                            }
                            return true;
                          });
@@ -186,9 +192,50 @@ bool PassModel::emitted(const PassSuccessor& s, const std::vector<std::uint16_t>
   return false;
 }
 
+bool PassModel::seen_locally(const std::vector<std::int32_t>& next) {
+  // Four independent multiply lanes over 64-bit chunks (a dependent chain over 780 words
+  // would cost more than the comparison it saves).
+  std::uint64_t lane[4] = {1, 2, 3, 4};
+  const std::size_t chunks = next.size() / 2;
+  const auto* words = reinterpret_cast<const unsigned char*>(next.data());
+  for (std::size_t c = 0; c < chunks; ++c) {
+    std::uint64_t w;
+    std::memcpy(&w, words + 8 * c, 8);
+    lane[c & 3] = (lane[c & 3] ^ w) * 0x9e3779b97f4a7c15ull;
+  }
+  if (next.size() & 1) lane[0] ^= static_cast<std::uint32_t>(next.back());
+  std::uint64_t h = lane[0] ^ (lane[1] >> 17) ^ (lane[2] << 13) ^ (lane[3] >> 31);
+  h = (h ^ (h >> 29)) * 0xbf58476d1ce4e5b9ull;
+  h ^= h >> 32;
+  if (local_table_.empty() || local_entries_.size() * 2 >= local_table_.size()) {
+    // Grow (or start): re-insert this expansion's entries.
+    local_table_.assign(std::max<std::size_t>(1024, local_table_.size() * 2), 0);
+    for (std::size_t e = 0; e < local_entries_.size(); ++e) {
+      std::size_t slot = local_entries_[e].first & (local_table_.size() - 1);
+      while (local_table_[slot] >> 32 == generation_) slot = (slot + 1) & (local_table_.size() - 1);
+      local_table_[slot] = (generation_ << 32) | (e + 1);
+    }
+  }
+  const std::size_t mask = local_table_.size() - 1;
+  const std::size_t n = next.size();
+  std::size_t slot = h & mask;
+  while (local_table_[slot] >> 32 == generation_) {
+    const auto& [eh, offset] = local_entries_[(local_table_[slot] & 0xFFFFFFFFu) - 1];
+    if (eh == h &&
+        std::equal(next.begin(), next.end(), local_arena_.begin() + static_cast<long>(offset)))
+      return true;
+    slot = (slot + 1) & mask;
+  }
+  local_table_[slot] = (generation_ << 32) | (local_entries_.size() + 1);
+  local_entries_.emplace_back(h, local_arena_.size());
+  local_arena_.insert(local_arena_.end(), next.begin(), next.begin() + static_cast<long>(n));
+  return false;
+}
+
 bool PassModel::expand(const std::vector<std::int32_t>& state, PassVisitor& visitor, bool all) {
-  const McSpec& spec = model_->spec();
-  const bt::Tree& tree = *spec.tree;
+  ++generation_;  // forgets the previous expansion's successors
+  local_entries_.clear();
+  local_arena_.clear();
   const int tick = state[static_cast<std::size_t>(tick_word_)];
   const int view_tick = std::min(tick + 1, tick_cap_);
   std::uint64_t persistent = 0;
@@ -214,16 +261,10 @@ bool PassModel::expand(const std::vector<std::int32_t>& state, PassVisitor& visi
     }
     for (std::size_t i = k->first; i < k->first + k->count; ++i) {
       PassSuccessor& s = pool_[i];
-      bt::TickView view;
-      view.tick = view_tick;
-      view.facts = &choice.facts;
-      view.statuses = &sit.statuses;
-      view.any_conflict = sit.any_conflict;
-      view.executing = &s.executing;
-      view.node_status = s.returned.data();
-      view.blackboard = s.tree_words.data() + (tree.status_words + tree.memory_words);
-      view.tick_ended = s.ok;
-      const bool last = !s.ok || (!spec.repeat && bt::is_completed(s.root));
+      const bt::TickView view =
+          model_->tick_view(view_tick, choice.facts, sit.statuses, sit.any_conflict, s.executing,
+                            s.returned.data(), s.tree_words.data(), s.ok);
+      const bool last = model_->ends_run(s.ok, s.root);
       monitor_.counters.assign(state.begin() + counter_begin_,
                                state.begin() + counter_begin_ + counter_count_);
       bt::monitor_tick(subset_, view, last, monitor_, outcomes_);
@@ -249,7 +290,7 @@ bool PassModel::expand(const std::vector<std::int32_t>& state, PassVisitor& visi
                 monitor_.counters[static_cast<std::size_t>(c)];
           }
           next_[static_cast<std::size_t>(tick_word_)] = view_tick;
-          t.next = &next_;
+          if (all || !seen_locally(next_)) t.next = &next_;
         }
       }
       if (!visitor.visit(t)) return false;

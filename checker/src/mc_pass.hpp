@@ -11,9 +11,10 @@
 //    (atoms the tree reads, persistent atoms, atoms the pass's formulas read, statuses,
 //    conflict);
 //  * a tick is computed once per class of valuations that agree on what that tick read: the
-//    atoms of the nodes it executed (conditions, scripts), the statuses of the gated actions it
-//    ticked, the persistent atoms (they become the next state) and the atoms of on-halted
-//    scripts; the executor is a deterministic function of those (bt/executor.hpp);
+//    atoms of the nodes it executed (conditions, scripts), whether the gated actions it ticked
+//    are blocked (forbidden or in conflict: all the gate asks), the persistent atoms (they become
+//    the next state) and the atoms of on-halted scripts; the executor is a deterministic function
+//    of those (bt/executor.hpp);
 //  * within a class, valuations with equal property signatures (formula atoms, statuses,
 //    conflict) give equal outcomes and successors and are evaluated once; successors equal
 //    in (class, oracle answers, counters) are handed out once.
@@ -29,6 +30,7 @@ struct PassChoice {
   std::uint64_t valuation = 0;
   const Situation* situation = nullptr;
   std::vector<bool> facts;
+  std::uint64_t blocked = 0;  // bit x: action x is forbidden or in conflict (the gate closes)
 };
 
 /// One executor tick of a class (one oracle answer sequence).
@@ -92,14 +94,16 @@ class PassModel {
   };
   struct TickClass {
     std::uint64_t atom_mask = 0, atoms = 0;
-    std::uint64_t status_mask = 0, status_key = 0;
-    std::size_t first = 0, count = 0;  // into pool_
+    std::uint64_t status_mask = 0, status_key = 0;  // bit per action: blocked
+    std::size_t first = 0, count = 0;               // into pool_
     std::vector<PropertySignature> signatures;
   };
   bool emitted(const PassSuccessor& s, const std::vector<std::uint16_t>& counters) const;
   const std::vector<PassChoice>& choices(std::uint64_t base, std::uint64_t open);
   std::size_t class_of(const std::vector<std::int32_t>& state, const PassChoice& choice);
   void rebuild_subset();
+  /// Whether this expansion already handed out `next` (else remembers it).
+  bool seen_locally(const std::vector<std::int32_t>& next);
 
   const McModel* model_;
   std::vector<int> properties_;
@@ -119,6 +123,12 @@ class PassModel {
   std::vector<std::int32_t> next_;
   bt::TreeState tree_state_;
   std::uint64_t executor_ticks_ = 0, transitions_ = 0;
+  // Successors handed out by the current expansion: open addressing, slots stamped with the
+  // expansion's generation (so clearing is free), entries = (hash, offset into the arena).
+  std::vector<std::uint64_t> local_table_;
+  std::vector<std::pair<std::uint64_t, std::size_t>> local_entries_;
+  std::vector<std::int32_t> local_arena_;
+  std::uint64_t generation_ = 0;
 };
 
 }  // namespace pdbt::checker::detail

@@ -158,3 +158,29 @@ TEST(McHouse, RoomElevenAndTheFailSafeAreReachable) {
 
 }  // namespace
 }  // namespace pdbt::checker::test
+
+namespace pdbt::checker::test {
+namespace {
+
+// The complete search of the always properties (about 1 s CPU: the house's whole state space
+// without monitor counters).
+TEST(McHouse, TheTreeHonoursItsProhibitionsInEveryRun) {
+  const std::vector<std::string> names = {"never-move-near-boobytrap",
+                                          "never-search-near-boobytrap",
+                                          "fail-safe-only-when-mission-fails",
+                                          "prohibition-respected",
+                                          "no-reachable-conflict",
+                                          "tick-terminates"};
+  House h(names);
+  McResult result = check_explicit(*h.model);
+  EXPECT_TRUE(result.stats.complete);
+  ASSERT_EQ(result.stats.passes.size(), 1u);
+  for (const PropertyResult& r : result.properties) {
+    EXPECT_EQ(r.verdict, Verdict::Holds) << r.name;
+    EXPECT_FALSE(r.bound) << r.name;
+    EXPECT_FALSE(r.trace) << r.name;
+  }
+}
+
+}  // namespace
+}  // namespace pdbt::checker::test

@@ -126,6 +126,17 @@ class McModel {
   std::uint64_t persistent_values(const std::vector<std::int32_t>& state) const;
   /// Atoms stored in states (sticky, fixed, never).
   std::uint64_t persistent_mask() const { return persistent_mask_; }
+  /// What the properties see of one tick (docs/verification.md): the tick's facts and
+  /// situation, and the executor's node returns, executed actions and tree words after the
+  /// tick. Pointers must outlive the view.
+  bt::TickView tick_view(int tick, const std::vector<bool>& facts,
+                         const std::vector<logic::ActionStatus>& statuses, bool any_conflict,
+                         const std::vector<bool>& executing, const bt::Status* returned,
+                         const std::int32_t* tree_words, bool tick_ok) const;
+  /// Whether a tick ends the run (an executor error, or a completed root without "repeat").
+  bool ends_run(bool tick_ok, bt::Status root) const {
+    return !tick_ok || (!spec_.repeat && bt::is_completed(root));
+  }
   /// Atoms some condition leaf or script of the tree reads.
   std::uint64_t tree_atoms() const { return tree_relevant_; }
 
