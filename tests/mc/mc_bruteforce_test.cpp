@@ -171,10 +171,17 @@ policy Go: !a & b -> O move;
     ExplicitOptions options;
     options.max_depth = kDepth;
     McResult result = check_explicit(*m.model, options);
+    // The product of all monitors in one search (no passes) must agree as well.
+    options.split_passes = false;
+    McResult product = check_explicit(*m.model, options);
     for (std::size_t i = 0; i < reference.first.size(); ++i) {
       const PropertyResult& r = result.properties[i];
       const int found = r.trace ? static_cast<int>(r.trace->steps.size()) : 0;
       EXPECT_EQ(found, reference.first[i]) << body << " property " << r.name;
+      const PropertyResult& q = product.properties[i];
+      EXPECT_EQ(q.verdict, r.verdict) << body << " property " << r.name << " (product)";
+      EXPECT_EQ(q.trace ? static_cast<int>(q.trace->steps.size()) : 0, found)
+          << body << " property " << r.name << " (product)";
       if (r.trace) {
         ++decided;
         EXPECT_NE(replay_trace(*m.model, *r.trace, static_cast<int>(i)), bt::TickOutcome::None)
