@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 #include <sstream>
+#include <unordered_map>
 
 #include "pdbt/bt/executor.hpp"
 #include "pdbt/logic/evaluator.hpp"
@@ -127,7 +128,11 @@ class Checker {
         executor_(mission.tree, static_cast<int>(mission.policies.actions.size())),
         state_(bt::initial_state(mission.tree)),
         recorder_(mission, "model"),
-        atoms_(mission.policies.atoms.size()) {}
+        atoms_(mission.policies.atoms.size()) {
+    const auto& p = mission.policies;
+    for (std::size_t i = 0; i < p.policies.size(); ++i) policy_index_[p.policies[i].name] = i;
+    for (std::size_t i = 0; i < p.actions.size(); ++i) action_index_[p.actions[i].name] = i;
+  }
 
   bool node_table(const bt::Trace& run);
   /// Checks one tick; false when checking must stop.
@@ -146,8 +151,10 @@ class Checker {
   void compare_policy(const bt::TraceTick& run, const bt::TraceTick& model);
   bool compare_tree(const bt::TraceTick& run, const bt::TraceTick& model);
   bool tree_matches(const bt::TraceTick& run, const bt::TraceTick& model) const;
-  const bt::TraceTick& step(const bt::TraceTick& run, const logic::Valuation& facts,
-                            const logic::Evaluation& evaluation, bt::TreeState& after);
+  const bt::TraceTick& record(const bt::TraceTick& run, const logic::Valuation& facts,
+                              const logic::Evaluation& evaluation, const bt::TreeState& after);
+  bool same_as_run(const bt::TraceTick& run, const logic::Evaluation& evaluation,
+                   const bt::TreeState& after) const;
   bool search_gates(const bt::TraceTick& run, const logic::Valuation& facts,
                     const logic::Evaluation& evaluation, bt::TreeState& after);
 
@@ -162,6 +169,7 @@ class Checker {
   RunOracle oracle_;
   std::size_t atoms_;
   logic::Valuation after_;  // the previous tick's facts with its effects (empty before tick 1)
+  std::unordered_map<std::string, std::size_t> policy_index_, action_index_;
 };
 
 bool Checker::node_table(const bt::Trace& run) {
@@ -308,13 +316,64 @@ bool Checker::compare_tree(const bt::TraceTick& run, const bt::TraceTick& model)
   return same;
 }
 
-const bt::TraceTick& Checker::step(const bt::TraceTick& run, const logic::Valuation& facts,
-                                   const logic::Evaluation& evaluation, bt::TreeState& after) {
-  after = state_;
-  bt::TickInput input{&facts, &evaluation.status, &oracle_};
-  executor_.tick(after, input, result_);
+const bt::TraceTick& Checker::record(const bt::TraceTick& run, const logic::Valuation& facts,
+                                     const logic::Evaluation& evaluation,
+                                     const bt::TreeState& after) {
   recorder_.trace().ticks.clear();
   return recorder_.record(run.tick, facts, evaluation, result_, after);
+}
+
+// The fast path: the model's tick equals the run's, compared by ids and statuses without
+// building the model's trace tick (the slow path, which names every difference, runs only when
+// this says no).
+bool Checker::same_as_run(const bt::TraceTick& run, const logic::Evaluation& evaluation,
+                          const bt::TreeState& after) const {
+  const logic::PolicySet& p = m_.policies;
+  std::size_t fired = 0;
+  for (bool f : evaluation.fired) fired += f;
+  if (fired != run.fired.size() || !run.conflicts.empty() || !evaluation.unresolved.empty() ||
+      run.statuses.size() != p.actions.size()) {
+    return false;
+  }
+  for (const std::string& name : run.fired) {
+    auto it = policy_index_.find(name);
+    if (it == policy_index_.end() || !evaluation.fired[it->second]) return false;
+  }
+  for (const auto& [action, status] : run.statuses) {
+    auto it = action_index_.find(action);
+    if (it == action_index_.end() || status != logic::to_string(evaluation.status[it->second])) {
+      return false;
+    }
+  }
+  const bt::TickResult& r = result_;
+  auto same_ids = [](const std::vector<int>& ids, const auto& refs) {
+    return ids.size() == refs.size() &&
+           std::equal(ids.begin(), ids.end(), refs.begin(),
+                      [](int i, const auto& ref) { return i == ref.id; });
+  };
+  if (r.root != run.root || r.error != run.error || r.events.size() != run.nodes.size() ||
+      !same_ids(r.executed, run.executed) || !same_ids(r.gated, run.gated) ||
+      !same_ids(r.halted, run.halted) || run.variables.size() != m_.mission.variables.size()) {
+    return false;
+  }
+  for (std::size_t i = 0; i < r.events.size(); ++i) {
+    if (r.events[i].node != run.nodes[i].id || r.events[i].status != run.nodes[i].status) {
+      return false;
+    }
+  }
+  const std::size_t base = static_cast<std::size_t>(m_.tree.status_words + m_.tree.memory_words);
+  for (const auto& [name, text] : run.variables) {
+    const bt::VariableSpec* v = m_.mission.find_variable(name);
+    if (!v) return false;
+    std::int32_t value =
+        after.words[base + static_cast<std::size_t>(v - m_.mission.variables.data())];
+    bool named =
+        !v->values.empty() && value >= 0 && static_cast<std::size_t>(value) < v->values.size();
+    if (text != (named ? v->values[static_cast<std::size_t>(value)] : std::to_string(value))) {
+      return false;
+    }
+  }
+  return true;
 }
 
 // The tree has Nav2 gated decorators: look for gate answers under which the model's tick is
@@ -342,14 +401,18 @@ bool Checker::tick(const bt::TraceTick& run, bool more_follow) {
   logic::Valuation model_facts = check_dynamics(run, *facts);
   logic::Evaluation evaluation = evaluator_.evaluate(*facts);
   oracle_.begin(run);
-  bt::TreeState after;
-  bt::TraceTick model = step(run, *facts, evaluation, after);
-  compare_policy(run, model);
-  if (!tree_matches(run, model) && oracle_.refused().empty() && oracle_.gate_asked() &&
-      search_gates(run, *facts, evaluation, after)) {
-    model = recorder_.trace().ticks.back();
+  bt::TreeState after = state_;
+  bt::TickInput input{&*facts, &evaluation.status, &oracle_};
+  executor_.tick(after, input, result_);
+  if (!oracle_.refused().empty() || !same_as_run(run, evaluation, after)) {
+    bt::TraceTick model = record(run, *facts, evaluation, after);
+    compare_policy(run, model);
+    if (!tree_matches(run, model) && oracle_.refused().empty() && oracle_.gate_asked() &&
+        search_gates(run, *facts, evaluation, after)) {
+      model = recorder_.trace().ticks.back();
+    }
+    if (!compare_tree(run, model)) return false;
   }
-  if (!compare_tree(run, model)) return false;
   state_ = std::move(after);
   // The persistent atoms after the tick: the effects on the model's values (a run's wrong value
   // is reported once, not again on every following tick).

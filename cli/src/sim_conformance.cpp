@@ -61,7 +61,9 @@ CampaignConformance check_campaign_conformance(const sim::SimMission& mission,
     for (std::size_t i; (i = next.fetch_add(1)) < n;) {
       std::uint64_t seed = campaign.runs[i].seed;
       sim::Simulation simulation(model, mission.config(seed));
-      runs[i] = {seed, check_run_conformance(mission, simulation.run())};
+      while (simulation.step()) {
+      }
+      runs[i] = {seed, check_run_conformance(mission, simulation.result())};
     }
   };
   std::vector<std::thread> threads;

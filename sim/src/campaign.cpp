@@ -66,7 +66,9 @@ CampaignResult run_campaign(const SimMission& mission, const std::string& missio
       SimConfig config = mission.config(seeds[i]);
       config.record_trace = static_cast<bool>(options.on_run);
       Simulation sim(model, config);
-      const SimResult& result = sim.run();
+      while (sim.step()) {
+      }
+      const SimResult& result = sim.result();  // not run(): that copies the record
       out.runs[i] = summarize(result, seeds[i]);
       if (options.on_run) options.on_run(i, seeds[i], result);
       int d = ++done;
