@@ -6,6 +6,7 @@
 #include <map>
 #include <set>
 
+#include "compatibility.hpp"
 #include "run.hpp"
 
 namespace pdbt::checker::detail {
@@ -69,61 +70,80 @@ std::vector<GroupPair> candidate_group_pairs(const Run& run) {
   return out;
 }
 
+// Restricts terms to what can fire with the focus of `compat` (every clash term here assumes its
+// policies fire), counting what it leaves out.
+PolicyScope cone(Compatibility& compat, int* excluded = nullptr) {
+  return {-1, [&compat, excluded](int q) {
+            bool ok = compat.may_fire(q);
+            if (!ok && excluded) ++*excluded;
+            return ok;
+          }};
+}
+
 // The clash of two literals as a term: both undefeated (same level) or both fired (override).
-Term clash_term(Run& run, LiteralRef a, LiteralRef b, bool same_level) {
+Term clash_term(Run& run, LiteralRef a, LiteralRef b, bool same_level,
+                const PolicyScope& scope = {}) {
   Encoding& e = run.encoding;
   if (same_level)
     return run.solver.all_of(
-        {e.undefeated(a.policy, a.literal), e.undefeated(b.policy, b.literal)});
+        {e.undefeated(a.policy, a.literal, scope), e.undefeated(b.policy, b.literal, scope)});
   return run.solver.all_of({e.fires(a.policy), e.fires(b.policy)});
 }
 
-// All pairs (a, b) of A x B that meet in some situation, each with a model where they do.
-std::vector<Found> enumerate_pairs(Run& run, const GroupPair& g) {
+// All pairs (a, b) of A x B that meet in some situation, each with a model where they do. Only
+// pairs whose conditions can hold together (compatibility.hpp) are asked about, and each query
+// mentions only the defeaters that can fire with a.
+std::vector<Found> enumerate_pairs(Run& run, Compatibility& compat, const GroupPair& g) {
   Encoding& e = run.encoding;
   Solver& s = run.solver;
   const bool same = g.level_a == g.level_b;
-  auto side = [&](int x, K k, int l) {
-    return same ? e.undefeated_group(x, k, l) : e.fired_group(x, k, l);
-  };
-  auto holds = [&](LiteralRef r) {
-    return same ? e.undefeated(r.policy, r.literal) : e.fires(r.policy);
-  };
   std::vector<Found> found;
-  Answer any = s.check(
-      s.all_of({side(g.action_a, g.kind_a, g.level_a), side(g.action_b, g.kind_b, g.level_b)}));
-  run.note(any);
-  if (any != Answer::Sat) return found;
-
   std::vector<LiteralRef> as = literals_of(run, g.action_a, g.kind_a, g.level_a);
   std::vector<LiteralRef> bs = literals_of(run, g.action_b, g.kind_b, g.level_b);
   bool swapped = as.size() > bs.size();  // iterate over the smaller side
   if (swapped) std::swap(as, bs);
   std::set<std::pair<LiteralRef, LiteralRef>> seen;
+  // Which literals hold in the model, evaluated concretely on the model's situation.
   auto harvest = [&] {
+    std::vector<bool> example = run.model_situation();
+    auto atom = [&](int x) { return example[static_cast<std::size_t>(x)]; };
+    auto fires = [&](int q) {
+      return evaluate(run.set.policies[static_cast<std::size_t>(q)].condition, atom);
+    };
+    auto holds = [&](LiteralRef r) {
+      return fires(r.policy) && (!same || !e.defeater_in(r.policy, r.literal, fires));
+    };
     std::vector<LiteralRef> live_a, live_b;
     for (auto r : as) {
-      if (s.model_value(holds(r))) live_a.push_back(r);
+      if (holds(r)) live_a.push_back(r);
     }
     for (auto r : bs) {
-      if (s.model_value(holds(r))) live_b.push_back(r);
+      if (holds(r)) live_b.push_back(r);
     }
-    std::vector<bool> example;
     for (auto a : live_a) {
       for (auto b : live_b) {
         if (!seen.insert({a, b}).second) continue;
-        if (example.empty()) example = run.model_situation();
         Found f{swapped ? b : a, swapped ? a : b, {}, example};
-        f.start = s.model_assignment(s.support(clash_term(run, f.a, f.b, same)));
+        compat.focus({f.a.policy, f.b.policy});
+        f.start = s.model_assignment(s.support(clash_term(run, f.a, f.b, same, cone(compat))));
         found.push_back(std::move(f));
       }
     }
   };
-  harvest();
   for (auto a : as) {
-    while (true) {
+    if (!compat.focus({a.policy})) continue;  // a fires in no situation
+    std::vector<LiteralRef> candidates;
+    for (auto b : bs) {
+      if (compat.may_fire(b.policy)) candidates.push_back(b);
+    }
+    while (!candidates.empty()) {
+      compat.focus({a.policy});
+      PolicyScope scope = cone(compat);
+      auto holds = [&](LiteralRef r) {
+        return same ? e.undefeated(r.policy, r.literal, scope) : e.fires(r.policy);
+      };
       std::vector<Term> rest;
-      for (auto b : bs) {
+      for (auto b : candidates) {
         if (!seen.count({a, b})) rest.push_back(holds(b));
       }
       if (rest.empty()) break;
@@ -209,6 +229,7 @@ Conflict make_conflict(Run& run, const Found& f, bool same_level) {
 }  // namespace
 
 void find_conflicts(Run& run) {
+  Compatibility compat(run.set);
   std::vector<GroupPair> pairs = candidate_group_pairs(run);
   run.result.stats.candidate_classes = pairs.size();
   // Override witnesses depend only on the two policies firing: share them (with the model they
@@ -216,7 +237,7 @@ void find_conflicts(Run& run) {
   std::map<std::pair<int, int>, std::pair<Implicant, std::vector<bool>>> override_witness;
   for (const auto& g : pairs) {
     const bool same = g.level_a == g.level_b;
-    for (const Found& f : enumerate_pairs(run, g)) {
+    for (const Found& f : enumerate_pairs(run, compat, g)) {
       if (run.result.internal_error) return;
       Conflict c = make_conflict(run, f, same);
       Implicant implicant;
@@ -226,7 +247,21 @@ void find_conflicts(Run& run) {
         implicant = cached->second.first;
         c.example = cached->second.second;
       } else {
-        implicant = run.solver.minimise(clash_term(run, f.a, f.b, same), f.start);
+        compat.focus({f.a.policy, f.b.policy});
+        int excluded = 0;
+        Term property = clash_term(run, f.a, f.b, same, cone(compat, &excluded));
+        implicant = run.solver.minimise(property, f.start);
+        // The smaller term's proof need not use the axioms that rule the left-out policies out:
+        // the core comes from the full clash term, which the witness implies just the same.
+        if (excluded > 0 && implicant.answer == Answer::Unsat) {
+          auto core =
+              run.solver.background_core(clash_term(run, f.a, f.b, same), implicant.literals);
+          if (core) {
+            implicant.background = std::move(*core);
+          } else {
+            implicant.answer = Answer::Unknown;
+          }
+        }
         if (!same) override_witness.emplace(key, std::pair{implicant, c.example});
       }
       run.note(implicant.answer);

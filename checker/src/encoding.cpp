@@ -135,55 +135,73 @@ std::vector<std::pair<int, LiteralKind>> Encoding::clashing_kinds(int action,
 }
 
 Term Encoding::fired_group(int action, LiteralKind kind, int level, int removed_policy) {
-  std::size_t g = group_index(action, kind, level);
-  const auto& members = groups_[g];
-  bool affected = removed_policy >= 0 &&
-                  std::find(members.begin(), members.end(), removed_policy) != members.end();
-  if (!affected && !unset(fired_memo_[g])) return fired_memo_[g];
-  std::vector<Term> parts;
-  for (int p : members) {
-    if (p != removed_policy) parts.push_back(fires(p));
-  }
-  Term t = solver_->any_of(parts);
-  if (!affected) fired_memo_[g] = t;
-  return t;
-}
-
-Term Encoding::defeater_group(int action, LiteralKind kind, int level, int removed_policy) {
-  std::size_t g = group_index(action, kind, level);
-  if (removed_policy < 0 && !unset(defeater_memo_[g])) return defeater_memo_[g];
-  std::vector<Term> parts;
-  for (auto [x, k] : clashing_kinds(action, kind)) {
-    for (int higher = level + 1; higher < levels_; ++higher) {
-      if (!group(x, k, higher).empty()) parts.push_back(fired_group(x, k, higher, removed_policy));
-    }
-  }
-  Term t = solver_->any_of(parts);
-  if (removed_policy < 0) defeater_memo_[g] = t;
-  return t;
+  return fired_group(action, kind, level, PolicyScope{removed_policy, {}});
 }
 
 Term Encoding::undefeated_group(int action, LiteralKind kind, int level, int removed_policy) {
+  return undefeated_group(action, kind, level, PolicyScope{removed_policy, {}});
+}
+
+Term Encoding::status_is(int action, logic::ActionStatus status, int removed_policy) {
+  return status_is(action, status, PolicyScope{removed_policy, {}});
+}
+
+namespace {
+bool full(const PolicyScope& scope) {
+  return scope.removed < 0 && !scope.admits;
+}
+}  // namespace
+
+Term Encoding::fired_group(int action, LiteralKind kind, int level, const PolicyScope& scope) {
   std::size_t g = group_index(action, kind, level);
-  if (removed_policy < 0 && !unset(undefeated_memo_[g])) return undefeated_memo_[g];
-  Term t = solver_->all_of({fired_group(action, kind, level, removed_policy),
-                            solver_->negate(defeater_group(action, kind, level, removed_policy))});
-  if (removed_policy < 0) undefeated_memo_[g] = t;
+  const auto& members = groups_[g];
+  bool memo = !scope.admits && std::find(members.begin(), members.end(), scope.removed) ==
+                                   members.end();  // the scope changes nothing here
+  if (memo && !unset(fired_memo_[g])) return fired_memo_[g];
+  std::vector<Term> parts;
+  for (int p : members) {
+    if (memo || scope.has(p)) parts.push_back(fires(p));
+  }
+  Term t = solver_->any_of(parts);
+  if (memo) fired_memo_[g] = t;
   return t;
 }
 
-Term Encoding::defeater(int policy, int literal) {
+Term Encoding::defeater_group(int action, LiteralKind kind, int level, const PolicyScope& scope) {
+  std::size_t g = group_index(action, kind, level);
+  if (full(scope) && !unset(defeater_memo_[g])) return defeater_memo_[g];
+  std::vector<Term> parts;
+  for (auto [x, k] : clashing_kinds(action, kind)) {
+    for (int higher = level + 1; higher < levels_; ++higher) {
+      if (!group(x, k, higher).empty()) parts.push_back(fired_group(x, k, higher, scope));
+    }
+  }
+  Term t = solver_->any_of(parts);
+  if (full(scope)) defeater_memo_[g] = t;
+  return t;
+}
+
+Term Encoding::undefeated_group(int action, LiteralKind kind, int level, const PolicyScope& scope) {
+  std::size_t g = group_index(action, kind, level);
+  if (full(scope) && !unset(undefeated_memo_[g])) return undefeated_memo_[g];
+  Term t = solver_->all_of({fired_group(action, kind, level, scope),
+                            solver_->negate(defeater_group(action, kind, level, scope))});
+  if (full(scope)) undefeated_memo_[g] = t;
+  return t;
+}
+
+Term Encoding::defeater(int policy, int literal, const PolicyScope& scope) {
   const auto& p = set_->policies.at(static_cast<std::size_t>(policy));
   const auto& l = p.head.at(static_cast<std::size_t>(literal));
-  return defeater_group(l.action, kind_of(l), p.level, -1);
+  return defeater_group(l.action, kind_of(l), p.level, scope);
 }
 
 Term Encoding::defeated(int policy, int literal) {
   return solver_->all_of({fires(policy), defeater(policy, literal)});
 }
 
-Term Encoding::undefeated(int policy, int literal) {
-  return solver_->all_of({fires(policy), solver_->negate(defeater(policy, literal))});
+Term Encoding::undefeated(int policy, int literal, const PolicyScope& scope) {
+  return solver_->all_of({fires(policy), solver_->negate(defeater(policy, literal, scope))});
 }
 
 std::vector<std::pair<int, int>> Encoding::potential_defeaters(int action, LiteralKind kind,
@@ -203,33 +221,33 @@ std::vector<std::pair<int, int>> Encoding::potential_defeaters(int action, Liter
 }
 
 // Some undefeated literal of `kind` on `action` exists (at any level).
-Term Encoding::active(int action, LiteralKind kind, int removed_policy) {
+Term Encoding::active(int action, LiteralKind kind, const PolicyScope& scope) {
   std::size_t a =
       static_cast<std::size_t>(action) * kKinds + static_cast<std::size_t>(index_of(kind));
-  if (removed_policy < 0 && !unset(active_memo_[a])) return active_memo_[a];
+  if (full(scope) && !unset(active_memo_[a])) return active_memo_[a];
   std::vector<Term> parts;
   for (int level = 0; level < levels_; ++level) {
     if (!group(action, kind, level).empty()) {
-      parts.push_back(undefeated_group(action, kind, level, removed_policy));
+      parts.push_back(undefeated_group(action, kind, level, scope));
     }
   }
   Term t = solver_->any_of(parts);
-  if (removed_policy < 0) active_memo_[a] = t;
+  if (full(scope)) active_memo_[a] = t;
   return t;
 }
 
 // Mirrors logic::Evaluator: conflict when an undefeated literal on the action clashes with
 // another undefeated literal; else obliged, forbidden, permitted (P x only), unregulated.
-Term Encoding::status_is(int action, logic::ActionStatus status, int removed_policy) {
+Term Encoding::status_is(int action, logic::ActionStatus status, const PolicyScope& scope) {
   using K = LiteralKind;
   Solver& s = *solver_;
-  Term o_do = active(action, K::ObligedDo, removed_policy);
-  Term o_not = active(action, K::ObligedNot, removed_policy);
-  Term p_do = active(action, K::PermittedDo, removed_policy);
-  Term p_not = active(action, K::PermittedNot, removed_policy);
+  Term o_do = active(action, K::ObligedDo, scope);
+  Term o_not = active(action, K::ObligedNot, scope);
+  Term p_do = active(action, K::PermittedDo, scope);
+  Term p_not = active(action, K::PermittedNot, scope);
   std::vector<Term> partner_obligations;
   for (int y : exclusive_partners(action)) {
-    partner_obligations.push_back(active(y, K::ObligedDo, removed_policy));
+    partner_obligations.push_back(active(y, K::ObligedDo, scope));
   }
   Term conflict =
       s.any_of({s.all_of({o_do, o_not}), s.all_of({o_do, p_not}), s.all_of({o_not, p_do}),

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <map>
+#include <memory>
 #include <numeric>
 #include <stdexcept>
 #include <unordered_map>
@@ -30,17 +32,21 @@ struct Components {
 };
 }  // namespace
 
+// Queries run on small solvers that hold only the background components a query touches, one per
+// set of components, kept and asked incrementally (push/pop, assumptions). One solver holding the
+// whole background costs time proportional to all of it on every check (Z3 assigns every variable
+// and builds a model over all of them), which made each query of a 10,000-policy set ten times
+// dearer than at 1,000 policies.
 struct Solver::Impl {
-  explicit Impl(SolverOptions o) : options(o), solver(ctx, z3::solver::simple()) {
+  explicit Impl(SolverOptions o) : options(o) {
     if (options.budget_ms > 0) {
       deadline = Clock::now() + std::chrono::milliseconds(options.budget_ms);
-      set_timeout(options.budget_ms);
+      timeout_set = options.budget_ms;
     }
   }
 
   SolverOptions options;
   z3::context ctx;
-  z3::solver solver;
   std::vector<z3::expr> terms;
   std::vector<std::string> atom_names;
   std::unordered_map<std::string, int> atom_ids;
@@ -49,6 +55,7 @@ struct Solver::Impl {
   std::unordered_map<unsigned, int> atom_of_decl;  // Z3 ast id of its declaration -> atom
 
   std::vector<z3::expr> indicators;        // per background formula
+  std::vector<z3::expr> bg_formulas;       // per background formula
   std::vector<std::vector<int>> bg_atoms;  // per background formula
   Components components;
   std::unordered_map<int, std::vector<int>> bg_by_component;  // root -> background ids
@@ -71,20 +78,36 @@ struct Solver::Impl {
   }
   const z3::expr& get(Term t) const { return terms.at(static_cast<std::size_t>(t.id)); }
 
-  void set_timeout(std::int64_t ms) {
-    z3::params p(ctx);
-    p.set("timeout", static_cast<unsigned>(std::max<std::int64_t>(1, ms)));
-    solver.set(p);
-    timeout_set = ms;
+  // The solver holding exactly the background formulas `background` (guarded by their
+  // indicators, which a query assumes), made on first use. The cache is bounded: when full it is
+  // dropped and refilled, which only costs re-asserting small backgrounds.
+  std::map<std::vector<int>, std::unique_ptr<z3::solver>> slices;
+  z3::solver& slice_solver(const std::vector<int>& background) {
+    auto it = slices.find(background);
+    if (it != slices.end()) return *it->second;
+    if (slices.size() >= 64) slices.clear();
+    auto s = std::make_unique<z3::solver>(ctx, z3::solver::simple());
+    for (int b : background) {
+      const auto i = static_cast<std::size_t>(b);
+      s->add(z3::implies(indicators[i], bg_formulas[i]));
+    }
+    return *slices.emplace(background, std::move(s)).first->second;
+  }
+  z3::expr_vector guards_of(const std::vector<int>& background) {
+    z3::expr_vector out(ctx);
+    for (int b : background) out.push_back(indicators[static_cast<std::size_t>(b)]);
+    return out;
   }
 
-  // Before each query: Unknown when the budget is gone; shrink Z3's timeout to what is left.
-  bool budget_left() {
+  // Before each query: Unknown when the budget is gone; else Z3's timeout is what is left.
+  bool budget_left(z3::solver& s) {
     if (!deadline) return true;
     auto left =
         std::chrono::duration_cast<std::chrono::milliseconds>(*deadline - Clock::now()).count();
     if (left <= 0) return false;
-    if (left < timeout_set) set_timeout(left);
+    z3::params p(ctx);
+    p.set("timeout", static_cast<unsigned>(std::max<std::int64_t>(1, left)));
+    s.set(p);
     return true;
   }
 
@@ -135,8 +158,8 @@ struct Solver::Impl {
     return out;
   }
 
-  Answer run(const z3::expr_vector& assumptions) {
-    if (!budget_left()) {
+  Answer run(z3::solver& solver, const z3::expr_vector& assumptions) {
+    if (!budget_left(solver)) {
       out_of_time = true;
       return Answer::Unknown;
     }
@@ -163,7 +186,6 @@ Solver::~Solver() = default;
 
 void Solver::reset(SolverOptions options) {
   Impl& m = *impl_;
-  m.solver.reset();
   m.options = options;
   m.terms.clear();
   m.atom_names.clear();
@@ -171,7 +193,9 @@ void Solver::reset(SolverOptions options) {
   m.atom_terms.clear();
   m.atom_of_ast.clear();
   m.atom_of_decl.clear();
+  m.slices.clear();
   m.indicators.clear();
+  m.bg_formulas.clear();
   m.bg_atoms.clear();
   m.components.parent.clear();
   m.bg_by_component.clear();
@@ -185,12 +209,9 @@ void Solver::reset(SolverOptions options) {
   m.out_of_time = false;
   m.deadline.reset();
   m.timeout_set = 0;
-  z3::params p(m.ctx);
-  p.set("timeout", 4294967295u);
-  m.solver.set(p);
   if (options.budget_ms > 0) {
     m.deadline = Clock::now() + std::chrono::milliseconds(options.budget_ms);
-    m.set_timeout(options.budget_ms);
+    m.timeout_set = options.budget_ms;
   }
 }
 
@@ -284,8 +305,8 @@ int Solver::add_background(Term formula) {
   Impl& m = *impl_;
   int id = static_cast<int>(m.indicators.size());
   z3::expr ind = m.ctx.bool_const(("bg!" + std::to_string(id)).c_str());
-  m.solver.add(z3::implies(ind, m.get(formula)));
   m.indicators.push_back(ind);
+  m.bg_formulas.push_back(m.get(formula));
   std::vector<int> atoms;
   m.support_of(m.get(formula), atoms);
   for (std::size_t i = 1; i < atoms.size(); ++i) m.components.unite(atoms[i - 1], atoms[i]);
@@ -296,11 +317,11 @@ int Solver::add_background(Term formula) {
 
 Answer Solver::check_background() {
   Impl& m = *impl_;
-  z3::expr_vector assumptions(m.ctx);
-  for (const auto& ind : m.indicators) assumptions.push_back(ind);
-  Answer answer = m.run(assumptions);
+  z3::solver solver(m.ctx, z3::solver::simple());  // once: the whole background
+  for (const auto& f : m.bg_formulas) solver.add(f);
+  Answer answer = m.run(solver, z3::expr_vector(m.ctx));
   if (answer != Answer::Sat) return answer;
-  z3::model model = m.solver.get_model();
+  z3::model model = solver.get_model();
   for (std::size_t a = 0; a < m.atom_names.size(); ++a) {
     m.base_model[a] = model.eval(m.get(m.atom_terms[a]), true).is_true();
   }
@@ -314,18 +335,16 @@ Answer Solver::check(Term goal) {
   Impl& m = *impl_;
   std::vector<int> atoms;
   m.support_of(m.get(goal), atoms);
-  z3::expr_vector assumptions(m.ctx);
-  for (int b : m.relevant_background(atoms)) {
-    assumptions.push_back(m.indicators[static_cast<std::size_t>(b)]);
-  }
-  m.solver.push();
-  m.solver.add(m.get(goal));
-  Answer answer = m.run(assumptions);
+  std::vector<int> background = m.relevant_background(atoms);
+  z3::solver& solver = m.slice_solver(background);
+  solver.push();
+  solver.add(m.get(goal));
+  Answer answer = m.run(solver, m.guards_of(background));
   if (answer == Answer::Sat) {
-    m.model = m.solver.get_model();
+    m.model = solver.get_model();
     m.model_read = false;
   }
-  m.solver.pop();
+  solver.pop();
   return answer;
 }
 
@@ -355,6 +374,10 @@ bool Solver::model_atom(int atom) const {
   return m.model_values.at(a) != 0;
 }
 
+bool Solver::background_model_atom(int atom) const {
+  return impl_->base_model.at(static_cast<std::size_t>(atom));
+}
+
 std::vector<AtomValue> Solver::model_assignment(const std::vector<int>& atoms) const {
   std::vector<AtomValue> out;
   out.reserve(atoms.size());
@@ -371,11 +394,10 @@ Implicant Solver::minimise(Term property, std::vector<AtomValue> start) {
   for (const auto& v : start) atoms.push_back(v.atom);
   std::vector<int> background = m.relevant_background(atoms);
 
-  z3::expr_vector guards(m.ctx);
-  for (int b : background) guards.push_back(m.indicators[static_cast<std::size_t>(b)]);
-
-  m.solver.push();
-  m.solver.add(!m.get(property));
+  z3::expr_vector guards = m.guards_of(background);
+  z3::solver& solver = m.slice_solver(background);
+  solver.push();
+  solver.add(!m.get(property));
   // One "witness & background & !property" query; on Unsat, keeps only the witness literals in
   // the core (an unsat core of a sub-witness is still a proof, so this never loses soundness).
   auto refute = [&](const std::vector<AtomValue>& witness, std::vector<AtomValue>* kept,
@@ -383,10 +405,10 @@ Implicant Solver::minimise(Term property, std::vector<AtomValue> start) {
     z3::expr_vector assumptions(m.ctx);
     for (const auto& g : guards) assumptions.push_back(g);
     for (const auto& v : witness) assumptions.push_back(m.literal(v));
-    Answer answer = m.run(assumptions);
+    Answer answer = m.run(solver, assumptions);
     if (answer != Answer::Unsat) return answer;
     std::unordered_set<unsigned> core;
-    for (const auto& e : m.solver.unsat_core()) core.insert(e.id());
+    for (const auto& e : solver.unsat_core()) core.insert(e.id());
     if (kept) {
       kept->clear();
       for (const auto& v : witness) {
@@ -422,9 +444,35 @@ Implicant Solver::minimise(Term property, std::vector<AtomValue> start) {
       ++i;
     }
   }
-  m.solver.pop();
+  solver.pop();
   result.literals = std::move(witness);
   return result;
+}
+
+std::optional<std::vector<int>> Solver::background_core(Term property,
+                                                        const std::vector<AtomValue>& witness) {
+  Impl& m = *impl_;
+  std::vector<int> atoms;
+  m.support_of(m.get(property), atoms);
+  for (const auto& v : witness) atoms.push_back(v.atom);
+  std::vector<int> background = m.relevant_background(atoms);
+  z3::solver& solver = m.slice_solver(background);
+  z3::expr_vector assumptions = m.guards_of(background);
+  for (const auto& v : witness) assumptions.push_back(m.literal(v));
+  solver.push();
+  solver.add(!m.get(property));
+  Answer answer = m.run(solver, assumptions);
+  std::optional<std::vector<int>> out;
+  if (answer == Answer::Unsat) {
+    std::unordered_set<unsigned> core;
+    for (const auto& e : solver.unsat_core()) core.insert(e.id());
+    out.emplace();
+    for (int b : background) {
+      if (core.count(m.indicators[static_cast<std::size_t>(b)].id())) out->push_back(b);
+    }
+  }
+  solver.pop();
+  return out;
 }
 
 std::uint64_t Solver::queries() const {

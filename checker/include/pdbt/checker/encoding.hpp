@@ -11,7 +11,9 @@
 // so leaving them out is exact as long as the whole background is satisfiable, which
 // `check_background()` establishes once (callers ask it first).
 #include <cstdint>
+#include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -97,6 +99,8 @@ class Solver {
   /// vocabulary is always a situation.
   bool model_value(Term t) const;
   bool model_atom(int atom) const;
+  /// The atom in check_background's model (a situation of the whole background).
+  bool background_model_atom(int atom) const;
   /// The last model restricted to `atoms`.
   std::vector<AtomValue> model_assignment(const std::vector<int>& atoms) const;
   /// Shrinks `start` (an assignment under which `property` holds in every situation, e.g. a
@@ -104,6 +108,10 @@ class Solver {
   /// trying to drop each remaining atom. Each step asks "background & witness & !property" is
   /// unsat; the background core is that of the final such query.
   Implicant minimise(Term property, std::vector<AtomValue> start);
+  /// The background formulas of an unsat core of "background & witness & !property", or nothing
+  /// when that is not unsat (or the query timed out).
+  std::optional<std::vector<int>> background_core(Term property,
+                                                  const std::vector<AtomValue>& witness);
 
   // --- statistics -----------------------------------------------------------------------------
   std::uint64_t queries() const;  // calls into Z3's check
@@ -117,6 +125,16 @@ class Solver {
 /// The kinds of deontic literal, by modality and polarity.
 enum class LiteralKind : std::uint8_t { ObligedDo, ObligedNot, PermittedDo, PermittedNot };
 LiteralKind kind_of(const logic::DeonticLiteral& literal);
+
+/// The policies a term of an Encoding may mention: all but `removed` (for redundancy) and, when
+/// `admits` is set, only those it admits. A caller that knows a policy cannot fire in any situation
+/// its query is about (e.g. one contradicting a policy the query assumes fires) may leave it out:
+/// the smaller term equals the full one in those situations. Such terms are not memoised.
+struct PolicyScope {
+  int removed = -1;
+  std::function<bool(int)> admits;
+  bool has(int policy) const { return policy != removed && (!admits || admits(policy)); }
+};
 
 /// Where a background formula of an Encoding came from.
 struct BackgroundSource {
@@ -149,16 +167,19 @@ class Encoding {
   Term fires(int policy);
   /// Some literal clashing with the literal fires at a strictly higher level (the literal's own
   /// policy need not fire; defeated(p, i) of the semantics is fires(p) & defeater(p, i)).
-  Term defeater(int policy, int literal);
+  Term defeater(int policy, int literal, const PolicyScope& scope = {});
   Term defeated(int policy, int literal);
   /// The literal is fired and not defeated.
-  Term undefeated(int policy, int literal);
+  Term undefeated(int policy, int literal, const PolicyScope& scope = {});
   /// The action's effective status is `status`. With `removed_policy` >= 0, the status in the
   /// same situation for the set without that policy (for redundancy).
   Term status_is(int action, logic::ActionStatus status, int removed_policy = -1);
+  Term status_is(int action, logic::ActionStatus status, const PolicyScope& scope);
   /// Some literal of `kind` on `action` at `level` fires (and, for the second, is undefeated).
   Term fired_group(int action, LiteralKind kind, int level, int removed_policy = -1);
   Term undefeated_group(int action, LiteralKind kind, int level, int removed_policy = -1);
+  Term fired_group(int action, LiteralKind kind, int level, const PolicyScope& scope);
+  Term undefeated_group(int action, LiteralKind kind, int level, const PolicyScope& scope);
 
   /// The same semantics evaluated concretely from which policies fire (`fired(policy)`), without
   /// the solver: the status status_is describes. Reads only the policies with literals on the
@@ -180,8 +201,8 @@ class Encoding {
 
  private:
   std::size_t group_index(int action, LiteralKind kind, int level) const;
-  Term defeater_group(int action, LiteralKind kind, int level, int removed_policy);
-  Term active(int action, LiteralKind kind, int removed_policy);
+  Term defeater_group(int action, LiteralKind kind, int level, const PolicyScope& scope);
+  Term active(int action, LiteralKind kind, const PolicyScope& scope);
   std::vector<std::pair<int, LiteralKind>> clashing_kinds(int action, LiteralKind kind) const;
   template <class Fired>
   bool any_fired(int action, LiteralKind kind, int level, const Fired& fired, int removed) const;
