@@ -25,6 +25,7 @@ std::vector<CounterexampleReplay> replay_counterexamples(
 }
 
 int replay_exit_code(const sim::ReplayResult& result) {
+  if (result.witness) return result.reproduced ? kExitOk : kExitUnknown;
   if (result.reproduced) return kExitFindings;
   bool departed_early =
       result.divergence && result.divergence->tick <= result.trace_ticks && !result.followed;
@@ -52,6 +53,7 @@ nlohmann::json replay_json(const sim::ReplayResult& r) {
           {"trace_ticks", r.trace_ticks},
           {"reproduced", r.reproduced},
           {"reproduced_tick", r.reproduced_tick},
+          {"witness", r.witness},
           {"cause", r.cause},
           {"also_violated", r.also_violated},
           {"followed", r.followed},
@@ -68,8 +70,9 @@ std::string replay_text(const sim::ReplayResult& r, std::size_t max_events) {
   std::ostringstream o;
   std::string property = r.property.empty() ? "some property" : "'" + r.property + "'";
   o << "replay of a " << r.trace_ticks << "-tick trace: " << property
-    << (r.reproduced ? " violated at tick " + std::to_string(r.reproduced_tick) + " (reproduced)"
-                     : " not violated (not reproduced)")
+    << (r.witness ? " witnessed" : " violated")
+    << (r.reproduced ? " at tick " + std::to_string(r.reproduced_tick) + " (reproduced)"
+                     : " nowhere in the run (not reproduced)")
     << "\n";
   if (!r.cause.empty()) o << "  cause: " << r.cause << "\n";
   for (const auto& name : r.also_violated) o << "  also violated: " << name << "\n";

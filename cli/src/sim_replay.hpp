@@ -29,12 +29,14 @@ std::vector<CounterexampleReplay> replay_counterexamples(
     const sim::SimMission& mission, const std::vector<checker::PropertyResult>& properties,
     const sim::ReplayOptions& options = {});
 
-/// Exit code of a replay (docs/cli.md): 1 the violation reproduced in the physics world,
-/// 0 the run completed the trace's ticks and the property held, 3 the run departed from the
-/// trace before the violation and the property held (inconclusive).
+/// Exit code of a replay (docs/simulation.md): 1 the violation reproduced in the physics world,
+/// 0 the run followed the trace and the property held, 3 the run departed from the trace and
+/// the property held (inconclusive). For a witness of a `reachable` property: 0 witnessed in
+/// the run, 3 not.
 int replay_exit_code(const sim::ReplayResult& result);
 
-/// { "property", "trace_ticks", "reproduced", "reproduced_tick", "cause", "also_violated",
+/// { "property", "trace_ticks", "reproduced", "reproduced_tick", "witness", "cause",
+///   "also_violated",
 ///   "followed", "forced": [ EVENT ], "divergence": EVENT | null, "ending", "ticks", "time_s",
 ///   "distance_m" } with EVENT = { "tick", "what", "subject", "world", "trace", "message" }.
 nlohmann::json replay_json(const sim::ReplayResult& result);

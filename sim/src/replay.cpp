@@ -304,6 +304,7 @@ void judge(const bt::Trace& trace, const bt::PropertySet& properties, ReplayResu
                              [&](const bt::Property& q) { return q.name == p.name; });
       bool reachable = it != properties.properties.end() && it->form == bt::PropertyForm::Reachable;
       bool hit = reachable ? p.verdict == PropertyOutcome::Verdict::Witnessed : fired;
+      r.witness = reachable;
       if (hit) {
         r.reproduced = true;
         r.reproduced_tick = p.tick;

@@ -54,6 +54,7 @@ struct ReplayResult {
   std::string property;  // the trace's property ("" when the trace names none)
   int trace_ticks = 0;
   bool reproduced = false;  // the property is violated (reachable: witnessed) in the run
+  bool witness = false;     // the property is `reachable`: the trace is a witness, not a violation
   int reproduced_tick = 0;  // where the monitors fired, 0 = not
   std::string cause;        // the monitors' explanation
   std::vector<std::string> also_violated;  // other properties violated in the run
