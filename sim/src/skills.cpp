@@ -218,6 +218,7 @@ Status Skills::open_door(int node, bool fresh, SkillEnv& env) {
       env.robot.set_goal(d.def->name, env.graph.goals_for(*env.world.find_place(d.def->name)));
     }
   }
+  if (s.door < 0) return Status::Failure;  // a fresh failure overruled (replay): no door
   if (s.approaching) {
     if (env.robot.nav_status() == NavStatus::Moving) {
       request(DriveRequest::Approach);
@@ -253,8 +254,9 @@ Status Skills::pick_up(int node, bool fresh, SkillEnv& env) {
       double d = distance(o.def.at, env.robot.position()) - o.def.radius_m;
       if (d <= env.robot.def().reach_m && d < best) best = d, s.object = static_cast<int>(i);
     }
-    if (s.object < 0) return Status::Failure;
   }
+  // Also when a fresh failure was overruled (a replay forced RUNNING): nothing to pick up.
+  if (s.object < 0) return Status::Failure;
   if (env.time_s + 1e-9 < s.started_s + kPickUpTime_s) return Status::Running;
   env.world.objects()[static_cast<std::size_t>(s.object)].removed = true;
   return Status::Success;
