@@ -1,13 +1,15 @@
 // `pdbt mission MISSION.json [--runs N] [--out DIR] [--jobs J] [--seed S] [--format text|json]`:
-// the whole verification of a mission in one command — policy check, model checking of every
-// property, a simulation campaign — with a one-screen summary and a self-contained HTML report
-// (DIR/report.html, plus the same data as DIR/report.json). Exit 0 only if everything holds;
-// 1 something is violated or conflicting, 2 input error, 3 something is unknown.
+// the whole verification of a mission in one command — policy check, tree lint, model checking
+// of every property, a simulation campaign checked for conformance with the abstract model, the
+// replay of every counterexample in the simulation — with a one-screen summary and a self-contained
+// HTML report (DIR/report.html, plus the same data as DIR/report.json). Exit 0 only if everything
+// holds; 1 something is violated or conflicting, 2 input error, 3 something is unknown.
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include "command.hpp"
 #include "mission_report.hpp"
@@ -23,6 +25,8 @@
 #include "pdbt/sim/sim_mission.hpp"
 #include "pdbt/sim/simulation.hpp"
 #include "report_html.hpp"
+#include "sim_conformance.hpp"
+#include "sim_replay.hpp"
 
 namespace pdbt::cli {
 namespace {
@@ -46,6 +50,7 @@ struct MissionRun {
   const MissionArgs& args;
   json report = json::object();
   Overall overall = Overall::Holds;
+  std::optional<checker::McResult> model_checking;  // kept for the counterexample replays
 
   void log(const std::string& line) { report["log"].push_back(line); }
   void note(const std::string& verdict) {
@@ -146,6 +151,50 @@ void run_model_checking(MissionRun& run, const bt::LoadedMission& loaded,
            std::to_string(result.stats.states) + " states, depth " +
                std::to_string(result.stats.depth) + ", " + std::to_string(violated) + " of " +
                std::to_string(result.properties.size()) + " properties violated");
+  run.model_checking = std::move(result);
+}
+
+json* property_entry(MissionRun& run, const std::string& name) {
+  for (auto& p : run.report["properties"]) {
+    if (p.value("name", "") == name) return &p;
+  }
+  return nullptr;
+}
+
+// Each counterexample is turned into a simulation scenario. A replay informs (does the
+// violation happen in the physics world too?); the verdict itself is the model checker's.
+void run_replays(MissionRun& run, const sim::SimMission& mission) {
+  if (!run.model_checking) return;
+  auto start = std::chrono::steady_clock::now();
+  std::vector<CounterexampleReplay> replays =
+      replay_counterexamples(mission, run.model_checking->properties);
+  int reproduced = 0, forced = 0, failed = 0;
+  for (const CounterexampleReplay& r : replays) {
+    json* entry = property_entry(run, r.property);
+    if (!r.result) {
+      ++failed;
+      std::string why = r.diagnostics.empty() ? "no result" : logic::format(r.diagnostics[0]);
+      if (entry) (*entry)["replay"] = {{"verdict", "not run"}, {"message", why}};
+      run.log("replay " + r.property + ": not run — " + why);
+      continue;
+    }
+    reproduced += r.result->reproduced;
+    forced += static_cast<int>(r.result->forced.size());
+    std::string verdict = r.result->reproduced ? "reproduced" : "diverged";
+    if (entry) {
+      (*entry)["replay"] = {{"verdict", verdict},
+                            {"message", replay_text(*r.result, 5)},
+                            {"details", replay_json(*r.result)}};
+    }
+    run.log("replay " + r.property + ": " + verdict);
+  }
+  std::string verdict = replays.empty()                                  ? "skipped"
+                        : reproduced == static_cast<int>(replays.size()) ? "reproduced"
+                                                                         : "diverged";
+  run.step("counterexample replay", verdict, ms_since(start),
+           std::to_string(replays.size()) + " counterexamples, " + std::to_string(reproduced) +
+               " reproduced, " + std::to_string(forced) + " values forced" +
+               (failed ? ", " + std::to_string(failed) + " not replayable" : ""));
 }
 
 // A few runs replayed in full give the map plots and which nodes ever ticked.
@@ -173,13 +222,37 @@ void add_coverage_and_maps(MissionRun& run, const sim::SimMission& mission) {
   run.report["simulation"]["floors"] = floors;
 }
 
-void run_simulation(MissionRun& run, const sim::SimMission& mission) {
+// The runs were checked tick by tick against the abstract model while they ran (same pass as
+// the campaign, so the time is the campaign's). A deviating run means the abstraction or the
+// bindings do not describe the simulated robot, so the verification above may not apply: that
+// fails the mission.
+void report_conformance(MissionRun& run, const CampaignConformance& conformance, double ms) {
+  json deviations = json::array();
+  for (const RunConformance& r : conformance.deviating) {
+    deviations.push_back("seed " + std::to_string(r.seed) + ": " + conformance_text(r.result, 3));
+  }
+  run.report["conformance"] = {{"checked_runs", conformance.runs},
+                               {"conforming", conformance.conforming},
+                               {"deviations", deviations},
+                               {"details", conformance_json(conformance)}};
+  run.step("conformance", conformance.conforms() ? "conforms" : "failed", ms,
+           std::to_string(conformance.runs) + " runs checked, " +
+               std::to_string(conformance.deviating.size()) + " deviate from the model");
+}
+
+struct CheckedRuns {
+  CampaignConformance conformance;
+  double ms = 0;
+};
+
+CheckedRuns run_simulation(MissionRun& run, const sim::SimMission& mission) {
   auto start = std::chrono::steady_clock::now();
   sim::CampaignOptions options;
   options.first_seed = run.args.seed;
   options.runs = run.args.runs;
   options.jobs = run.args.jobs;
-  sim::CampaignResult campaign = sim::run_campaign(mission, run.args.mission, options);
+  CheckedCampaign checked = run_checked_campaign(mission, run.args.mission, options);
+  const sim::CampaignResult& campaign = checked.campaign;
   json c = sim::campaign_json(campaign);
   int completed = 0;
   json times = json::array();
@@ -189,6 +262,7 @@ void run_simulation(MissionRun& run, const sim::SimMission& mission) {
   }
   json violations = json::array();
   for (auto& [name, v] : c["aggregate"]["violations"].items()) {
+    if (v.value("count", 0) == 0) continue;  // the aggregate lists every monitored property
     violations.push_back({{"property", name}, {"count", v["count"]}, {"seeds", v["seeds"]}});
   }
   run.report["simulation"]["runs"] = campaign.runs.size();
@@ -197,9 +271,11 @@ void run_simulation(MissionRun& run, const sim::SimMission& mission) {
   run.report["simulation"]["violations"] = violations;
   run.report["simulation"]["campaign"] = c;
   add_coverage_and_maps(run, mission);
-  run.step("simulation campaign", violations.empty() ? "holds" : "violated", ms_since(start),
+  double campaign_ms = ms_since(start);
+  run.step("simulation campaign", violations.empty() ? "holds" : "violated", campaign_ms,
            std::to_string(campaign.runs.size()) + " runs, " + std::to_string(completed) +
                " completed, " + std::to_string(violations.size()) + " properties violated");
+  return {std::move(checked.conformance), campaign_ms};
 }
 
 const char* overall_text(Overall o) {
@@ -239,14 +315,16 @@ int run_mission(const MissionArgs& args) {
   for (const auto& d : loaded.diagnostics) std::cerr << logic::format(d) << "\n";
   if (!loaded.ok()) return kExitInput;
   const sim::SimMission& mission = **loaded.value;
-  MissionRun run{args};
+  MissionRun run{args, json::object(), Overall::Holds, std::nullopt};
   run.report["mission"] = args.mission;
   run.report["steps"] = json::array();
   run.report["log"] = json::array();
   run_policy_check(run, mission.loaded.policies);
   run_lint(run, mission.loaded);
   run_model_checking(run, mission.loaded, mission.properties);
-  run_simulation(run, mission);
+  CheckedRuns runs = run_simulation(run, mission);
+  run_replays(run, mission);
+  report_conformance(run, runs.conformance, runs.ms);
   return write_and_print(run);
 }
 
