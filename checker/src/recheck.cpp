@@ -2,6 +2,7 @@
 // the encoding or the evaluator, never a verdict.
 #include <algorithm>
 
+#include "diff_lifting.hpp"
 #include "run.hpp"
 
 namespace pdbt::checker::detail {
@@ -12,6 +13,27 @@ std::vector<bool> Run::model_situation() const {
     values[a] = solver.model_atom(encoding.vocabulary_atom(static_cast<int>(a)));
   }
   return values;
+}
+
+const Run::Slice& Run::slice(int action) const {
+  auto& cached = slices[action];
+  if (cached) return *cached;
+  cached = std::make_unique<Slice>();
+  Slice& s = *cached;
+  s.set.file = set.file;
+  s.set.atoms = set.atoms;
+  s.set.actions = set.actions;
+  s.set.levels = set.levels;
+  s.set.classes = set.classes;
+  s.set.axioms = set.axioms;
+  s.set.constraints = set.constraints;
+  s.set.exclusives = set.exclusives;
+  for (int p : status_policies(set, action)) {
+    s.index[p] = static_cast<int>(s.set.policies.size());
+    s.set.policies.push_back(set.policies[static_cast<std::size_t>(p)]);
+  }
+  s.evaluator = std::make_unique<logic::Evaluator>(s.set);
+  return s;
 }
 
 namespace {
@@ -76,9 +98,15 @@ std::string recheck(const Run& run, const Conflict& c) {
   }
   std::vector<std::vector<bool>> samples{c.example, completion(set, c.witness, false),
                                          completion(set, c.witness, true)};
+  // The clash only depends on the policies of its actions' exclusive component.
+  const Run::Slice& slice = run.slice(c.actions.front());
+  Conflict local = c;
+  local.first_policy = slice.index.at(c.first_policy);
+  local.second_policy = slice.index.at(c.second_policy);
+  if (local.winner >= 0) local.winner = slice.index.at(c.winner);
   for (std::size_t i = 0; i < samples.size(); ++i) {
     if (i > 0 && !run.evaluator.is_situation(samples[i])) continue;
-    if (!clash_holds(c, run.evaluator.evaluate(samples[i]))) {
+    if (!clash_holds(local, slice.evaluator->evaluate(samples[i]))) {
       return "internal error: the evaluator does not confirm the " +
              std::string(c.overridden ? "override " : "conflict ") + describe(set, c) +
              " in a situation extending its witness";

@@ -1,5 +1,7 @@
 #pragma once
 // State shared by the passes of one check() run (conflicts, findings, re-checks).
+#include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -28,6 +30,16 @@ struct Run {
   }
   /// The last model as a full situation of the set (indexed like set.atoms).
   std::vector<bool> model_situation() const;
+
+  /// The policies with a literal on an action's exclusive component (the only ones a clash on
+  /// it depends on), with their own evaluator: re-checks then cost the component, not the set.
+  struct Slice {
+    logic::PolicySet set;
+    std::unique_ptr<logic::Evaluator> evaluator;
+    std::map<int, int> index;  // policy of the whole set -> policy of the slice
+  };
+  const Slice& slice(int action) const;
+  mutable std::map<int, std::unique_ptr<Slice>> slices;  // by action
 };
 
 /// Finds every unresolved conflict and override, with minimal witnesses and cores.
