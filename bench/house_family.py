@@ -1,0 +1,108 @@
+#!/usr/bin/env python3
+"""The scalable house family for bench/spin_vs_pdbt.sh: house-search-like missions (after
+specs/house_search) with R rooms, H hazards and operator orders on or off.
+
+  house_family.py OUT_DIR ROOMS HAZARDS on|off
+
+writes OUT_DIR/{tree.xml, policies.policy, mission.json}. The robot moves to every room in
+turn and searches it, reports a dangerous object in sight (a reactive fallback above the
+room sequence), each hazard forbids moving and searching (at a higher level than the
+operator's order to move), and the mission is done in the last room.
+"""
+import json
+import os
+import sys
+
+
+def tree(rooms):
+    rows = []
+    for r in range(1, rooms + 1):
+        rows.append(f'        <Sequence name="Room{r}">\n'
+                    f'          <MoveTo name="MoveToRoom{r}" target="Room{r}"/>\n'
+                    f'          <Search name="SearchRoom{r}"/>\n'
+                    f'        </Sequence>')
+    return f'''<root BTCPP_format="4" main_tree_to_execute="House">
+  <BehaviorTree ID="House">
+    <ReactiveFallback name="Mission">
+      <Sequence name="ReportDanger">
+        <DangerSeen name="DangerSeen"/>
+        <Report name="Report"/>
+        <AlwaysFailure/>
+      </Sequence>
+      <Sequence name="Rooms">
+{chr(10).join(rows)}
+      </Sequence>
+    </ReactiveFallback>
+  </BehaviorTree>
+  <TreeNodesModel>
+    <Action ID="MoveTo"><input_port name="target" type="std::string"/></Action>
+    <Action ID="Search"/>
+    <Action ID="Report"/>
+    <Condition ID="DangerSeen"/>
+  </TreeNodesModel>
+</root>
+'''
+
+
+def policies(hazards, operator):
+    atoms = [f"Hazard{h}" for h in range(1, hazards + 1)] + ["DangerousObject"]
+    if operator:
+        atoms.append("operatorSaysMove")
+    lines = ["atoms { " + ", ".join(atoms) + " }",
+             "actions { move, search, communicate }",
+             "levels { operator < safety }"]
+    if operator:
+        lines.append("policy order_move at operator: operatorSaysMove -> O move;")
+    for h in range(1, hazards + 1):
+        lines.append(f"policy hazard{h} at safety: Hazard{h} -> F move & F search;")
+    lines.append("policy report at safety: DangerousObject -> O communicate;")
+    return "\n".join(lines) + "\n"
+
+
+def mission(rooms, hazards, operator):
+    env = {f"Hazard{h}": "free" for h in range(1, hazards + 1)}
+    env["DangerousObject"] = "free"
+    if operator:
+        env["operatorSaysMove"] = "operator"
+    near_hazard = " | ".join(f"Hazard{h}" for h in range(1, hazards + 1))
+    return {
+        "description": f"house family: {rooms} rooms, {hazards} hazards, operator "
+                       f"{'on' if operator else 'off'} (bench/house_family.py)",
+        "policies": "policies.policy",
+        "tree": "tree.xml",
+        "variables": {"location": {"values": ["Start"] + [f"Room{r}" for r in range(1, rooms + 1)],
+                                   "initial": "Start"}},
+        "bindings": {
+            "MoveTo": {"performs": "move", "outcomes": ["RUNNING", "SUCCESS"],
+                       "effects": {"location": "{target}"}},
+            "Search": {"performs": "search", "outcomes": ["RUNNING", "SUCCESS"]},
+            "Report": {"performs": "communicate", "outcomes": ["RUNNING", "SUCCESS"]},
+            "DangerSeen": {"reads": "DangerousObject"},
+        },
+        "environment": env,
+        "obligation_deadline": 3,
+        "properties": [
+            {"name": "never-move-near-hazard", "always": f"!(({near_hazard}) & executing(move))"},
+            {"name": "report-danger", "respond": "DangerousObject",
+             "with": "executing(communicate)", "within": 1},
+            {"name": "can-finish-in-last-room",
+             "reachable": f"status(root) == SUCCESS & location == Room{rooms}"},
+        ],
+    }
+
+
+def main():
+    if len(sys.argv) != 5 or sys.argv[4] not in ("on", "off"):
+        sys.exit(__doc__)
+    out, rooms, hazards, operator = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), sys.argv[4] == "on"
+    os.makedirs(out, exist_ok=True)
+    with open(os.path.join(out, "tree.xml"), "w") as f:
+        f.write(tree(rooms))
+    with open(os.path.join(out, "policies.policy"), "w") as f:
+        f.write(policies(hazards, operator))
+    with open(os.path.join(out, "mission.json"), "w") as f:
+        json.dump(mission(rooms, hazards, operator), f, indent=2)
+
+
+if __name__ == "__main__":
+    main()
