@@ -168,8 +168,10 @@ void construct_evidence(const Run& run, Compatibility& compat, Evidence& evidenc
       if (!changed) break;
     }
     if (sketch.is_situation()) {
+      // The sketch satisfies the focus, so what contradicts it does not fire there.
       evidence.examine(
-          run, [&](int a) { return sketch.value(a); }, near);
+          run, [&](int a) { return sketch.value(a); }, near,
+          [&](int q) { return compat.may_fire(q); });
     }
     sketch.restore();
   }

@@ -28,9 +28,16 @@ struct Evidence {
   }
   /// Examines the open policies in the solver's last model.
   void examine_model(const Run& run);
-  /// Examines `policies` in the situation `atom` (a lookup by local atom) describes.
+  /// Examines `policies` in the situation `atom` (a lookup by local atom) describes. A policy
+  /// `may_fire` rejects is taken not to fire there without evaluating it (a cheap exact filter
+  /// when the caller knows it).
+  template <class Atom, class MayFire>
+  void examine(const Run& run, const Atom& atom, const std::vector<int>& policies,
+               const MayFire& may_fire);
   template <class Atom>
-  void examine(const Run& run, const Atom& atom, const std::vector<int>& policies);
+  void examine(const Run& run, const Atom& atom, const std::vector<int>& policies) {
+    examine(run, atom, policies, [](int) { return true; });
+  }
   /// Drops settled policies from `open`.
   void prune();
 
@@ -47,14 +54,15 @@ struct Evidence {
 /// examines it. Exact: it only records what a checked situation shows.
 void construct_evidence(const Run& run, Compatibility& compat, Evidence& evidence);
 
-template <class Atom>
-void Evidence::examine(const Run& run, const Atom& atom, const std::vector<int>& policies) {
+template <class Atom, class MayFire>
+void Evidence::examine(const Run& run, const Atom& atom, const std::vector<int>& policies,
+                       const MayFire& may_fire) {
   ++epoch_;
   auto fires_now = [&](int q) {
     auto i = static_cast<std::size_t>(q);
     if (stamp_[i] != epoch_) {
       stamp_[i] = epoch_;
-      fired_[i] = evaluate(run.set.policies[i].condition, atom) ? 1 : 0;
+      fired_[i] = may_fire(q) && evaluate(run.set.policies[i].condition, atom) ? 1 : 0;
     }
     return fired_[i] == 1;
   };
