@@ -2,12 +2,12 @@
 // The Z3 encoding of the policy semantics, reusable by every solver-based question (conflicts,
 // findings, semantic diff). Z3 stays behind this header (pimpl): terms are opaque handles.
 //
-// A `Solver` owns one Z3 context and one incremental solver plus a shared *vocabulary*: atoms are
-// Boolean constants identified by name, so several policy sets encoded into one Solver talk about
-// the same propositions (`Encoding` maps each set's atom indices into the vocabulary by name).
-// Background formulas (axioms, constraints) are asserted once, each guarded by its own indicator;
-// a query assumes the indicators of the background formulas that share atoms (transitively) with
-// the query. Components of the background that share no atom with a query are independent of it,
+// A `Solver` owns one Z3 context plus a shared *vocabulary*: atoms are Boolean constants
+// identified by name, so several policy sets encoded into one Solver talk about the same
+// propositions (`Encoding` maps each set's atom indices into the vocabulary by name). Background
+// formulas (axioms, constraints) are each guarded by their own indicator; a query runs on an
+// incremental Z3 solver (push/pop, assumptions) that holds just the background formulas sharing
+// atoms (transitively) with the query, one such solver per set of components, cached. Components of the background that share no atom with a query are independent of it,
 // so leaving them out is exact as long as the whole background is satisfiable, which
 // `check_background()` establishes once (callers ask it first).
 #include <cstdint>
