@@ -2,6 +2,7 @@
 // set with a fraction of its policies edited (a condition narrowed or changed, a literal's
 // polarity flipped, a level changed, a policy removed, one added):
 //   bench_diff_policies POLICIES ATOMS PERMILLE_EDITED [--write OLD.policy NEW.policy]
+//                       [--json DIFF.json]
 // prints one Markdown table row: size, edits, time of the whole diff (all regions, minimised and
 // re-checked), peak RSS, Z3 queries, differences found, status. bench/diff_bench.sh runs the
 // table and the same diff through the CLI.
@@ -77,7 +78,9 @@ pdbt::logic::PolicySet edit(pdbt::logic::PolicySet set, int count, unsigned seed
 
 int main(int argc, char** argv) {
   if (argc < 4) {
-    std::fprintf(stderr, "usage: %s POLICIES ATOMS PERMILLE_EDITED [--write OLD NEW]\n", argv[0]);
+    std::fprintf(stderr,
+                 "usage: %s POLICIES ATOMS PERMILLE_EDITED [--write OLD NEW] [--json FILE]\n",
+                 argv[0]);
     return 2;
   }
   pdbt::bench::PolicyBenchShape shape;
@@ -86,11 +89,19 @@ int main(int argc, char** argv) {
   const int edits = shape.policies * std::atoi(argv[3]) / 1000;
   pdbt::logic::PolicySet old_set = pdbt::bench::generate_policy_set(shape);
   pdbt::logic::PolicySet new_set = edit(old_set, edits, 7);
-  if (argc >= 7 && std::string(argv[4]) == "--write") {
-    std::ofstream(argv[5]) << pdbt::logic::write_policy_text(old_set);
-    std::ofstream(argv[6]) << pdbt::logic::write_policy_text(new_set);
+  const char* json_file = nullptr;  // the diff's JSON, for comparing engine versions
+  for (int i = 4; i < argc; ++i) {
+    std::string arg = argv[i];
+    if (arg == "--write" && i + 2 < argc) {
+      std::ofstream(argv[i + 1]) << pdbt::logic::write_policy_text(old_set);
+      std::ofstream(argv[i + 2]) << pdbt::logic::write_policy_text(new_set);
+      i += 2;
+    } else if (arg == "--json" && i + 1 < argc) {
+      json_file = argv[++i];
+    }
   }
   pdbt::checker::DiffResult r = pdbt::checker::diff(old_set, new_set);
+  if (json_file) std::ofstream(json_file) << pdbt::checker::diff_json(r);
   if (r.internal_error) {
     std::fprintf(stderr, "%s\n", r.internal_error->c_str());
     return 4;

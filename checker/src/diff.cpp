@@ -6,8 +6,11 @@
 #include <chrono>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 
+#include "compatibility.hpp"
+#include "diff_edits.hpp"
 #include "diff_lifting.hpp"
 #include "diff_signature.hpp"
 #include "pdbt/checker/encoding.hpp"
@@ -24,9 +27,10 @@ constexpr ActionStatus kStatuses[] = {ActionStatus::Unregulated, ActionStatus::P
 /// status depends on (its exclusive component's policies, diff_lifting.hpp) with an evaluator:
 /// the concrete re-checks then cost the action's policies, not the whole set.
 struct Side {
-  Side(Solver& solver, const logic::PolicySet& s) : set(s), encoding(solver, s) {}
+  Side(Solver& solver, const logic::PolicySet& s) : set(s), encoding(solver, s), compatibility(s) {}
   const logic::PolicySet& set;
   Encoding encoding;
+  detail::Compatibility compatibility;  // focused on an edited policy during its region search
   int action = -1;
   logic::PolicySet slice;
   std::unique_ptr<logic::Evaluator> evaluator;
@@ -41,11 +45,16 @@ struct Side {
   }
 
   /// Terms "the action's status is s", for every s (constants when the side lacks the action).
-  std::vector<Term> status_terms() {
+  /// With `scoped`, limited to the policies that may fire under the compatibility focus: equal
+  /// to the full terms in the situations of that focus.
+  std::vector<Term> status_terms(bool scoped = false) {
     Solver& solver = encoding.solver();
+    PolicyScope scope;
+    if (scoped) scope.admits = [this](int q) { return compatibility.may_fire(q); };
     std::vector<Term> terms;
     for (ActionStatus s : kStatuses) {
       terms.push_back(action < 0 ? solver.constant(s == ActionStatus::Unregulated)
+                      : scoped   ? encoding.status_is(action, s, scope)
                                  : encoding.status_is(action, s));
     }
     return terms;
@@ -177,22 +186,69 @@ class DiffRun {
     return found;
   }
 
-  // Enumerates the differing regions of one action until none is left.
+  // Enumerates the differing regions of one action until none is left. When the edited
+  // policies of the action's component are known (diff_edits.hpp), every differing situation
+  // fires one of them, so the search runs once per edited policy e, on the situations where e
+  // fires, with status terms limited to the policies that can fire with e (exact there).
+  // Witnesses are still minimised against the full status terms.
   void enumerate(const UnionAction& action) {
     old_.focus(action.old_index);
     new_.focus(action.new_index);
-    std::vector<Term> old_is = old_.status_terms();
-    std::vector<Term> new_is = new_.status_terms();
+    Search search{old_.status_terms(), new_.status_terms(), {}};
+    auto edits = edited_policies(old_.set, action.old_index, new_.set, action.new_index);
+    if (!edits) {
+      search_where(action, search, std::nullopt, search.old_is, search.new_is);
+      return;
+    }
+    for (bool old_side : {true, false}) {
+      Side& mine = old_side ? old_ : new_;
+      Side& theirs = old_side ? new_ : old_;
+      for (int e : old_side ? edits->old_policies : edits->new_policies) {
+        if (!result_.complete || result_.internal_error) return;
+        if (!focus_on(mine, theirs, e)) continue;  // e fires in no situation of both sides
+        search_where(action, search, mine.encoding.fires(e), old_.status_terms(true),
+                     new_.status_terms(true));
+      }
+    }
+  }
+
+  struct Search {
+    std::vector<Term> old_is, new_is;  // full status terms, for minimisation
+    std::vector<Term> found;           // per region found: some literal of it is false
+  };
+
+  // Focuses both sides' compatibility on the situations where `e` (of `mine`) fires: false when
+  // there are none.
+  static bool focus_on(Side& mine, Side& theirs, int e) {
+    if (!mine.compatibility.focus({e})) return false;
+    theirs.compatibility.focus({});
+    for (detail::Lit l : mine.compatibility.closure()) {
+      const auto& name = mine.set.atoms[static_cast<std::size_t>(detail::lit_atom(l))].name;
+      auto atom = theirs.set.find_atom(name);
+      if (!atom) continue;  // the other side does not constrain this atom
+      if (!theirs.compatibility.assume(detail::make_lit(*atom, detail::lit_value(l)))) return false;
+    }
+    return true;
+  }
+
+  // Finds, minimises and blocks the regions where `where` holds (everywhere when unset) and the
+  // statuses (as `old_is` / `new_is`, equal to the full terms where `where` holds) differ, until
+  // none is left.
+  void search_where(const UnionAction& action, Search& search, std::optional<Term> where,
+                    const std::vector<Term>& old_is, const std::vector<Term>& new_is) {
     std::vector<Term> differs;
     for (std::size_t s = 0; s < old_is.size(); ++s) {
       differs.push_back(solver_.all_of({old_is[s], solver_.negate(new_is[s])}));
     }
-    std::vector<Term> goal{solver_.any_of(differs)};
     while (true) {
       if (options_.max_differences && result_.differences.size() >= options_.max_differences) {
         return incomplete("stopped after " + std::to_string(options_.max_differences) +
                           " differences");
       }
+      std::vector<Term> goal;  // `where` first: Z3 then decides the edited policy early
+      if (where) goal.push_back(*where);
+      goal.push_back(solver_.any_of(differs));
+      goal.insert(goal.end(), search.found.begin(), search.found.end());
       Answer answer = solver_.check(solver_.all_of(goal));
       if (answer == Answer::Unknown) return incomplete("timeout");
       if (answer == Answer::Unsat) return;
@@ -203,7 +259,7 @@ class DiffRun {
       }
       std::vector<bool> example = model_situation();
       Term property = solver_.all_of(
-          {old_is[static_cast<std::size_t>(s)], new_is[static_cast<std::size_t>(t)]});
+          {search.old_is[static_cast<std::size_t>(s)], search.new_is[static_cast<std::size_t>(t)]});
       Implicant implicant = solver_.minimise(property, forced_start(example));
       if (implicant.answer == Answer::Unknown) return incomplete("timeout");
       if (implicant.answer == Answer::Sat) {
@@ -217,7 +273,7 @@ class DiffRun {
         Term atom = solver_.atom_term(a.atom);
         escape.push_back(a.value ? solver_.negate(atom) : atom);
       }
-      goal.push_back(solver_.any_of(escape));
+      search.found.push_back(solver_.any_of(escape));
     }
   }
 

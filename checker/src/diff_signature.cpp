@@ -7,6 +7,7 @@
 #include <set>
 #include <string>
 #include <vector>
+#include "diff_edits.hpp"
 #include "diff_lifting.hpp"
 
 namespace pdbt::checker {
@@ -15,32 +16,12 @@ namespace {
 std::string signature(const logic::PolicySet& set, int action) {
   if (action < 0) return "";
   std::set<int> component = exclusive_component(set, action);
-  const std::vector<std::string> atoms = set.atom_names();
   std::string out;
-  for (const auto& policy : set.policies) {
-    std::string literals;
-    for (const auto& l : policy.head) {
-      if (!component.count(l.action)) continue;
-      literals += (l.modality == logic::Modality::Obligation ? " O" : " P");
-      literals += (l.positive ? "+" : "-") + set.actions[static_cast<std::size_t>(l.action)].name;
-    }
-    if (literals.empty()) continue;
-    out += std::to_string(policy.level) + "|" + policy.condition.to_string(atoms) + "|" + literals +
-           "\n";
+  for (const auto& line : component_descriptions(set, component)) {
+    if (!line.empty()) out += line + "\n";
   }
   if (out.empty()) return "";  // no literal on the component: unregulated everywhere
-  std::vector<std::string> groups;
-  for (const auto& group : set.exclusives) {
-    if (!component.count(group.actions.front())) continue;
-    std::vector<std::string> names;
-    for (int a : group.actions) names.push_back(set.actions[static_cast<std::size_t>(a)].name);
-    std::sort(names.begin(), names.end());
-    std::string text;
-    for (const auto& n : names) text += n + ",";
-    groups.push_back(text);
-  }
-  std::sort(groups.begin(), groups.end());
-  for (const auto& g : groups) out += "exclusive " + g + "\n";
+  for (const auto& g : component_groups(set, component)) out += "exclusive " + g + "\n";
   return out;
 }
 
