@@ -4,7 +4,9 @@
 // extends a reported witness of its action with its statuses).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
+#include <optional>
 #include <random>
 
 #include "diff_reference.hpp"
@@ -112,6 +114,53 @@ TEST(DiffBruteForce, EditedSetsMatchEnumeration) {
     if (HasFailure()) return;
   }
   EXPECT_GT(different, 50);  // the edits must matter often, or the test proves little
+}
+
+namespace {
+
+// Two actions of one component that share no group (x and z each exclusive with a common y):
+// a group of them changes statuses but neither the component nor any policy's description.
+std::optional<std::pair<int, int>> chord(const logic::PolicySet& set) {
+  auto in = [](const logic::ExclusiveGroup& k, int action) {
+    return std::find(k.actions.begin(), k.actions.end(), action) != k.actions.end();
+  };
+  for (const auto& g : set.exclusives) {
+    for (const auto& h : set.exclusives) {
+      if (std::none_of(g.actions.begin(), g.actions.end(), [&](int y) { return in(h, y); }))
+        continue;
+      for (int x : g.actions)
+        for (int z : h.actions)
+          if (!in(h, x) && !in(g, z)) return std::pair{x, z};
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+// The per-edited-policy search assumes both sides share the action's exclusive groups; a new
+// group inside a component must send the action to the whole-status search.
+TEST(DiffBruteForce, AGroupInsideAComponentMatchesEnumeration) {
+  std::mt19937 rng(77);
+  reference::RandomSetOptions options;
+  options.max_atoms = 7;
+  checker::Solver solver;
+  int different = 0, pairs = 0;
+  for (int tries = 0; pairs < 30 && tries < 3000; ++tries) {
+    logic::PolicySet a = reference::random_policy_set(rng, options);
+    auto xz = chord(a);
+    if (!xz) continue;
+    logic::PolicySet b = pairs % 3 == 0 ? a : mutate(a, rng);
+    logic::ExclusiveGroup group;
+    group.actions = {xz->first, xz->second};
+    b.exclusives.push_back(group);
+    ++pairs;
+    different += compare_with_brute_force(a, b, solver,
+                                          " (group-edited pair " + std::to_string(pairs) + ")");
+    if (HasFailure()) return;
+  }
+  EXPECT_EQ(pairs, 30);
+  EXPECT_GT(different, 10);
 }
 
 TEST(DiffBruteForce, UnrelatedSetsOverAUnionVocabularyMatchEnumeration) {

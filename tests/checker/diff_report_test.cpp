@@ -145,6 +145,26 @@ TEST(Diff, LevelsOfEachSideDecideItsOwnStatus) {
             (std::vector<checker::DiffLiteral>{{"f", true, logic::AtomKind::Free}}));
 }
 
+// a and c are already in one component (through b), so adding "exclusive a, c" changes no
+// policy's description: the difference lies where no edited policy fires.
+TEST(Diff, AnExclusiveGroupAddedInsideAComponentIsADifference) {
+  const std::string common =
+      "atoms { s, t } actions { a, b, c } exclusive a, b; exclusive b, c;\n"
+      "policy A: s -> O a; policy C: t -> O c;\n";
+  checker::DiffResult r =
+      checker::diff(parse(common, "old"), parse(common + "exclusive a, c;", "new"));
+  ASSERT_FALSE(r.internal_error) << *r.internal_error;
+  ASSERT_EQ(r.differences.size(), 2u);
+  const std::vector<checker::DiffLiteral> both{{"s", true, logic::AtomKind::Free},
+                                               {"t", true, logic::AtomKind::Free}};
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(r.differences[i].action, i == 0 ? "a" : "c");
+    EXPECT_EQ(r.differences[i].old_status, ActionStatus::Obliged);
+    EXPECT_EQ(r.differences[i].new_status, ActionStatus::Conflict);
+    EXPECT_EQ(r.differences[i].witness, both);
+  }
+}
+
 TEST(Diff, TheBoundStopsTheEnumerationAndSaysSo) {
   checker::DiffOptions options;
   options.max_differences = 1;
