@@ -7,9 +7,10 @@
 // propositions (`Encoding` maps each set's atom indices into the vocabulary by name). Background
 // formulas (axioms, constraints) are each guarded by their own indicator; a query runs on an
 // incremental Z3 solver (push/pop, assumptions) that holds just the background formulas sharing
-// atoms (transitively) with the query, one such solver per set of components, cached. Components of the background that share no atom with a query are independent of it,
-// so leaving them out is exact as long as the whole background is satisfiable, which
-// `check_background()` establishes once (callers ask it first).
+// atoms (transitively) with the query, one such solver per set of components, cached. Components of
+// the background that share no atom with a query are independent of it, so leaving them out is
+// exact as long as the whole background is satisfiable, which `check_background()` establishes once
+// (callers ask it first).
 #include <cstdint>
 #include <functional>
 #include <memory>
