@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <tuple>
+#include <unordered_set>
 
 namespace pdbt::checker {
 
@@ -21,6 +22,16 @@ namespace {
 constexpr std::uint64_t bit(int i) {
   return std::uint64_t{1} << i;
 }
+
+struct SignatureHash {
+  std::size_t operator()(
+      const std::tuple<std::uint64_t, std::uint64_t, std::uint64_t, bool>& t) const {
+    std::uint64_t h = std::get<0>(t) * 0x9e3779b97f4a7c15ull;
+    h ^= std::get<1>(t) + 0x7f4a7c159e3779b9ull + (h << 6) + (h >> 2);
+    h ^= std::get<2>(t) * 0xbf58476d1ce4e5b9ull + (h << 6) + (h >> 2);
+    return static_cast<std::size_t>(h ^ static_cast<std::uint64_t>(std::get<3>(t)));
+  }
+};
 
 // The largest constant a `ticks` comparison uses, + 1 (1 when no formula uses ticks).
 int tick_cap(const bt::PropertySet& properties) {
@@ -76,6 +87,7 @@ McModel::McModel(const McSpec& spec)
       for (const auto& node : f->nodes) {
         if (node.op == bt::FormulaOp::Atom) property_atoms_ |= bit(node.index);
       }
+      property_observables_.add(*f);
     }
   }
 }
@@ -115,6 +127,10 @@ std::vector<bool> McModel::facts_of(std::uint64_t valuation) const {
 const Situation& McModel::situation(std::uint64_t valuation) const {
   auto it = situations_.find(valuation);
   if (it != situations_.end()) return it->second;
+  return situations_.emplace(valuation, compute_situation(valuation)).first->second;
+}
+
+Situation McModel::compute_situation(std::uint64_t valuation) const {
   Situation s;
   std::vector<bool> facts = facts_of(valuation);
   s.valid = evaluator_.is_situation(facts);
@@ -129,7 +145,7 @@ const Situation& McModel::situation(std::uint64_t valuation) const {
       s.status_key |= std::uint64_t(s.statuses[x]) << (3 * x);
     }
   }
-  return situations_.emplace(valuation, std::move(s)).first->second;
+  return s;
 }
 
 void McModel::successors_for(const std::vector<std::int32_t>& state, std::uint64_t valuation,
@@ -170,24 +186,38 @@ const std::vector<McModel::Choice>& McModel::choices(std::uint64_t base, std::ui
   for (int i = 0; i < 64; ++i) {
     if ((open >> i) & 1) bits.push_back(i);
   }
-  // Valuations that agree on every atom the tree, the properties or the next state look at,
-  // and on the policy statuses, give identical transitions: keep one of each (a quotient, not
-  // an approximation).
-  const std::uint64_t observable = tree_relevant_ | persistent_mask_ | property_atoms_;
+  // Valuations that agree on every atom the tree or the next state looks at, on the values of
+  // the properties' atom-only sub-formulas and on the policy statuses give identical
+  // transitions: keep one of each (a quotient, not an approximation). Only the kept ones are
+  // cached, so a tick with many free atoms does not keep a situation per valuation.
+  const bool by_observables = property_observables_.usable();
+  const std::uint64_t observable =
+      tree_relevant_ | persistent_mask_ | (by_observables ? 0 : property_atoms_);
   std::vector<Choice> out;
-  std::vector<std::tuple<std::uint64_t, std::uint64_t, bool>> seen;
+  std::unordered_set<std::tuple<std::uint64_t, std::uint64_t, std::uint64_t, bool>, SignatureHash>
+      seen;
   const std::uint64_t combinations = std::uint64_t{1} << bits.size();
+  std::vector<bool> facts;
   for (std::uint64_t m = 0; m < combinations; ++m) {
     std::uint64_t v = base;
     for (std::size_t j = 0; j < bits.size(); ++j) {
       if ((m >> j) & 1) v |= bit(bits[j]);
     }
-    const Situation& sit = situation(v);
+    auto cached = situations_.find(v);
+    Situation local;
+    if (cached == situations_.end()) local = compute_situation(v);
+    const Situation& sit = cached == situations_.end() ? local : cached->second;
     if (!sit.valid) continue;
-    auto signature = std::make_tuple(v & observable, sit.status_key, sit.any_conflict);
-    if (std::find(seen.begin(), seen.end(), signature) != seen.end()) continue;
-    seen.push_back(signature);
-    out.push_back({v, &sit, facts_of(v)});
+    facts = facts_of(v);
+    const std::uint64_t seen_by_properties =
+        by_observables ? property_observables_.values(facts) : 0;
+    auto signature =
+        std::make_tuple(v & observable, sit.status_key, seen_by_properties, sit.any_conflict);
+    if (!seen.insert(signature).second) continue;
+    const Situation* kept = cached == situations_.end()
+                                ? &situations_.emplace(v, std::move(local)).first->second
+                                : &cached->second;
+    out.push_back({v, kept, facts});
   }
   return choice_cache_.emplace(key, std::move(out)).first->second;
 }

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <unordered_set>
 
 namespace pdbt::checker::detail {
 
@@ -19,6 +20,20 @@ std::uint64_t script_atoms(const bt::Tree& tree, int script) {
   }
   return mask;
 }
+
+struct Signature {
+  std::uint64_t atoms, statuses, observed;
+  bool conflict;
+  bool operator==(const Signature&) const = default;
+};
+struct SignatureHash {
+  std::size_t operator()(const Signature& s) const {
+    std::uint64_t h = s.atoms * 0x9e3779b97f4a7c15ull;
+    h = (h ^ (h >> 31) ^ s.statuses) * 0xbf58476d1ce4e5b9ull;
+    h = (h ^ (h >> 29) ^ s.observed) * 0x94d049bb133111ebull;
+    return static_cast<std::size_t>(h ^ (h >> 32) ^ static_cast<std::uint64_t>(s.conflict));
+  }
+};
 
 // Atoms a formula reads, and the largest `ticks` constant + 1.
 void scan_formula(const bt::Formula& f, std::uint64_t& atoms, int& tick_cap) {
@@ -42,10 +57,13 @@ PassModel::PassModel(const McModel& model, std::vector<int> properties)
     if (prop.form == bt::PropertyForm::Respond) ++counter_count_;
     scan_formula(prop.formula, formula_atoms_, tick_cap_);
     scan_formula(prop.response, formula_atoms_, tick_cap_);
+    observables_.add(prop.formula);
+    observables_.add(prop.response);
   }
   tick_word_ = counter_begin_ + counter_count_;
   words_ = tick_word_ + 1;
-  observable_ = model.tree_atoms() | model.persistent_mask() | formula_atoms_;
+  observable_ =
+      model.tree_atoms() | model.persistent_mask() | (observables_.usable() ? 0 : formula_atoms_);
   node_atoms_.assign(tree.nodes.size(), 0);
   node_action_.assign(tree.nodes.size(), -1);
   for (std::size_t n = 0; n < tree.nodes.size(); ++n) {
@@ -100,35 +118,23 @@ const std::vector<PassChoice>& PassModel::choices(std::uint64_t base, std::uint6
   for (const auto& [key, list] : cache_) {
     if (key.first == base && key.second == open) return list;
   }
-  std::vector<int> bits;
-  for (int i = 0; i < 64; ++i) {
-    if ((open >> i) & 1) bits.push_back(i);
-  }
+  // The model's representatives refine this pass's signatures (it observes the sub-formulas of
+  // every property), so the pass only merges them further.
   std::vector<PassChoice> out;
-  struct Signature {
-    std::uint64_t atoms, statuses;
-    bool conflict;
-    bool operator==(const Signature&) const = default;
-  };
-  std::vector<Signature> seen;
-  const std::uint64_t combinations = std::uint64_t{1} << bits.size();
-  for (std::uint64_t m = 0; m < combinations; ++m) {
-    std::uint64_t v = base;
-    for (std::size_t j = 0; j < bits.size(); ++j) {
-      if ((m >> j) & 1) v |= bit(bits[j]);
-    }
-    const Situation& sit = model_->situation(v);
-    if (!sit.valid) continue;
-    Signature signature{v & observable_, sit.status_key, sit.any_conflict};
-    if (std::find(seen.begin(), seen.end(), signature) != seen.end()) continue;
-    seen.push_back(signature);
+  std::unordered_set<Signature, SignatureHash> seen;
+  for (const McModel::Choice& choice : model_->choices(base, open)) {
+    const std::uint64_t v = choice.valuation;
+    const Situation& sit = *choice.situation;
+    const std::uint64_t observed = observables_.usable() ? observables_.values(choice.facts) : 0;
+    if (!seen.insert(Signature{v & observable_, sit.status_key, observed, sit.any_conflict}).second)
+      continue;
     std::uint64_t blocked = 0;  // the gate only asks whether an action is blocked
     for (std::size_t x = 0; x < sit.statuses.size(); ++x) {
       const logic::ActionStatus st = sit.statuses[x];
       if (st == logic::ActionStatus::Forbidden || st == logic::ActionStatus::Conflict)
         blocked |= bit(static_cast<int>(x));
     }
-    out.push_back({v, &sit, model_->facts_of(v), blocked});
+    out.push_back({v, &sit, choice.facts, blocked, observed});
   }
   cache_.emplace_back(std::make_pair(base, open), std::move(out));
   return cache_.back().second;
@@ -252,8 +258,9 @@ bool PassModel::expand(const std::vector<std::int32_t>& state, PassVisitor& visi
     TickClass* k = &classes_[class_of(state, choice)];
     transitions_ += k->count;
     // The property signature: everything the pass's formulas see besides the tick's result.
-    const PropertySignature signature{choice.valuation & formula_atoms_, sit.status_key,
-                                      sit.any_conflict};
+    const PropertySignature signature{
+        observables_.usable() ? choice.observed : choice.valuation & formula_atoms_, sit.status_key,
+        sit.any_conflict};
     if (!all) {
       if (std::find(k->signatures.begin(), k->signatures.end(), signature) != k->signatures.end())
         continue;

@@ -8,20 +8,21 @@
 //
 // Per state the work is kept to what can tell transitions apart (all exact quotients):
 //  * valuations are enumerated once per (base, open) environment and kept once per signature
-//    (atoms the tree reads, persistent atoms, atoms the pass's formulas read, statuses,
-//    conflict);
+//    (atoms the tree reads, persistent atoms, the values of the pass's atom-only sub-formulas
+//    (property_observables.hpp), statuses, conflict);
 //  * a tick is computed once per class of valuations that agree on what that tick read: the
 //    atoms of the nodes it executed (conditions, scripts), whether the gated actions it ticked
 //    are blocked (forbidden or in conflict: all the gate asks), the persistent atoms (they become
 //    the next state) and the atoms of on-halted scripts; the executor is a deterministic function
 //    of those (bt/executor.hpp);
-//  * within a class, valuations with equal property signatures (formula atoms, statuses,
-//    conflict) give equal outcomes and successors and are evaluated once; successors equal
-//    in (class, oracle answers, counters) are handed out once.
+//  * within a class, valuations with equal property signatures (atom-only sub-formulas,
+//    statuses, conflict) give equal outcomes and successors and are evaluated once; successors
+//    equal in (class, oracle answers, counters) are handed out once.
 #include <cstdint>
 #include <vector>
 
 #include "pdbt/checker/mc_model.hpp"
+#include "pdbt/checker/property_observables.hpp"
 
 namespace pdbt::checker::detail {
 
@@ -30,7 +31,8 @@ struct PassChoice {
   std::uint64_t valuation = 0;
   const Situation* situation = nullptr;
   std::vector<bool> facts;
-  std::uint64_t blocked = 0;  // bit x: action x is forbidden or in conflict (the gate closes)
+  std::uint64_t blocked = 0;   // bit x: action x is forbidden or in conflict (the gate closes)
+  std::uint64_t observed = 0;  // what the pass's formulas see of it (PropertyObservables)
 };
 
 /// One executor tick of a class (one oracle answer sequence).
@@ -112,6 +114,8 @@ class PassModel {
   int tree_words_ = 0, persistent_begin_ = 0, counter_begin_ = 0, counter_count_ = 0;
   int tick_word_ = 0, tick_cap_ = 1, words_ = 0;
   std::uint64_t formula_atoms_ = 0, observable_ = 0, halt_atoms_ = 0;
+  PropertyObservables observables_;        // of the pass's formulas; observable_ holds
+                                           // formula_atoms_ only when it is not usable()
   std::vector<std::uint64_t> node_atoms_;  // per node: atoms its conditions and scripts read
   std::vector<int> node_action_;           // per node: the gated action it performs, or -1
   std::vector<std::pair<std::pair<std::uint64_t, std::uint64_t>, std::vector<PassChoice>>> cache_;

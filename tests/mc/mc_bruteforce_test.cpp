@@ -162,7 +162,12 @@ policy Go: !a & b -> O move;
                   {always("no-move-on-a", "!(a & executing(move))"),
                    reachable("success", "status(root) == SUCCESS"),
                    reachable("done-late", "done & ticks >= 2"),
-                   respond("talk-on-b", "b", "executing(talk)", 1)},
+                   respond("talk-on-b", "b", "executing(talk)", 1),
+                   // Atoms mixed with the tick's result: the engine sees valuations only
+                   // through `a & !b | !a & b`, `a <-> b` and `a & done` (its quotient).
+                   always("no-move-on-one-of-a-b",
+                          "!((a & !b | !a & b) & executing(move)) | executing(talk)"),
+                   respond("talk-when-a-iff-b", "a <-> b", "executing(talk) | (a & done)", 1)},
                   {true, true, true, true, 1});
     ASSERT_TRUE(m.ok) << body;
     ++models;

@@ -31,6 +31,7 @@
 #include "pdbt/bt/property.hpp"
 #include "pdbt/bt/property_monitor.hpp"
 #include "pdbt/bt/tree.hpp"
+#include "pdbt/checker/property_observables.hpp"
 #include "pdbt/logic/diagnostic.hpp"
 #include "pdbt/logic/evaluator.hpp"
 #include "pdbt/logic/policy_set.hpp"
@@ -109,6 +110,9 @@ class McModel {
 
   /// The cached situation of a valuation.
   const Situation& situation(std::uint64_t valuation) const;
+  /// The situation of a valuation, computed without caching it (for enumerations that keep
+  /// only a few representatives).
+  Situation compute_situation(std::uint64_t valuation) const;
   /// The valuation as a vector (index = atom).
   std::vector<bool> facts_of(std::uint64_t valuation) const;
   /// Per-state counts of valuations/transitions explored so far (for stats).
@@ -137,6 +141,19 @@ class McModel {
   bool ends_run(bool tick_ok, bt::Status root) const {
     return !tick_ok || (!spec_.repeat && bt::is_completed(root));
   }
+  /// One environment choice: a valid valuation, representative of all valuations with the
+  /// same signature (atoms the tree reads, persistent atoms, values of the properties'
+  /// atom-only sub-formulas, policy statuses, conflict).
+  struct Choice {
+    std::uint64_t valuation;
+    const Situation* situation;
+    std::vector<bool> facts;
+  };
+  /// The representatives of the valuations an Environment allows, in increasing order of the
+  /// open atoms' bits (cached per environment). Valuations of one signature give identical
+  /// transitions from any state, for any subset of the properties.
+  const std::vector<Choice>& choices(std::uint64_t base, std::uint64_t open) const;
+
   /// Atoms some condition leaf or script of the tree reads.
   std::uint64_t tree_atoms() const { return tree_relevant_; }
 
@@ -152,19 +169,12 @@ class McModel {
     std::string error;
     std::vector<bt::OracleChoice> choices;
   };
-  /// One environment choice: a valid valuation, representative of all valuations with the
-  /// same observable signature.
-  struct Choice {
-    std::uint64_t valuation;
-    const Situation* situation;
-    std::vector<bool> facts;
-  };
   struct PairHash {
     std::size_t operator()(const std::pair<std::uint64_t, std::uint64_t>& p) const {
       return std::hash<std::uint64_t>()(p.first * 0x9e3779b97f4a7c15ull ^ p.second);
     }
   };
-  const std::vector<Choice>& choices(std::uint64_t base, std::uint64_t open) const;
+
   void successors_for(const std::vector<std::int32_t>& state, std::uint64_t valuation,
                       const Situation& situation, std::vector<Successor>& out) const;
 
@@ -174,6 +184,8 @@ class McModel {
   std::uint64_t tree_relevant_ = 0;  // atoms the tree reads (conditions, scripts)
   std::uint64_t persistent_mask_ = 0;
   std::uint64_t property_atoms_ = 0;  // atoms some property formula reads
+  // What the properties see of a valuation (property_observables.hpp).
+  PropertyObservables property_observables_;
   mutable std::unordered_map<std::pair<std::uint64_t, std::uint64_t>, std::vector<Choice>, PairHash>
       choice_cache_;
   // Scratch buffers of for_each_transition (a model is used by one thread at a time).
