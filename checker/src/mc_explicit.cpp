@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <map>
+#include <unordered_set>
 
 #include "mc_pass.hpp"
 #include "pdbt/checker/mc_store.hpp"
@@ -43,19 +44,18 @@ bool decided_by_finding(const bt::Property& p) {
   return p.form != bt::PropertyForm::Reachable;
 }
 
-// The passes: every always/reachable property together, then one per respond property.
-std::vector<std::vector<int>> plan_passes(const bt::PropertySet& properties, bool split) {
-  std::vector<std::vector<int>> passes(1);
+// The plan: every always/reachable property together (no counters), then the respond
+// properties; with `split` false, everything in one product search.
+struct PassPlan {
+  std::vector<int> plain, respond;
+};
+PassPlan plan_passes(const bt::PropertySet& properties, bool split) {
+  PassPlan plan;
   for (std::size_t i = 0; i < properties.properties.size(); ++i) {
     const bool respond = properties.properties[i].form == bt::PropertyForm::Respond;
-    if (split && respond) {
-      passes.push_back({static_cast<int>(i)});
-    } else {
-      passes.front().push_back(static_cast<int>(i));
-    }
+    (split && respond ? plan.respond : plan.plain).push_back(static_cast<int>(i));
   }
-  if (passes.front().empty()) passes.erase(passes.begin());
-  return passes;
+  return plan;
 }
 
 std::optional<Counterexample> rebuild_pass_trace(const McModel& model,
@@ -66,11 +66,17 @@ std::optional<Counterexample> rebuild_pass_trace(const McModel& model,
 // The BFS of one pass: records findings, fills the pass's results and stats.
 class PassSearch final : public detail::PassVisitor {
  public:
-  PassSearch(const McModel& model, std::vector<int> properties, const ExplicitOptions& options)
+  PassSearch(const McModel& model, std::vector<int> properties, const ExplicitOptions& options,
+             bool guarded = false)
       : model_(model),
         pass_(model, std::move(properties)),
         store_(pass_.words()),
-        options_(options) {}
+        options_(options),
+        guarded_(guarded) {}
+
+  /// A guarded search gives up (and fills in nothing) once its respond counters multiply the
+  /// state space: more than twice as many states as distinct states without the counters.
+  bool gave_up() const { return gave_up_; }
 
   void run(McResult& result) {
     const auto start = std::chrono::steady_clock::now();
@@ -80,6 +86,7 @@ class PassSearch final : public detail::PassVisitor {
       stats.properties.push_back(all[static_cast<std::size_t>(p)].name);
     std::size_t open = pass_.properties().size();
     store_.insert(pass_.initial_state(), StateStore::kNone);
+    if (guarded_) remember_projection(pass_.initial_state());
     std::uint32_t cursor = 0, level_end = 1;
     std::vector<std::int32_t> state;
     while (cursor < store_.size() && open > 0) {
@@ -92,6 +99,10 @@ class PassSearch final : public detail::PassVisitor {
       parent_ = cursor++;
       decided_.clear();
       pass_.expand(state, *this);
+      if (guarded_ && store_.size() > 2 * projections_.size() + 64) {
+        gave_up_ = true;
+        return;
+      }
       for (int p : decided_) {
         pass_.retire(p);
         --open;
@@ -134,7 +145,7 @@ class PassSearch final : public detail::PassVisitor {
       f = {true, parent_, depth_ + 1};
       decided_.push_back(active[j]);
     }
-    if (t.next) store_.insert(*t.next, parent_);
+    if (t.next && store_.insert(*t.next, parent_).second && guarded_) remember_projection(*t.next);
     return true;
   }
 
@@ -165,16 +176,67 @@ class PassSearch final : public detail::PassVisitor {
     }
   }
 
+  // The state without its respond counters, hashed (a collision only makes the guard give up
+  // earlier, never changes a verdict).
+  void remember_projection(const std::vector<std::int32_t>& state) {
+    const auto [begin, end] = pass_.counter_words();
+    std::uint64_t h = 0xcbf29ce484222325ull;
+    for (std::size_t w = 0; w < state.size(); ++w) {
+      if (static_cast<int>(w) >= begin && static_cast<int>(w) < end) continue;
+      h = (h ^ static_cast<std::uint32_t>(state[w])) * 0x100000001b3ull;
+    }
+    projections_.insert(h);
+  }
+
   const McModel& model_;
   detail::PassModel pass_;
   StateStore store_;
   const ExplicitOptions& options_;
+  bool guarded_ = false, gave_up_ = false;
+  std::unordered_set<std::uint64_t> projections_;
   std::map<int, Finding> findings_;
   std::vector<int> decided_;
   std::uint32_t parent_ = 0;
   int depth_ = 0;
   McPassStats stats_;
 };
+
+// A guarded search of `properties` (see PassSearch::gave_up); true when it finished and its
+// results are in `result`.
+bool try_guarded_pass(const McModel& model, const std::vector<int>& properties,
+                      const ExplicitOptions& options, McResult& result) {
+  McResult attempt;
+  attempt.properties.resize(result.properties.size());
+  PassSearch search(model, properties, options, true);
+  search.run(attempt);
+  if (search.gave_up()) return false;
+  for (int p : properties) {
+    result.properties[static_cast<std::size_t>(p)] =
+        std::move(attempt.properties[static_cast<std::size_t>(p)]);
+  }
+  result.stats.passes.push_back(attempt.stats.passes.back());
+  return true;
+}
+
+// Searching several respond properties together saves a full search per property when their
+// counters rarely differ from zero at the same time, and multiplies the state space when they
+// do. So: everything in one search, given up as soon as the counters multiply the states;
+// then the always/reachable properties together and the respond ones together, the latter
+// guarded the same way; then one search per respond property. Each search is an exact
+// projection of the product (mc_pass.hpp): same verdicts, same shortest traces.
+void run_passes(const McModel& model, const PassPlan& plan, const ExplicitOptions& options,
+                McResult& result) {
+  std::vector<int> all = plan.plain;
+  all.insert(all.end(), plan.respond.begin(), plan.respond.end());
+  if (plan.respond.empty()) {
+    PassSearch(model, all, options).run(result);
+    return;
+  }
+  if (try_guarded_pass(model, all, options, result)) return;
+  if (!plan.plain.empty()) PassSearch(model, plan.plain, options).run(result);
+  if (plan.respond.size() > 1 && try_guarded_pass(model, plan.respond, options, result)) return;
+  for (int p : plan.respond) PassSearch(model, {p}, options).run(result);
+}
 }  // namespace
 
 McResult check_explicit(const McModel& model, const ExplicitOptions& options) {
@@ -185,9 +247,7 @@ McResult check_explicit(const McModel& model, const ExplicitOptions& options) {
   result.properties.resize(properties.properties.size());
   McStats& stats = result.stats;
   stats.engine = "explicit";
-  for (auto& pass : plan_passes(properties, options.split_passes)) {
-    PassSearch(model, std::move(pass), options).run(result);
-  }
+  run_passes(model, plan_passes(properties, options.split_passes), options, result);
   stats.complete = true;
   std::uint64_t bytes = 0;
   for (const McPassStats& p : stats.passes) {

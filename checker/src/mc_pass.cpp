@@ -104,6 +104,10 @@ void PassModel::rebuild_subset() {
 void PassModel::retire(int property) {
   auto it = std::find(active_.begin(), active_.end(), property);
   if (it == active_.end()) return;
+  // A respond property's counter is part of the pass state: freezing it would give states
+  // that a trace rebuild (which evaluates every property) cannot reproduce.
+  const auto& all = model_->spec().properties->properties;
+  if (all[static_cast<std::size_t>(property)].form == bt::PropertyForm::Respond) return;
   active_.erase(it);
   rebuild_subset();
 }

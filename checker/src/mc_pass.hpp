@@ -19,6 +19,7 @@
 //    statuses, conflict) give equal outcomes and successors and are evaluated once; successors
 //    equal in (class, oracle answers, counters) are handed out once.
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "pdbt/checker/mc_model.hpp"
@@ -75,13 +76,18 @@ class PassModel {
   /// Global indices of the properties still evaluated, in MonitorResult order.
   const std::vector<int>& active() const { return active_; }
   int words() const { return words_; }
+  /// The words [begin, end) of a pass state that hold the respond counters.
+  std::pair<int, int> counter_words() const {
+    return {counter_begin_, counter_begin_ + counter_count_};
+  }
   std::vector<std::int32_t> initial_state() const;
 
   /// Visits the transitions of `state`. With `all` false, duplicates (same property signature
   /// in a class, same successor state) are skipped; with `all`, every represented transition
   /// is visited with its successor (for rebuilding traces). Returns false when stopped.
   bool expand(const std::vector<std::int32_t>& state, PassVisitor& visitor, bool all = false);
-  /// Stops evaluating a decided always/reachable property (respond passes end instead).
+  /// Stops evaluating a decided always/reachable property; a respond property stays active
+  /// (its counter is part of the state).
   void retire(int property);
 
   std::uint64_t executor_ticks() const { return executor_ticks_; }

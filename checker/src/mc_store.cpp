@@ -32,11 +32,6 @@ std::uint32_t read_bits(const std::uint64_t* p, int offset, int width) {
   if (shift + width > 64) v |= p[word + 1] << (64 - shift);
   return static_cast<std::uint32_t>(v & ((std::uint64_t{1} << width) - 1));
 }
-void write_bits(std::uint64_t* p, int offset, int width, std::uint32_t value) {
-  int word = offset >> 6, shift = offset & 63;
-  p[word] |= std::uint64_t{value} << shift;
-  if (shift + width > 64) p[word + 1] |= std::uint64_t{value} >> (64 - shift);
-}
 }  // namespace
 
 StateStore::StateStore(int words) : words_(words) {
@@ -50,13 +45,30 @@ std::size_t StateStore::bytes() const {
          table_.capacity() * sizeof(std::uint32_t);
 }
 
-void StateStore::pack(const std::vector<std::int32_t>& state, std::uint64_t* out) const {
-  std::memset(out, 0, static_cast<std::size_t>(stride_) * sizeof(std::uint64_t));
+bool StateStore::pack(const std::vector<std::int32_t>& state, std::uint64_t* out) const {
+  // One sequential stream, LSB first (word i at offsets_[i]): no per-word offset arithmetic
+  // or straddle branch, and the fit check rides along.
+  std::uint64_t acc = 0, overflow = 0;
+  int fill = 0;
+  std::size_t o = 0;
+  const std::int32_t* words = state.data();
+  const int* widths = widths_.data();
   for (int i = 0; i < words_; ++i) {
-    if (widths_[static_cast<std::size_t>(i)] == 0) continue;
-    write_bits(out, offsets_[static_cast<std::size_t>(i)], widths_[static_cast<std::size_t>(i)],
-               zigzag(state[static_cast<std::size_t>(i)]));
+    const int width = widths[i];
+    const std::uint64_t u = zigzag(words[i]);
+    overflow |= u >> width;
+    acc |= u << fill;
+    fill += width;
+    if (fill >= 64) {
+      out[o++] = acc;
+      fill -= 64;
+      acc = u >> (width - fill);  // the bits that did not fit (0 when none)
+      if (fill == 0) acc = 0;
+    }
   }
+  if (fill > 0) out[o++] = acc;
+  while (o < static_cast<std::size_t>(stride_)) out[o++] = 0;
+  return overflow == 0;
 }
 
 std::uint64_t StateStore::hash(const std::uint64_t* packed) const {
@@ -153,8 +165,10 @@ void StateStore::grow_table() {
 
 std::pair<std::uint32_t, bool> StateStore::insert(const std::vector<std::int32_t>& state,
                                                   std::uint32_t parent) {
-  widen_for(state);
-  pack(state, scratch_.data());
+  if (!pack(state, scratch_.data())) {
+    widen_for(state);
+    pack(state, scratch_.data());
+  }
   std::uint32_t slot = find_slot(scratch_.data(), hash(scratch_.data()));
   if (table_[slot] != kNone) return {table_[slot], false};
   std::uint32_t index = size();

@@ -33,7 +33,9 @@ class StateStore {
   int repacks() const { return repacks_; }
 
  private:
-  void pack(const std::vector<std::int32_t>& state, std::uint64_t* out) const;
+  /// Packs `state` with the current widths; false when some word does not fit (then `out`
+  /// is not a valid packing).
+  bool pack(const std::vector<std::int32_t>& state, std::uint64_t* out) const;
   std::uint64_t hash(const std::uint64_t* packed) const;
   bool widen_for(const std::vector<std::int32_t>& state);
   void relayout(const std::vector<int>& widths);
