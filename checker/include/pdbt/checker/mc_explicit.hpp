@@ -1,11 +1,12 @@
 #pragma once
 // The explicit-state engine: breadth-first search over McModel's states with a packed hashed
-// store (mc_store.hpp). Properties are checked in separate passes: one for all always and
-// reachable properties, whose states carry no monitor counter, and one per respond property,
-// whose states carry only its own counter (the product of all monitors multiplies the state
-// space; each pass is an exact projection of it). BFS order makes every counterexample (and
-// witness) one with the fewest ticks. Caps (per pass) stop a search with `unknown` (never a
-// verdict); a depth bound turns `holds` into "holds up to depth N".
+// store (mc_store.hpp). All properties are searched together (the product of all monitors)
+// unless the respond counters multiply the states; then in passes: the always and reachable
+// properties (no counter), the respond ones together, and at last one pass per respond property
+// (docs/verification.md, "Passes"; each pass is an exact projection of the product). BFS order
+// makes every counterexample (and witness) one with the fewest ticks. Caps (per pass) stop a
+// search with `unknown` (never a verdict); a depth bound turns `holds` into "holds up to depth
+// N".
 #include <cstdint>
 
 #include "pdbt/checker/mc_model.hpp"
