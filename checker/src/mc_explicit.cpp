@@ -209,7 +209,8 @@ bool try_guarded_pass(const McModel& model, const std::vector<int>& properties,
   attempt.properties.resize(result.properties.size());
   PassSearch search(model, properties, options, true);
   search.run(attempt);
-  if (search.gave_up()) return false;
+  // A cap stopping the joint search does not mean the smaller passes would not finish.
+  if (search.gave_up() || !attempt.stats.passes.back().stop_reason.empty()) return false;
   for (int p : properties) {
     result.properties[static_cast<std::size_t>(p)] =
         std::move(attempt.properties[static_cast<std::size_t>(p)]);

@@ -64,5 +64,23 @@ TEST(McPasses, IndependentPendingDutiesFallBackToOnePassPerProperty) {
   expect_same_as_product(m, r);
 }
 
+TEST(McPasses, AStateCapThatStopsTheJointSearchStillLetsTheSmallerPassesDecide) {
+  // Two duties pending independently until tick 4: the product has 94 states, each duty's
+  // pass 34. A cap of 60 stops the joint search; the engine then searches each duty alone,
+  // within the cap, instead of answering `unknown`.
+  TestMission m(kPolicies, R"(<X name="M"/>)", {{"M", act("move")}},
+                {{"a", Dynamics::Free}, {"b", Dynamics::Free}},
+                {respond("r-a", "a", "ticks >= 4", 3), respond("r-b", "b", "ticks >= 4", 3)},
+                no_builtins(), true);
+  ASSERT_TRUE(m.ok);
+  ExplicitOptions options;
+  options.max_states = 60;
+  McResult r = check_explicit(*m.model, options);
+  for (const PropertyResult& p : r.properties) {
+    EXPECT_EQ(p.verdict, Verdict::Holds) << p.name << ": " << p.message;
+  }
+  for (const McPassStats& pass : r.stats.passes) EXPECT_LE(pass.states, 60u);
+}
+
 }  // namespace
 }  // namespace pdbt::checker::test
