@@ -75,8 +75,24 @@ class PassSearch final : public detail::PassVisitor {
         guarded_(guarded) {}
 
   /// A guarded search gives up (and fills in nothing) once its respond counters multiply the
-  /// state space: more than twice as many states as distinct states without the counters.
+  /// state space: more than 1.5 times as many states as distinct states without the counters
+  /// (+32).
   bool gave_up() const { return gave_up_; }
+  /// After a guarded search: the respond properties whose own counter alone adds few states
+  /// (at most 1.25x the distinct states without counters, + 8) in what it explored.
+  std::vector<int> cheap_respond() const {
+    std::vector<int> cheap;
+    const auto& all = model_.spec().properties->properties;
+    std::size_t slot = 0;
+    for (int p : pass_.properties()) {
+      if (all[static_cast<std::size_t>(p)].form != bt::PropertyForm::Respond) continue;
+      if (slot < with_counter_.size() &&
+          4 * with_counter_[slot].size() <= 5 * projections_.size() + 32)
+        cheap.push_back(p);
+      ++slot;
+    }
+    return cheap;
+  }
 
   void run(McResult& result) {
     const auto start = std::chrono::steady_clock::now();
@@ -99,7 +115,7 @@ class PassSearch final : public detail::PassVisitor {
       parent_ = cursor++;
       decided_.clear();
       pass_.expand(state, *this);
-      if (guarded_ && store_.size() > 2 * projections_.size() + 64) {
+      if (guarded_ && 2 * store_.size() > 3 * projections_.size() + 64) {
         gave_up_ = true;
         return;
       }
@@ -186,6 +202,13 @@ class PassSearch final : public detail::PassVisitor {
       h = (h ^ static_cast<std::uint32_t>(state[w])) * 0x100000001b3ull;
     }
     projections_.insert(h);
+    with_counter_.resize(static_cast<std::size_t>(end - begin));
+    for (int c = begin; c < end; ++c) {
+      const std::uint64_t hc =
+          (h ^ (static_cast<std::uint64_t>(state[static_cast<std::size_t>(c)]) + 1)) *
+          0x9e3779b97f4a7c15ull;
+      with_counter_[static_cast<std::size_t>(c - begin)].insert(hc);
+    }
   }
 
   const McModel& model_;
@@ -194,6 +217,7 @@ class PassSearch final : public detail::PassVisitor {
   const ExplicitOptions& options_;
   bool guarded_ = false, gave_up_ = false;
   std::unordered_set<std::uint64_t> projections_;
+  std::vector<std::unordered_set<std::uint64_t>> with_counter_;  // per counter: projection + it
   std::map<int, Finding> findings_;
   std::vector<int> decided_;
   std::uint32_t parent_ = 0;
@@ -202,15 +226,19 @@ class PassSearch final : public detail::PassVisitor {
 };
 
 // A guarded search of `properties` (see PassSearch::gave_up); true when it finished and its
-// results are in `result`.
+// results are in `result`. Else `cheap` receives PassSearch::cheap_respond() (empty when a cap
+// stopped it: a cap stopping a joint search does not mean that smaller passes would not finish).
 bool try_guarded_pass(const McModel& model, const std::vector<int>& properties,
-                      const ExplicitOptions& options, McResult& result) {
+                      const ExplicitOptions& options, McResult& result,
+                      std::vector<int>* cheap = nullptr) {
   McResult attempt;
   attempt.properties.resize(result.properties.size());
   PassSearch search(model, properties, options, true);
   search.run(attempt);
-  // A cap stopping the joint search does not mean the smaller passes would not finish.
-  if (search.gave_up() || !attempt.stats.passes.back().stop_reason.empty()) return false;
+  if (search.gave_up() || !attempt.stats.passes.back().stop_reason.empty()) {
+    if (cheap && search.gave_up()) *cheap = search.cheap_respond();
+    return false;
+  }
   for (int p : properties) {
     result.properties[static_cast<std::size_t>(p)] =
         std::move(attempt.properties[static_cast<std::size_t>(p)]);
@@ -219,12 +247,14 @@ bool try_guarded_pass(const McModel& model, const std::vector<int>& properties,
   return true;
 }
 
-// Searching several respond properties together saves a full search per property when their
-// counters rarely differ from zero at the same time, and multiplies the state space when they
-// do. So: everything in one search, given up as soon as the counters multiply the states;
-// then the always/reachable properties together and the respond ones together, the latter
-// guarded the same way; then one search per respond property. Each search is an exact
-// projection of the product (mc_pass.hpp): same verdicts, same shortest traces.
+// Searching respond properties together saves a full search per property when their counters
+// rarely differ from zero at the same time, and multiplies the state space when they do. So:
+//  1. everything in one search, given up as soon as the counters multiply the states;
+//  2. the always/reachable properties with the respond properties whose counter alone added few
+//     states in (1), guarded the same way (given up: the always/reachable ones alone);
+//  3. the other respond properties together, guarded; given up: one search each.
+// Each search is an exact projection of the product (mc_pass.hpp): same verdicts, same
+// shortest traces.
 void run_passes(const McModel& model, const PassPlan& plan, const ExplicitOptions& options,
                 McResult& result) {
   std::vector<int> all = plan.plain;
@@ -233,10 +263,20 @@ void run_passes(const McModel& model, const PassPlan& plan, const ExplicitOption
     PassSearch(model, all, options).run(result);
     return;
   }
-  if (try_guarded_pass(model, all, options, result)) return;
-  if (!plan.plain.empty()) PassSearch(model, plan.plain, options).run(result);
-  if (plan.respond.size() > 1 && try_guarded_pass(model, plan.respond, options, result)) return;
-  for (int p : plan.respond) PassSearch(model, {p}, options).run(result);
+  std::vector<int> cheap;
+  if (try_guarded_pass(model, all, options, result, &cheap)) return;
+  std::vector<int> first = plan.plain;
+  first.insert(first.end(), cheap.begin(), cheap.end());
+  if (cheap.empty() || !try_guarded_pass(model, first, options, result)) {
+    cheap.clear();
+    if (!plan.plain.empty()) PassSearch(model, plan.plain, options).run(result);
+  }
+  std::vector<int> rest;
+  for (int p : plan.respond) {
+    if (std::find(cheap.begin(), cheap.end(), p) == cheap.end()) rest.push_back(p);
+  }
+  if (rest.size() > 1 && try_guarded_pass(model, rest, options, result)) return;
+  for (int p : rest) PassSearch(model, {p}, options).run(result);
 }
 }  // namespace
 

@@ -64,6 +64,21 @@ TEST(McPasses, IndependentPendingDutiesFallBackToOnePassPerProperty) {
   expect_same_as_product(m, r);
 }
 
+TEST(McPasses, ARespondPropertyWhoseCounterAddsNoStatesJoinsTheAlwaysPass) {
+  // `cheap` is discharged in the tick it arises; r-b and r-c pend independently until tick 4.
+  TestMission m(kPolicies, R"(<X name="M"/>)", {{"M", act("move")}},
+                {{"a", Dynamics::Free}, {"b", Dynamics::Free}, {"c", Dynamics::Free}},
+                {respond("cheap", "a", "true", 3), respond("r-b", "b", "ticks >= 4", 3),
+                 respond("r-c", "c", "ticks >= 4", 3), always("ok", "true")},
+                no_builtins(), true);
+  ASSERT_TRUE(m.ok);
+  McResult r = check_explicit(*m.model);
+  ASSERT_EQ(r.stats.passes.size(), 3u);
+  EXPECT_EQ(r.stats.passes[0].properties, (std::vector<std::string>{"ok", "cheap"}));
+  EXPECT_EQ(r.stats.passes[1].properties, std::vector<std::string>{"r-b"});
+  expect_same_as_product(m, r);
+}
+
 TEST(McPasses, AStateCapThatStopsTheJointSearchStillLetsTheSmallerPassesDecide) {
   // Two duties pending independently until tick 4: the product has 94 states, each duty's
   // pass 34. A cap of 60 stops the joint search; the engine then searches each duty alone,
