@@ -45,6 +45,7 @@ bool Context::gate_open(int n) {
 
 std::optional<Status> Context::check_pre(int n, Status prev) {
   const auto& pre = node(n).pre;
+  if ((pre[0] & pre[1] & pre[2] & pre[3]) == -1) return std::nullopt;  // no script (all -1)
   for (int i = 0; i < 4; ++i) {
     int script = pre[static_cast<std::size_t>(i)];
     if (script < 0) continue;
@@ -64,13 +65,14 @@ std::optional<Status> Context::check_pre(int n, Status prev) {
 
 void Context::check_post(int n, Status s) {
   const auto& post = node(n).post;
+  if ((post[kOnSuccess] & post[kOnFailure] & post[kPost]) == -1) return;  // no script
   if (s == Status::Success && post[kOnSuccess] >= 0) run(post[kOnSuccess]);
   if (s == Status::Failure && post[kOnFailure] >= 0) run(post[kOnFailure]);
   if (post[kPost] >= 0) run(post[kPost]);
 }
 
-Status Context::tick_kind(int n, Status prev) {
-  switch (kind_info(node(n).kind).category) {
+Status Context::tick_kind(int n, Status prev, NodeCategory category) {
+  switch (category) {
     case NodeCategory::Control:
       return node(n).kind == NodeKind::OpaqueControl ? tick_leaf(*this, n, prev)
                                                      : tick_control(*this, n, prev);
@@ -89,18 +91,18 @@ Status Context::execute(int n) {
     return fail(n, "the tick does not terminate (a loop never yields)");
   }
   Status prev = status(n);
+  const Node& nd = node(n);
+  const NodeCategory cat = kind_info(nd.kind).category;
   Status s;
   if (auto pre = check_pre(n, prev)) {
     s = *pre;
   } else {
-    s = tick_kind(n, prev);
+    s = tick_kind(n, prev, cat);
     if (s == Status::Idle) s = fail(n, "a node returned IDLE (BT.CPP throws a LogicError)");
   }
   if (is_completed(s)) check_post(n, s);
   if (s != Status::Skipped) set_status(n, s);
   // DecoratorNode::executeTick resets a completed child.
-  const Node& nd = node(n);
-  auto cat = kind_info(nd.kind).category;
   if ((cat == NodeCategory::Decorator || cat == NodeCategory::SubTree) && nd.child_count == 1) {
     int c = child(n, 0);
     if (is_completed(status(c))) set_status(c, Status::Idle);

@@ -56,7 +56,7 @@ class Context {
   std::vector<PendingVar>* pending = nullptr;
 
  private:
-  Status tick_kind(int n, Status prev);
+  Status tick_kind(int n, Status prev, NodeCategory category);
   std::optional<Status> check_pre(int n, Status prev);
   void check_post(int n, Status s);
   void halt_kind(int n);
