@@ -11,6 +11,7 @@
 // so about 1% of the policies take part in a clash. 0.1% are vacuous (their zone literal
 // contradicts the chain). The rest of the atoms form a small ontology forest (10%) and free
 // sensor atoms, with a few mutual-exclusion constraints between sensors.
+#include <optional>
 #include <random>
 #include <string>
 
@@ -36,26 +37,41 @@ inline logic::PolicySet generate_policy_set(const PolicyBenchShape& shape) {
   int line = 1;
   auto at = [&] { return logic::SourceLocation{set.file, line++, 1}; };
 
+  // Class atoms are declared as ontology classes too (Sub -> Super axioms as subclasses), so
+  // that write_policy_text's output parses back to the same set.
+  auto add_class = [&](const std::string& name, std::optional<int> parent_atom) {
+    const int atom = static_cast<int>(set.atoms.size());
+    set.atoms.push_back({name, logic::AtomKind::Class, at()});
+    logic::OntologyClass c;
+    c.name = name;
+    c.atom = atom;
+    if (parent_atom) {
+      for (std::size_t k = 0; k < set.classes.size(); ++k) {
+        if (set.classes[k].atom != *parent_atom) continue;
+        set.classes[k].subclasses.push_back(static_cast<int>(set.classes.size()));
+        c.parent = static_cast<int>(k);
+      }
+      set.axioms.push_back({Expr::implication(Expr::atom(atom), Expr::atom(*parent_atom)),
+                            name + " -> " + set.atoms[static_cast<std::size_t>(*parent_atom)].name,
+                            at()});
+    }
+    set.classes.push_back(std::move(c));
+  };
   const int zones = std::max(2, std::min(shape.atoms / 4, shape.policies / (shape.actions * 3)));
   for (int k = 0; k < zones; ++k) {
-    set.atoms.push_back({"Zone" + std::to_string(k), logic::AtomKind::Class, at()});
-    if (k > 0) {
-      set.axioms.push_back({Expr::implication(Expr::atom(k), Expr::atom(k - 1)),
-                            "Zone" + std::to_string(k) + " -> Zone" + std::to_string(k - 1), at()});
-    }
+    add_class("Zone" + std::to_string(k), k > 0 ? std::optional<int>(k - 1) : std::nullopt);
   }
   const int others = shape.atoms - zones;
   const int classes = others / 10;
   for (int i = 0; i < others; ++i) {
     bool is_class = i < classes;
     std::string name = (is_class ? "Thing" : "sensor") + std::to_string(i);
-    set.atoms.push_back({name, is_class ? logic::AtomKind::Class : logic::AtomKind::Free, at()});
-    int atom = zones + i;
-    if (is_class && i > 0 && coin(0.7)) {
-      int parent = zones + uniform(0, i - 1);
-      set.axioms.push_back({Expr::implication(Expr::atom(atom), Expr::atom(parent)),
-                            name + " -> " + set.atoms[static_cast<std::size_t>(parent)].name,
-                            at()});
+    if (is_class) {
+      std::optional<int> parent;
+      if (i > 0 && coin(0.7)) parent = zones + uniform(0, i - 1);
+      add_class(name, parent);
+    } else {
+      set.atoms.push_back({name, logic::AtomKind::Free, at()});
     }
   }
   for (int c = 0; c < others / 200; ++c) {
