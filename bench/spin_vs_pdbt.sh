@@ -6,7 +6,9 @@
 #
 #   bench/spin_vs_pdbt.sh [PDBT] [ROOMS...]     e.g. bench/spin_vs_pdbt.sh build/pdbt 11 50
 # Environment: HAZARDS="4 8 16", OPERATOR="on off", TIMEOUT=300 (seconds, per run),
-# OUT=/tmp/pdbt_spin_bench, CFLAGS_PAN="-O2 -DSAFETY -DNOFAIR", PAN_FLAGS="-m10000000 -c0 -w26".
+# OUT=/tmp/pdbt_spin_bench, CFLAGS_PAN="-O2 -DSAFETY -DNOFAIR", PAN_FLAGS="-m10000000 -c0 -w26",
+# REUSE_PAN=1 (re-run an existing OUT/<model>/pan instead of spin -a + gcc again: gcc -O2 takes
+# ~47 min on the 200-room pan.c; the table then shows the build time of the first run).
 # Prints a Markdown table (bench/README.md, "SPIN vs pdbt").
 set -u
 PDBT=${1:-build/pdbt}
@@ -33,9 +35,15 @@ for rooms in $ROOMS; do
       /usr/bin/time -f "%e %M" -o "$dir/pdbt.time" timeout "$TIMEOUT" \
         "$PDBT" verify "$dir/mission.json" --engine explicit --format json > "$dir/pdbt.json" 2> "$dir/pdbt.err"
       "$PDBT" export promela "$dir/mission.json" -o "$dir/model.pml" 2>> "$dir/pdbt.err"
-      start=$(date +%s.%N)
-      (cd "$dir" && spin -a model.pml > spin.log 2>&1 && gcc $CFLAGS_PAN -w -o pan pan.c >> spin.log 2>&1)
-      build=$(echo "$(date +%s.%N) - $start" | bc)
+      if [[ -n ${REUSE_PAN:-} && -x $dir/pan && -f $dir/build.s ]]; then
+        build=$(cat "$dir/build.s")
+      else
+        start=$(date +%s.%N)
+        # shellcheck disable=SC2086
+        (cd "$dir" && spin -a model.pml > spin.log 2>&1 && gcc $CFLAGS_PAN -w -o pan pan.c >> spin.log 2>&1)
+        build=$(echo "$(date +%s.%N) - $start" | bc)
+        echo "$build" > "$dir/build.s"
+      fi
       (cd "$dir" && /usr/bin/time -f "%e %M" -o pan.time timeout "$TIMEOUT" ./pan $PAN_FLAGS > pan.out 2>&1)
       python3 - "$dir" "$build" <<'EOF'
 import json, re, sys
