@@ -3,8 +3,9 @@
 #include "pdbt/checker/mc_model.hpp"
 
 #include <algorithm>
-#include <tuple>
 #include <unordered_set>
+
+#include "valuation_signature.hpp"
 
 namespace pdbt::checker {
 
@@ -22,16 +23,6 @@ namespace {
 constexpr std::uint64_t bit(int i) {
   return std::uint64_t{1} << i;
 }
-
-struct SignatureHash {
-  std::size_t operator()(
-      const std::tuple<std::uint64_t, std::uint64_t, std::uint64_t, bool>& t) const {
-    std::uint64_t h = std::get<0>(t) * 0x9e3779b97f4a7c15ull;
-    h ^= std::get<1>(t) + 0x7f4a7c159e3779b9ull + (h << 6) + (h >> 2);
-    h ^= std::get<2>(t) * 0xbf58476d1ce4e5b9ull + (h << 6) + (h >> 2);
-    return static_cast<std::size_t>(h ^ static_cast<std::uint64_t>(std::get<3>(t)));
-  }
-};
 
 // The largest constant a `ticks` comparison uses, + 1 (1 when no formula uses ticks).
 int tick_cap(const bt::PropertySet& properties) {
@@ -194,8 +185,7 @@ const std::vector<McModel::Choice>& McModel::choices(std::uint64_t base, std::ui
   const std::uint64_t observable =
       tree_relevant_ | persistent_mask_ | (by_observables ? 0 : property_atoms_);
   std::vector<Choice> out;
-  std::unordered_set<std::tuple<std::uint64_t, std::uint64_t, std::uint64_t, bool>, SignatureHash>
-      seen;
+  std::unordered_set<detail::ValuationSignature, detail::ValuationSignatureHash> seen;
   const std::uint64_t combinations = std::uint64_t{1} << bits.size();
   std::vector<bool> facts;
   for (std::uint64_t m = 0; m < combinations; ++m) {
@@ -211,9 +201,8 @@ const std::vector<McModel::Choice>& McModel::choices(std::uint64_t base, std::ui
     facts = facts_of(v);
     const std::uint64_t seen_by_properties =
         by_observables ? property_observables_.values(facts) : 0;
-    auto signature =
-        std::make_tuple(v & observable, sit.status_key, seen_by_properties, sit.any_conflict);
-    if (!seen.insert(signature).second) continue;
+    if (!seen.insert({v & observable, sit.status_key, seen_by_properties, sit.any_conflict}).second)
+      continue;
     const Situation* kept = cached == situations_.end()
                                 ? &situations_.emplace(v, std::move(local)).first->second
                                 : &cached->second;

@@ -5,6 +5,8 @@
 #include <cstring>
 #include <unordered_set>
 
+#include "valuation_signature.hpp"
+
 namespace pdbt::checker::detail {
 
 namespace {
@@ -20,20 +22,6 @@ std::uint64_t script_atoms(const bt::Tree& tree, int script) {
   }
   return mask;
 }
-
-struct Signature {
-  std::uint64_t atoms, statuses, observed;
-  bool conflict;
-  bool operator==(const Signature&) const = default;
-};
-struct SignatureHash {
-  std::size_t operator()(const Signature& s) const {
-    std::uint64_t h = s.atoms * 0x9e3779b97f4a7c15ull;
-    h = (h ^ (h >> 31) ^ s.statuses) * 0xbf58476d1ce4e5b9ull;
-    h = (h ^ (h >> 29) ^ s.observed) * 0x94d049bb133111ebull;
-    return static_cast<std::size_t>(h ^ (h >> 32) ^ static_cast<std::uint64_t>(s.conflict));
-  }
-};
 
 // Atoms a formula reads, and the largest `ticks` constant + 1.
 void scan_formula(const bt::Formula& f, std::uint64_t& atoms, int& tick_cap) {
@@ -125,12 +113,14 @@ const std::vector<PassChoice>& PassModel::choices(std::uint64_t base, std::uint6
   // The model's representatives refine this pass's signatures (it observes the sub-formulas of
   // every property), so the pass only merges them further.
   std::vector<PassChoice> out;
-  std::unordered_set<Signature, SignatureHash> seen;
+  std::unordered_set<ValuationSignature, ValuationSignatureHash> seen;
   for (const McModel::Choice& choice : model_->choices(base, open)) {
     const std::uint64_t v = choice.valuation;
     const Situation& sit = *choice.situation;
     const std::uint64_t observed = observables_.usable() ? observables_.values(choice.facts) : 0;
-    if (!seen.insert(Signature{v & observable_, sit.status_key, observed, sit.any_conflict}).second)
+    if (!seen.insert(
+                 ValuationSignature{v & observable_, sit.status_key, observed, sit.any_conflict})
+             .second)
       continue;
     std::uint64_t blocked = 0;  // the gate only asks whether an action is blocked
     for (std::size_t x = 0; x < sit.statuses.size(); ++x) {
