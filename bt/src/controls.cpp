@@ -359,28 +359,9 @@ Status tick_control(Context& c, int n, Status prev) {
 
 void halt_memory(Context& c, int n) {
   const Node& nd = c.node(n);
+  if (!halt_clears_memory(nd.kind)) return;
   std::int32_t* m = c.mem(n);
-  switch (nd.kind) {
-    // SequenceWithMemory keeps its index on halt (BT.CPP leaves the reset commented out);
-    // RunOnce keeps its flag; Precondition keeps its children-running flag.
-    case NodeKind::Sequence:
-    case NodeKind::Fallback:
-    case NodeKind::IfThenElse:
-    case NodeKind::PipelineSequence:
-    case NodeKind::RecoveryNode:
-    case NodeKind::RoundRobin:
-    case NodeKind::Parallel:
-    case NodeKind::ParallelAll:
-    case NodeKind::Repeat:
-    case NodeKind::RetryUntilSuccessful:
-    case NodeKind::Delay:
-    case NodeKind::Timeout:
-    case NodeKind::Sleep:
-      std::fill(m, m + memory_words(nd.kind, nd.child_count), 0);
-      break;
-    default:
-      break;
-  }
+  std::fill(m, m + memory_words(nd.kind, nd.child_count), 0);
 }
 
 }  // namespace pdbt::bt::detail

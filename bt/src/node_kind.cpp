@@ -88,6 +88,27 @@ const KindInfo& kind_info(NodeKind kind) {
   return kKinds[static_cast<std::size_t>(kind)];
 }
 
+bool halt_clears_memory(NodeKind kind) {
+  switch (kind) {
+    case NodeKind::Sequence:
+    case NodeKind::Fallback:
+    case NodeKind::IfThenElse:
+    case NodeKind::PipelineSequence:
+    case NodeKind::RecoveryNode:
+    case NodeKind::RoundRobin:
+    case NodeKind::Parallel:
+    case NodeKind::ParallelAll:
+    case NodeKind::Repeat:
+    case NodeKind::RetryUntilSuccessful:
+    case NodeKind::Delay:
+    case NodeKind::Timeout:
+    case NodeKind::Sleep:
+      return true;
+    default:
+      return false;
+  }
+}
+
 std::optional<NodeKind> builtin_kind(std::string_view tag, int format) {
   for (const auto& info : kKinds) {
     if (info.kind == NodeKind::Action || info.kind == NodeKind::Condition ||

@@ -92,28 +92,6 @@ std::vector<long long> memory_maxima(const bt::Node& n) {
   }
 }
 
-// halt() of these kinds zeroes their memory (bt/src/controls.cpp halt_memory).
-bool halt_clears_memory(NodeKind kind) {
-  switch (kind) {
-    case NodeKind::Sequence:
-    case NodeKind::Fallback:
-    case NodeKind::IfThenElse:
-    case NodeKind::PipelineSequence:
-    case NodeKind::RecoveryNode:
-    case NodeKind::RoundRobin:
-    case NodeKind::Parallel:
-    case NodeKind::ParallelAll:
-    case NodeKind::Repeat:
-    case NodeKind::RetryUntilSuccessful:
-    case NodeKind::Delay:
-    case NodeKind::Timeout:
-    case NodeKind::Sleep:
-      return true;
-    default:
-      return false;
-  }
-}
-
 bool is_leaf_kind(const bt::Node& n) {
   auto cat = bt::kind_info(n.kind).category;
   if (cat == NodeCategory::Control) return n.kind == NodeKind::OpaqueControl;
@@ -206,7 +184,7 @@ void TreeWriter::reset_children(Code& c, int n, int from) {
 void TreeWriter::halt(Code& c, int n) {
   const bt::Node& nd = node(n);
   reset_children(c, n);
-  if (halt_clears_memory(nd.kind)) {
+  if (bt::halt_clears_memory(nd.kind)) {
     auto maxima = memory_maxima(nd);
     for (std::size_t j = 0; j < maxima.size(); ++j) c.line(mem(n, static_cast<int>(j)) + " = 0;");
   }

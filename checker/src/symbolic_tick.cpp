@@ -443,26 +443,8 @@ void TickEncoder::reset_children_from(int n, int first, const Expr& g) {
 
 void TickEncoder::halt_memory(int n, const Expr& g) {
   const bt::Node& nd = node(n);
-  switch (nd.kind) {
-    case NodeKind::Sequence:
-    case NodeKind::Fallback:
-    case NodeKind::IfThenElse:
-    case NodeKind::PipelineSequence:
-    case NodeKind::RecoveryNode:
-    case NodeKind::RoundRobin:
-    case NodeKind::Parallel:
-    case NodeKind::ParallelAll:
-    case NodeKind::Repeat:
-    case NodeKind::RetryUntilSuccessful:
-    case NodeKind::Delay:
-    case NodeKind::Timeout:
-    case NodeKind::Sleep:
-      for (std::size_t j = 0; j < memory_maxima(nd).size(); ++j)
-        set_mem(n, static_cast<int>(j), 0, g);
-      break;
-    default:
-      break;
-  }
+  if (!bt::halt_clears_memory(nd.kind)) return;
+  for (std::size_t j = 0; j < memory_maxima(nd).size(); ++j) set_mem(n, static_cast<int>(j), 0, g);
 }
 
 // --- Oracle questions ------------------------------------------------------------------------

@@ -74,6 +74,10 @@ struct KindInfo {
 };
 
 const KindInfo& kind_info(NodeKind kind);
+/// Whether halt() of this kind zeroes its memory words. SequenceWithMemory keeps its index
+/// (BT.CPP leaves the reset commented out), RunOnce its flag, Precondition its children-running
+/// flag. The executor, the Z3 encoding and the Promela export all follow this one list.
+bool halt_clears_memory(NodeKind kind);
 /// The built-in kind registered under `tag` (v4 names, v3 aliases such as SequenceStar), if any.
 std::optional<NodeKind> builtin_kind(std::string_view tag, int format);
 /// Every built-in registration name, for spelling suggestions.
