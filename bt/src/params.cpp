@@ -222,3 +222,55 @@ int memory_words(NodeKind kind, int child_count) {
 }
 
 }  // namespace pdbt::bt::detail
+
+namespace pdbt::bt {
+
+std::vector<std::int64_t> memory_maxima(const Node& n) {
+  const std::int64_t size = n.child_count;
+  const std::int64_t p0 = n.params[0];
+  switch (n.kind) {
+    case NodeKind::Sequence:
+    case NodeKind::SequenceWithMemory:
+    case NodeKind::Fallback:
+      return {size, size};
+    case NodeKind::Parallel: {
+      std::vector<std::int64_t> m{size, size};
+      m.resize(static_cast<std::size_t>(2 + size), 1);
+      return m;
+    }
+    case NodeKind::ParallelAll: {
+      std::vector<std::int64_t> m{size};
+      m.resize(static_cast<std::size_t>(1 + size), 1);
+      return m;
+    }
+    case NodeKind::IfThenElse:
+      return {2};
+    case NodeKind::PipelineSequence:
+      return {size};
+    case NodeKind::RecoveryNode:
+      return {1, p0 < 0 ? -1 : p0 + 1};
+    case NodeKind::RoundRobin:
+      return {size, size};
+    case NodeKind::Repeat:
+    case NodeKind::RetryUntilSuccessful:
+      return {p0 < 0 ? -1 : p0 + 1};
+    case NodeKind::RunOnce:
+      return {1, 4};
+    case NodeKind::Delay:
+    case NodeKind::Timeout:
+    case NodeKind::Sleep:
+      return {1, p0 < 0 ? -1 : p0 + 1};
+    case NodeKind::Precondition:
+    case NodeKind::RateController:
+    case NodeKind::DistanceController:
+    case NodeKind::SpeedController:
+    case NodeKind::GoalUpdatedController:
+    case NodeKind::PathLongerOnApproach:
+    case NodeKind::SingleTrigger:
+      return {1};
+    default:
+      return {};
+  }
+}
+
+}  // namespace pdbt::bt

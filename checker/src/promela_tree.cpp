@@ -43,53 +43,13 @@ std::string node_var(const char* prefix, int n) {
   return prefix + num(n);
 }
 
-// The largest value of each memory word of a node (bt/src/params.cpp memory_words and the
-// executor's updates).
-std::vector<long long> memory_maxima(const bt::Node& n) {
-  const long long size = n.child_count;
-  const long long p0 = n.params[0];
-  switch (n.kind) {
-    case NodeKind::Sequence:
-    case NodeKind::SequenceWithMemory:
-    case NodeKind::Fallback:
-    case NodeKind::RoundRobin:
-      return {size, size};
-    case NodeKind::Parallel: {
-      std::vector<long long> m{size, size};
-      m.resize(static_cast<std::size_t>(2 + size), 1);
-      return m;
-    }
-    case NodeKind::ParallelAll: {
-      std::vector<long long> m{size};
-      m.resize(static_cast<std::size_t>(1 + size), 1);
-      return m;
-    }
-    case NodeKind::IfThenElse:
-      return {2};
-    case NodeKind::PipelineSequence:
-      return {size};
-    case NodeKind::RecoveryNode:
-      return {1, std::max(p0, 0LL) + 1};
-    case NodeKind::Repeat:
-    case NodeKind::RetryUntilSuccessful:
-      return {std::max(p0, 0LL) + 1};
-    case NodeKind::RunOnce:
-      return {1, 4};
-    case NodeKind::Delay:
-    case NodeKind::Timeout:
-    case NodeKind::Sleep:
-      return {1, std::max(p0, 0LL) + 1};
-    case NodeKind::Precondition:
-    case NodeKind::RateController:
-    case NodeKind::DistanceController:
-    case NodeKind::SpeedController:
-    case NodeKind::GoalUpdatedController:
-    case NodeKind::PathLongerOnApproach:
-    case NodeKind::SingleTrigger:
-      return {1};
-    default:
-      return {};
-  }
+// The largest value of each memory word of a node (bt::memory_maxima). A word without a bound
+// only belongs to kinds whose unbounded form the export rejects before it declares anything;
+// it gets one value bit, as it always did.
+std::vector<long long> promela_memory_maxima(const bt::Node& n) {
+  std::vector<long long> maxima;
+  for (std::int64_t m : bt::memory_maxima(n)) maxima.push_back(m < 0 ? 1 : m);
+  return maxima;
 }
 
 bool is_leaf_kind(const bt::Node& n) {
@@ -185,7 +145,7 @@ void TreeWriter::halt(Code& c, int n) {
   const bt::Node& nd = node(n);
   reset_children(c, n);
   if (bt::halt_clears_memory(nd.kind)) {
-    auto maxima = memory_maxima(nd);
+    auto maxima = promela_memory_maxima(nd);
     for (std::size_t j = 0; j < maxima.size(); ++j) c.line(mem(n, static_cast<int>(j)) + " = 0;");
   }
   c.line("s_" + num(n) + " = IDLE;");
@@ -432,7 +392,7 @@ std::string TreeWriter::declarations() const {
   for (std::size_t n = 0; n < tree_.nodes.size(); ++n) {
     const bt::Node& nd = tree_.nodes[n];
     c.line("unsigned s_" + num(static_cast<long long>(n)) + " : 2;  /* " + nd.path + " */");
-    auto maxima = memory_maxima(nd);
+    auto maxima = promela_memory_maxima(nd);
     for (std::size_t j = 0; j < maxima.size(); ++j) {
       int bits = bits_for_value(maxima[j]);
       std::string name = mem(static_cast<int>(n), static_cast<int>(j));

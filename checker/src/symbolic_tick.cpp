@@ -110,63 +110,11 @@ unsigned bits_for(std::int64_t max_value) {
                   static_cast<unsigned>(std::bit_width(static_cast<std::uint64_t>(max_value))));
 }
 
-namespace {
-// The largest value each memory word of the kind holds (bt/src/params.cpp memory_words and the
-// executor's updates); empty for kinds without memory. -1: unbounded (32 bits).
-std::vector<std::int64_t> memory_maxima(const bt::Node& n) {
-  const std::int64_t size = n.child_count;
-  const std::int64_t p0 = n.params[0];
-  switch (n.kind) {
-    case NodeKind::Sequence:
-    case NodeKind::SequenceWithMemory:
-    case NodeKind::Fallback:
-      return {size, size};
-    case NodeKind::Parallel: {
-      std::vector<std::int64_t> m{size, size};
-      m.resize(static_cast<std::size_t>(2 + size), 1);
-      return m;
-    }
-    case NodeKind::ParallelAll: {
-      std::vector<std::int64_t> m{size};
-      m.resize(static_cast<std::size_t>(1 + size), 1);
-      return m;
-    }
-    case NodeKind::IfThenElse:
-      return {2};
-    case NodeKind::PipelineSequence:
-      return {size};
-    case NodeKind::RecoveryNode:
-      return {1, p0 < 0 ? -1 : p0 + 1};
-    case NodeKind::RoundRobin:
-      return {size, size};
-    case NodeKind::Repeat:
-    case NodeKind::RetryUntilSuccessful:
-      return {p0 < 0 ? -1 : p0 + 1};
-    case NodeKind::RunOnce:
-      return {1, 4};
-    case NodeKind::Delay:
-    case NodeKind::Timeout:
-    case NodeKind::Sleep:
-      return {1, p0 < 0 ? -1 : p0 + 1};
-    case NodeKind::Precondition:
-    case NodeKind::RateController:
-    case NodeKind::DistanceController:
-    case NodeKind::SpeedController:
-    case NodeKind::GoalUpdatedController:
-    case NodeKind::PathLongerOnApproach:
-    case NodeKind::SingleTrigger:
-      return {1};
-    default:
-      return {};
-  }
-}
-}  // namespace
-
 std::vector<std::int64_t> word_maxima(const bt::Tree& tree) {
   std::vector<std::int64_t> maxima(tree.state_words(), -1);
   std::fill(maxima.begin(), maxima.begin() + tree.status_words, 3);  // SKIPPED is never stored
   for (const bt::Node& n : tree.nodes) {
-    auto m = memory_maxima(n);
+    auto m = bt::memory_maxima(n);
     for (std::size_t j = 0; j < m.size(); ++j) {
       auto word = static_cast<std::size_t>(n.memory) + j;
       if (word < maxima.size()) maxima[word] = m[j];
@@ -180,7 +128,7 @@ std::vector<unsigned> word_widths(const bt::Tree& tree, std::string& unsupported
   std::fill(widths.begin(), widths.begin() + tree.status_words, 3u);
   int offset = 0;
   for (const bt::Node& n : tree.nodes) {
-    auto maxima = memory_maxima(n);
+    auto maxima = bt::memory_maxima(n);
     if (!maxima.empty() && n.memory != tree.status_words + offset) {
       unsupported = "the memory layout of node '" + n.path +
                     "' is not the one pdbt's symbolic "
@@ -444,7 +392,8 @@ void TickEncoder::reset_children_from(int n, int first, const Expr& g) {
 void TickEncoder::halt_memory(int n, const Expr& g) {
   const bt::Node& nd = node(n);
   if (!bt::halt_clears_memory(nd.kind)) return;
-  for (std::size_t j = 0; j < memory_maxima(nd).size(); ++j) set_mem(n, static_cast<int>(j), 0, g);
+  for (std::size_t j = 0; j < bt::memory_maxima(nd).size(); ++j)
+    set_mem(n, static_cast<int>(j), 0, g);
 }
 
 // --- Oracle questions ------------------------------------------------------------------------

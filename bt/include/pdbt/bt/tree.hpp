@@ -116,4 +116,10 @@ struct BuildOptions {
 /// SubTree becomes an opaque leaf with a warning.
 logic::Result<Tree> build_tree(const Document& document, const BuildOptions& options = {});
 
+/// The largest value each memory word of `node` holds (its Tree memory layout and the executor's
+/// updates), one entry per word; empty for kinds without memory; -1 for a word without a bound
+/// (Repeat/Retry/RecoveryNode/Delay/Timeout/Sleep with a negative count). The model checkers
+/// size their encodings by it.
+std::vector<std::int64_t> memory_maxima(const Node& node);
+
 }  // namespace pdbt::bt
