@@ -1,6 +1,7 @@
 // tick() of the control nodes, following BT.CPP v4 (src/controls/*.cpp) and Nav2
 // (nav2_behavior_tree/plugins/control/*.cpp) line by line; docs/bt-semantics.md has the tables.
 #include <algorithm>
+#include <optional>
 
 #include "executor_context.hpp"
 #include "pdbt/bt/parallel_threshold.hpp"
@@ -12,20 +13,23 @@ int count(const Context& c, int n) {
   return c.node(n).child_count;
 }
 
+// Every kind below resumes at pc 1 (or 2) after the child it called returned.
+
 // SequenceNode (asynch_ = false), SequenceWithMemory and FallbackNode: they tick children
 // in order from the current one; `proceed` (SUCCESS for sequences, FAILURE for the fallback)
 // moves to the next child, the other completed status ends the node.
-Status ordered(Context& c, int n, Status prev, Status proceed, bool memory) {
+Step ordered(Context& c, Frame& f, Status proceed, bool memory) {
+  const int n = f.node;
   std::int32_t* m = c.mem(n);  // [0] current child, [1] skipped children
   const int size = c.node(n).child_count;
   const Status stop = proceed == Status::Success ? Status::Failure : Status::Success;
-  if (!is_active(prev)) m[1] = 0;
-  c.set_status(n, Status::Running);
-  while (m[0] < size) {
-    int child = c.child(n, m[0]);
-    Status before = c.status(child);
-    Status s = c.execute(child);
-    if (s == Status::Running) return Status::Running;
+  if (f.pc == 0) {
+    if (!is_active(f.prev)) m[1] = 0;
+    c.set_status(n, Status::Running);
+  } else {
+    const int child = c.child(n, m[0]);
+    const Status s = c.child_status;
+    if (s == Status::Running) return done(Status::Running);
     if (s == stop) {
       if (memory) {
         c.reset_children_from(n, m[0]);  // keeps the index: resume at the failed child
@@ -33,17 +37,22 @@ Status ordered(Context& c, int n, Status prev, Status proceed, bool memory) {
         c.reset_children(n);
         m[0] = 0;
       }
-      return stop;
+      return done(stop);
     }
-    if (s == Status::Idle) return c.fail(child, "a child returned IDLE");
+    if (s == Status::Idle) return done(c.fail(child, "a child returned IDLE"));
     ++m[0];
     if (s == Status::Skipped) {
       ++m[1];
-    } else if (memory && c.yields() && before == Status::Idle && m[0] < size) {
+    } else if (memory && c.yields() && f.before == Status::Idle && m[0] < size) {
       // v4 SequenceWithMemory yields after a child that completed within this tick.
-      return Status::Running;
+      return done(Status::Running);
     }
-    if (c.aborted()) return Status::Failure;
+    if (c.aborted()) return done(Status::Failure);
+  }
+  if (m[0] < size) {
+    const int child = c.child(n, m[0]);
+    f.before = c.status(child);
+    return c.call(f, child, 1);
   }
   const bool all_skipped = m[1] == size;
   if (m[0] == size) {
@@ -51,205 +60,249 @@ Status ordered(Context& c, int n, Status prev, Status proceed, bool memory) {
     m[0] = 0;
     m[1] = 0;
   }
-  return all_skipped ? Status::Skipped : proceed;
+  return done(all_skipped ? Status::Skipped : proceed);
 }
 
-// ReactiveSequence (sequence = true) and ReactiveFallback.
-Status reactive(Context& c, int n, bool sequence) {
+// ReactiveSequence (sequence = true) and ReactiveFallback. f.i: the child being ticked;
+// f.flag: every child so far was skipped.
+Step reactive(Context& c, Frame& f, bool sequence) {
+  const int n = f.node;
   const int size = count(c, n);
   const Status stop = sequence ? Status::Failure : Status::Success;
-  bool all_skipped = true;
-  c.set_status(n, Status::Running);
-  for (int i = 0; i < size; ++i) {
-    int child = c.child(n, i);
-    Status s = c.execute(child);
-    all_skipped = all_skipped && s == Status::Skipped;
+  if (f.pc == 0) {
+    f.flag = true;
+    f.i = 0;
+    c.set_status(n, Status::Running);
+  } else {
+    const int i = f.i;
+    const int child = c.child(n, i);
+    const Status s = c.child_status;
+    f.flag = f.flag && s == Status::Skipped;
     if (s == Status::Running) {
       for (int j = 0; j < size; ++j) {
         if (j != i) c.reset(c.child(n, j));
       }
-      return Status::Running;
+      return done(Status::Running);
     }
     if (s == stop) {
       c.reset_children(n);
-      return stop;
+      return done(stop);
     }
     if (s == Status::Skipped) c.reset(child);
-    if (s == Status::Idle) return c.fail(child, "a child returned IDLE");
+    if (s == Status::Idle) return done(c.fail(child, "a child returned IDLE"));
+    ++f.i;
   }
+  if (f.i < size) return c.call(f, c.child(n, f.i), 1);
   c.reset_children(n);
-  return all_skipped ? Status::Skipped : (sequence ? Status::Success : Status::Failure);
+  return done(f.flag ? Status::Skipped : (sequence ? Status::Success : Status::Failure));
 }
 
-Status parallel(Context& c, int n) {
+// Parallel: after child f.i (ticked or already completed), the thresholds decide.
+std::optional<Status> parallel_verdict(Context& c, int n, int need, int max_fail, int skipped) {
   const Node& nd = c.node(n);
   std::int32_t* m = c.mem(n);  // [0] successes, [1] failures, [2..] completed flags
   const int size = nd.child_count;
-  const int need = parallel_threshold(nd.params[0], size);
-  const int max_fail = parallel_threshold(nd.params[1], size);
-  if (size < need)
-    return c.fail(n, "Parallel: fewer children than success_count, can never succeed");
-  if (size < max_fail)
-    return c.fail(n, "Parallel: fewer children than failure_count, can never fail");
-  c.set_status(n, Status::Running);
-  int skipped = 0;
   auto clear = [&] { std::fill(m, m + 2 + size, 0); };
-  for (int i = 0; i < size; ++i) {
-    if (!m[2 + i]) {
-      int child = c.child(n, i);
-      switch (c.execute(child)) {
-        case Status::Skipped:
-          ++skipped;
-          break;
-        case Status::Success:
-          m[2 + i] = 1;
-          ++m[0];
-          break;
-        case Status::Failure:
-          m[2 + i] = 1;
-          ++m[1];
-          break;
-        case Status::Running:
-          break;
-        case Status::Idle:
-          return c.fail(child, "a child returned IDLE");
-      }
-    }
-    if (m[0] >= need || (nd.params[0] < 0 && m[0] + skipped >= need)) {
-      clear();
-      c.reset_children(n);
-      return Status::Success;
-    }
-    if (size - m[1] < need || m[1] == max_fail) {
-      clear();
-      c.reset_children(n);
-      return Status::Failure;
-    }
+  if (m[0] >= need || (nd.params[0] < 0 && m[0] + skipped >= need)) {
+    clear();
+    c.reset_children(n);
+    return Status::Success;
   }
-  return skipped == size ? Status::Skipped : Status::Running;
+  if (size - m[1] < need || m[1] == max_fail) {
+    clear();
+    c.reset_children(n);
+    return Status::Failure;
+  }
+  return std::nullopt;
 }
 
-Status parallel_all(Context& c, int n) {
+// Parallel and ParallelAll: records the return of child f.i (its completed flag, the success
+// and failure counts, the skipped count); false when it returned IDLE.
+bool record_parallel_child(Context& c, Frame& f, std::int32_t* successes, std::int32_t* failures,
+                           std::int32_t* completed) {
+  switch (c.child_status) {
+    case Status::Skipped:
+      ++f.skipped;
+      return true;
+    case Status::Success:
+      completed[f.i] = 1;
+      if (successes) ++*successes;
+      return true;
+    case Status::Failure:
+      completed[f.i] = 1;
+      ++*failures;
+      return true;
+    case Status::Running:
+      return true;
+    case Status::Idle:
+      break;
+  }
+  return false;
+}
+
+Step parallel(Context& c, Frame& f) {
+  const int n = f.node;
+  const Node& nd = c.node(n);
+  std::int32_t* m = c.mem(n);
+  const int size = nd.child_count;
+  const int need = parallel_threshold(nd.params[0], size);
+  const int max_fail = parallel_threshold(nd.params[1], size);
+  if (f.pc == 0) {
+    if (size < need)
+      return done(c.fail(n, "Parallel: fewer children than success_count, can never succeed"));
+    if (size < max_fail)
+      return done(c.fail(n, "Parallel: fewer children than failure_count, can never fail"));
+    c.set_status(n, Status::Running);
+    f.skipped = 0;
+    f.i = 0;
+  } else {
+    if (!record_parallel_child(c, f, &m[0], &m[1], m + 2))
+      return done(c.fail(c.child(n, f.i), "a child returned IDLE"));
+    if (auto verdict = parallel_verdict(c, n, need, max_fail, f.skipped)) return done(*verdict);
+    ++f.i;
+  }
+  for (; f.i < size; ++f.i) {
+    if (!m[2 + f.i]) return c.call(f, c.child(n, f.i), 1);
+    if (auto verdict = parallel_verdict(c, n, need, max_fail, f.skipped)) return done(*verdict);
+  }
+  return done(f.skipped == size ? Status::Skipped : Status::Running);
+}
+
+Step parallel_all(Context& c, Frame& f) {
+  const int n = f.node;
   const Node& nd = c.node(n);
   std::int32_t* m = c.mem(n);  // [0] failures, [1..] completed flags
   const int size = nd.child_count;
   const int max_fail = parallel_threshold(nd.params[0], size);
-  if (size < max_fail)
-    return c.fail(n, "ParallelAll: fewer children than max_failures, can never fail");
-  c.set_status(n, Status::Running);
-  int skipped = 0;
-  for (int i = 0; i < size; ++i) {
-    if (m[1 + i]) continue;
-    int child = c.child(n, i);
-    switch (c.execute(child)) {
-      case Status::Success:
-        m[1 + i] = 1;
-        break;
-      case Status::Failure:
-        m[1 + i] = 1;
-        ++m[0];
-        break;
-      case Status::Running:
-        break;
-      case Status::Skipped:
-        ++skipped;
-        break;
-      case Status::Idle:
-        return c.fail(child, "a child returned IDLE");
-    }
+  if (f.pc == 0) {
+    if (size < max_fail)
+      return done(c.fail(n, "ParallelAll: fewer children than max_failures, can never fail"));
+    c.set_status(n, Status::Running);
+    f.skipped = 0;
+    f.i = 0;
+  } else {
+    if (!record_parallel_child(c, f, nullptr, &m[0], m + 1))
+      return done(c.fail(c.child(n, f.i), "a child returned IDLE"));
+    ++f.i;
   }
-  if (skipped == size) return Status::Skipped;
+  for (; f.i < size; ++f.i) {
+    if (!m[1 + f.i]) return c.call(f, c.child(n, f.i), 1);
+  }
+  if (f.skipped == size) return done(Status::Skipped);
   int completed =
       static_cast<int>(std::count_if(m + 1, m + 1 + size, [](std::int32_t v) { return v != 0; }));
-  if (skipped + completed >= size) {
+  if (f.skipped + completed >= size) {
     c.reset_children(n);
     std::fill(m + 1, m + 1 + size, 0);
     Status s = m[0] >= max_fail ? Status::Failure : Status::Success;
     m[0] = 0;
-    return s;
+    return done(s);
   }
-  return Status::Running;
+  return done(Status::Running);
 }
 
-Status if_then_else(Context& c, int n) {
+// IfThenElse: pc 1 after the condition, pc 2 after the branch.
+Step if_then_else(Context& c, Frame& f) {
+  const int n = f.node;
   std::int32_t* m = c.mem(n);  // [0] branch: 0 condition, 1 then, 2 else
   const int size = count(c, n);
-  c.set_status(n, Status::Running);
-  if (m[0] == 0) {
-    Status cond = c.execute(c.child(n, 0));
-    if (cond == Status::Running) return Status::Running;
+  if (f.pc == 0) {
+    c.set_status(n, Status::Running);
+    if (m[0] == 0) return c.call(f, c.child(n, 0), 1);
+  } else if (f.pc == 1) {
+    const Status cond = c.child_status;
+    if (cond == Status::Running) return done(Status::Running);
     if (cond == Status::Success) {
       m[0] = 1;
     } else if (cond == Status::Failure) {
-      if (size != 3) return Status::Failure;
+      if (size != 3) return done(Status::Failure);
       m[0] = 2;
     }
-  }
-  if (m[0] > 0) {
-    Status s = c.execute(c.child(n, m[0]));
-    if (s == Status::Running) return Status::Running;
+  } else {
+    const Status s = c.child_status;
+    if (s == Status::Running) return done(Status::Running);
     c.reset_children(n);
     m[0] = 0;
-    return s;
+    return done(s);
   }
-  return c.fail(n, "IfThenElse: the condition was skipped (BT.CPP throws)");
+  if (m[0] > 0) return c.call(f, c.child(n, m[0]), 2);
+  return done(c.fail(n, "IfThenElse: the condition was skipped (BT.CPP throws)"));
 }
 
-Status while_do_else(Context& c, int n) {
+// WhileDoElse: pc 1 after the condition, pc 2 after the branch.
+Step while_do_else(Context& c, Frame& f) {
+  const int n = f.node;
   const int size = count(c, n);
-  c.set_status(n, Status::Running);
-  Status cond = c.execute(c.child(n, 0));
-  if (cond == Status::Running) return Status::Running;
   Status s = Status::Idle;
-  if (cond == Status::Success) {
-    if (size == 3) c.reset(c.child(n, 2));
-    s = c.execute(c.child(n, 1));
-  } else if (cond == Status::Failure) {
-    if (size == 3) {
-      c.reset(c.child(n, 1));
-      s = c.execute(c.child(n, 2));
-    } else {
-      s = Status::Failure;
-    }
+  if (f.pc == 0) {
+    c.set_status(n, Status::Running);
+    return c.call(f, c.child(n, 0), 1);
   }
-  if (s == Status::Running) return Status::Running;
+  if (f.pc == 1) {
+    const Status cond = c.child_status;
+    if (cond == Status::Running) return done(Status::Running);
+    if (cond == Status::Success) {
+      if (size == 3) c.reset(c.child(n, 2));
+      return c.call(f, c.child(n, 1), 2);
+    }
+    if (cond == Status::Failure) {
+      if (size != 3) {
+        s = Status::Failure;
+      } else {
+        c.reset(c.child(n, 1));
+        return c.call(f, c.child(n, 2), 2);
+      }
+    }
+  } else {
+    s = c.child_status;
+  }
+  if (s == Status::Running) return done(Status::Running);
   c.reset_children(n);
-  return s;  // IDLE when the condition was skipped: BT.CPP's parent throws
+  return done(s);  // IDLE when the condition was skipped: BT.CPP's parent throws
 }
 
-Status pipeline_sequence(Context& c, int n) {
+Step pipeline_sequence(Context& c, Frame& f) {
+  const int n = f.node;
   std::int32_t* m = c.mem(n);  // [0] last child ticked
   const int size = count(c, n);
-  c.set_status(n, Status::Running);
-  for (int i = 0; i < size; ++i) {
-    int child = c.child(n, i);
-    Status s = c.execute(child);
+  if (f.pc == 0) {
+    c.set_status(n, Status::Running);
+    f.i = 0;
+  } else {
+    const int child = c.child(n, f.i);
+    const Status s = c.child_status;
     if (s == Status::Failure) {
       c.reset_children(n);
       m[0] = 0;
-      return Status::Failure;
+      return done(Status::Failure);
     }
-    if (s == Status::Running && i >= m[0]) {
-      m[0] = i;
-      return Status::Running;
+    if (s == Status::Running && f.i >= m[0]) {
+      m[0] = f.i;
+      return done(Status::Running);
     }
-    if (s == Status::Idle) return c.fail(child, "a child returned IDLE");
+    if (s == Status::Idle) return done(c.fail(child, "a child returned IDLE"));
+    ++f.i;
   }
+  if (f.i < size) return c.call(f, c.child(n, f.i), 1);
   c.reset_children(n);
   m[0] = 0;
-  return Status::Success;
+  return done(Status::Success);
 }
 
-Status recovery(Context& c, int n) {
+Step recovery(Context& c, Frame& f) {
+  const int n = f.node;
   std::int32_t* m = c.mem(n);  // [0] current child, [1] retries done
+  if (f.pc == 0) {
+    c.set_status(n, Status::Running);
+    return c.call(f, c.child(n, m[0]), 1);
+  }
   const int retries = c.node(n).params[0];
-  c.set_status(n, Status::Running);
-  Status s = c.execute(c.child(n, m[0]));
+  const Status s = c.child_status;
   auto finish = [&](Status result) {
     c.reset_children(n);
     m[0] = 0;
     m[1] = 0;
-    return result;
+    return done(result);
   };
   if (m[0] == 0) {
     switch (s) {
@@ -258,12 +311,12 @@ Status recovery(Context& c, int n) {
       case Status::Success:
         return finish(Status::Success);
       case Status::Running:
-        return Status::Running;
+        return done(Status::Running);
       case Status::Failure:
         if (m[1] < retries) {
           c.reset(c.child(n, 0));
           m[0] = 1;
-          return Status::Running;
+          return done(Status::Running);
         }
         return finish(Status::Failure);
       case Status::Idle:
@@ -274,86 +327,89 @@ Status recovery(Context& c, int n) {
       case Status::Skipped:
         m[0] = 0;
         c.reset(c.child(n, 1));
-        return Status::Failure;
+        return done(Status::Failure);
       case Status::Running:
-        return Status::Running;
+        return done(Status::Running);
       case Status::Success:
         c.reset(c.child(n, 1));
         ++m[1];
         m[0] = 0;
-        return Status::Running;
+        return done(Status::Running);
       case Status::Failure:
         return finish(Status::Failure);
       case Status::Idle:
         break;
     }
   }
-  return c.fail(n, "a child returned IDLE");
+  return done(c.fail(n, "a child returned IDLE"));
 }
 
-Status round_robin(Context& c, int n) {
+Step round_robin(Context& c, Frame& f) {
+  const int n = f.node;
   std::int32_t* m = c.mem(n);  // [0] current child, [1] failed children in a row
   const int size = count(c, n);
-  c.set_status(n, Status::Running);
-  int skipped = 0;
-  while (m[1] + skipped < size) {
-    int child = c.child(n, m[0]);
-    Status s = c.execute(child);
+  if (f.pc == 0) {
+    c.set_status(n, Status::Running);
+    f.skipped = 0;
+  } else {
+    const int child = c.child(n, m[0]);
+    const Status s = c.child_status;
     if (s != Status::Running && ++m[0] == size) m[0] = 0;
     switch (s) {
       case Status::Success:
         m[1] = 0;
         c.reset_children(n);
-        return Status::Success;
+        return done(Status::Success);
       case Status::Failure:
         ++m[1];
         break;
       case Status::Skipped:
-        ++skipped;
+        ++f.skipped;
         break;
       case Status::Running:
-        return Status::Running;
+        return done(Status::Running);
       case Status::Idle:
-        return c.fail(child, "a child returned IDLE");
+        return done(c.fail(child, "a child returned IDLE"));
     }
-    if (c.aborted()) return Status::Failure;
+    if (c.aborted()) return done(Status::Failure);
   }
+  if (m[1] + f.skipped < size) return c.call(f, c.child(n, m[0]), 1);
   c.reset_children(n);
   m[0] = 0;
   m[1] = 0;
-  return skipped == size ? Status::Skipped : Status::Failure;
+  return done(f.skipped == size ? Status::Skipped : Status::Failure);
 }
 
 }  // namespace
 
-Status tick_control(Context& c, int n, Status prev) {
-  switch (c.node(n).kind) {
+Step tick_control(Context& c, Frame& f) {
+  switch (c.node(f.node).kind) {
     case NodeKind::Sequence:
-      return ordered(c, n, prev, Status::Success, false);
+      return ordered(c, f, Status::Success, false);
     case NodeKind::SequenceWithMemory:
-      return ordered(c, n, prev, Status::Success, true);
+      return ordered(c, f, Status::Success, true);
     case NodeKind::Fallback:
-      return ordered(c, n, prev, Status::Failure, false);
+      return ordered(c, f, Status::Failure, false);
     case NodeKind::ReactiveSequence:
-      return reactive(c, n, true);
+      return reactive(c, f, true);
     case NodeKind::ReactiveFallback:
-      return reactive(c, n, false);
+      return reactive(c, f, false);
     case NodeKind::Parallel:
-      return parallel(c, n);
+      return parallel(c, f);
     case NodeKind::ParallelAll:
-      return parallel_all(c, n);
+      return parallel_all(c, f);
     case NodeKind::IfThenElse:
-      return if_then_else(c, n);
+      return if_then_else(c, f);
     case NodeKind::WhileDoElse:
-      return while_do_else(c, n);
+      return while_do_else(c, f);
     case NodeKind::PipelineSequence:
-      return pipeline_sequence(c, n);
+      return pipeline_sequence(c, f);
     case NodeKind::RecoveryNode:
-      return recovery(c, n);
+      return recovery(c, f);
     case NodeKind::RoundRobin:
-      return round_robin(c, n);
+      return round_robin(c, f);
     default:
-      return c.fail(n, "not a control node");
+      return done(c.fail(f.node, "not a control node"));
   }
 }
 

@@ -7,77 +7,93 @@
 namespace pdbt::bt::detail {
 namespace {
 
+// Every kind below resumes at pc 1 (or 2) after the child it called returned.
+
 // Repeat (loop on SUCCESS, repeat = true) and RetryUntilSuccessful (loop on FAILURE).
-Status loop(Context& c, int n, bool repeat) {
+Step loop(Context& c, Frame& f, bool repeat) {
+  const int n = f.node;
   std::int32_t* m = c.mem(n);  // [0] completed iterations
   const int limit = c.node(n).params[0];
   const int child = c.child(n, 0);
   const Status again = repeat ? Status::Success : Status::Failure;
-  const Status done = repeat ? Status::Failure : Status::Success;
-  bool do_loop = m[0] < limit || limit == -1;
-  c.set_status(n, Status::Running);
-  while (do_loop) {
-    Status before = c.status(child);
-    Status s = c.execute(child);
+  const Status done_on = repeat ? Status::Failure : Status::Success;
+  if (f.pc == 0) {
+    c.set_status(n, Status::Running);
+  } else {
+    const Status s = c.child_status;
     if (s == again) {
       ++m[0];
-      do_loop = m[0] < limit || limit == -1;
+      const bool do_loop = m[0] < limit || limit == -1;
       c.reset(child);
       // v4 wake-up: a child that completed within this tick makes the loop yield.
-      if (c.yields() && before == Status::Idle && do_loop) return Status::Running;
-      if (c.aborted()) return Status::Failure;
-    } else if (s == done) {
+      if (c.yields() && f.before == Status::Idle && do_loop) return done(Status::Running);
+      if (c.aborted()) return done(Status::Failure);
+    } else if (s == done_on) {
       m[0] = 0;
       c.reset(child);
-      return done;
+      return done(done_on);
     } else if (s == Status::Running) {
-      return Status::Running;
+      return done(Status::Running);
     } else if (s == Status::Skipped) {
       c.reset(child);
-      return Status::Skipped;  // the counter is kept
+      return done(Status::Skipped);  // the counter is kept
     } else {
-      return c.fail(child, "a child returned IDLE");
+      return done(c.fail(child, "a child returned IDLE"));
     }
   }
+  if (m[0] < limit || limit == -1) {
+    f.before = c.status(child);
+    return c.call(f, child, 1);
+  }
   m[0] = 0;
-  return again;
+  return done(again);
 }
 
-Status invert_or_force(Context& c, int n, NodeKind kind) {
-  const int child = c.child(n, 0);
-  c.set_status(n, Status::Running);
-  Status s = c.execute(child);
-  if (!is_completed(s)) return s;  // RUNNING or SKIPPED pass through
+Step invert_or_force(Context& c, Frame& f, NodeKind kind) {
+  const int child = c.child(f.node, 0);
+  if (f.pc == 0) {
+    c.set_status(f.node, Status::Running);
+    return c.call(f, child, 1);
+  }
+  const Status s = c.child_status;
+  if (!is_completed(s)) return done(s);  // RUNNING or SKIPPED pass through
   c.reset(child);
-  if (kind == NodeKind::ForceSuccess) return Status::Success;
-  if (kind == NodeKind::ForceFailure) return Status::Failure;
-  return s == Status::Success ? Status::Failure : Status::Success;
+  if (kind == NodeKind::ForceSuccess) return done(Status::Success);
+  if (kind == NodeKind::ForceFailure) return done(Status::Failure);
+  return done(s == Status::Success ? Status::Failure : Status::Success);
 }
 
-Status keep_running(Context& c, int n) {
-  const int child = c.child(n, 0);
-  c.set_status(n, Status::Running);
-  Status s = c.execute(child);
+Step keep_running(Context& c, Frame& f) {
+  const int child = c.child(f.node, 0);
+  if (f.pc == 0) {
+    c.set_status(f.node, Status::Running);
+    return c.call(f, child, 1);
+  }
+  const Status s = c.child_status;
   if (s == Status::Failure) {
     c.reset(child);
-    return Status::Failure;
+    return done(Status::Failure);
   }
   if (s == Status::Success) c.reset(child);
-  return Status::Running;  // SUCCESS, RUNNING, and (BT.CPP's default branch) SKIPPED
+  return done(Status::Running);  // SUCCESS, RUNNING, and (BT.CPP's default branch) SKIPPED
 }
 
-Status run_once(Context& c, int n) {
+Step run_once(Context& c, Frame& f) {
+  const int n = f.node;
   std::int32_t* m = c.mem(n);  // [0] already ticked, [1] the status it returned
   const int child = c.child(n, 0);
-  if (m[0]) return c.node(n).params[0] ? Status::Skipped : static_cast<Status>(m[1]);
-  c.set_status(n, Status::Running);
-  Status s = c.execute(child);
+  if (f.pc == 0) {
+    if (m[0]) return done(c.node(n).params[0] ? Status::Skipped : static_cast<Status>(m[1]));
+    c.set_status(n, Status::Running);
+    return c.call(f, child, 1);
+  }
+  const Status s = c.child_status;
   if (is_completed(s)) {
     m[0] = 1;
     m[1] = static_cast<std::int32_t>(s);
     c.reset(child);
   }
-  return s;
+  return done(s);
 }
 
 // The timer of Delay/Timeout/Sleep: [0] started, [1] ticks elapsed since the start (saturating).
@@ -94,155 +110,175 @@ bool advance_timer(Context& c, int n, int ticks) {
   return false;
 }
 
-Status delay(Context& c, int n) {
-  std::int32_t* m = c.mem(n);
-  const int ticks = c.node(n).params[0];
-  advance_timer(c, n, ticks);
-  if (m[1] < ticks) return Status::Running;
-  const int child = c.child(n, 0);
-  Status s = c.execute(child);
+// Delay, Timeout, Precondition, SubTree, BlackboardCheck: a completed child ends the node and
+// is reset.
+Step child_completed(Context& c, Frame& f, std::int32_t* clear) {
+  const Status s = c.child_status;
   if (is_completed(s)) {
-    m[0] = 0;
-    c.reset(child);
+    if (clear) *clear = 0;
+    c.reset(c.child(f.node, 0));
   }
-  return s;
+  return done(s);
 }
 
-Status timeout(Context& c, int n) {
+Step delay(Context& c, Frame& f) {
+  const int n = f.node;
   std::int32_t* m = c.mem(n);
+  if (f.pc == 1) return child_completed(c, f, &m[0]);
+  const int ticks = c.node(n).params[0];
+  advance_timer(c, n, ticks);
+  if (m[1] < ticks) return done(Status::Running);
+  return c.call(f, c.child(n, 0), 1);
+}
+
+Step timeout(Context& c, Frame& f) {
+  const int n = f.node;
+  std::int32_t* m = c.mem(n);
+  if (f.pc == 1) return child_completed(c, f, &m[0]);
   const int ticks = c.node(n).params[0];
   const int child = c.child(n, 0);
   // The timer fires once, `ticks` ticks after the start, and halts the child if it is RUNNING.
   if (advance_timer(c, n, ticks) && ticks > 0 && c.status(child) == Status::Running) {
     c.reset(child);
     m[0] = 0;
-    return Status::Failure;
+    return done(Status::Failure);
   }
-  Status s = c.execute(child);
-  if (is_completed(s)) {
-    m[0] = 0;
-    c.reset(child);
-  }
-  return s;
+  return c.call(f, child, 1);
 }
 
-Status precondition(Context& c, int n) {
+Step precondition(Context& c, Frame& f) {
+  const int n = f.node;
   std::int32_t* m = c.mem(n);  // [0] the child is running (the `if` is not re-checked)
+  if (f.pc == 1) return child_completed(c, f, &m[0]);
   const Node& nd = c.node(n);
-  const int child = c.child(n, 0);
   if (!m[0]) m[0] = nd.params[0] >= 0 && c.run(nd.params[0]) != 0;
-  if (!m[0]) return static_cast<Status>(nd.params[1]);
-  Status s = c.execute(child);
-  if (is_completed(s)) {
-    c.reset(child);
-    m[0] = 0;
-  }
-  return s;
+  if (!m[0]) return done(static_cast<Status>(nd.params[1]));
+  return c.call(f, c.child(n, 0), 1);
 }
 
-Status subtree(Context& c, int n, Status prev) {
-  if (prev == Status::Idle) c.set_status(n, Status::Running);
-  const int child = c.child(n, 0);
-  Status s = c.execute(child);
-  if (is_completed(s)) c.reset(child);
-  return s;
+Step subtree(Context& c, Frame& f) {
+  if (f.pc == 1) return child_completed(c, f, nullptr);
+  if (f.prev == Status::Idle) c.set_status(f.node, Status::Running);
+  return c.call(f, c.child(f.node, 0), 1);
+}
+
+Step pass_through(Context& c, Frame& f) {
+  if (f.pc == 1) return done(c.child_status);
+  return c.call(f, c.child(f.node, 0), 1);
 }
 
 // Nav2 RateController, DistanceController, SpeedController, GoalUpdatedController: the child
 // is ticked on the first tick, while it runs, and whenever the gate (period elapsed, distance
-// travelled, goal updated) is open; otherwise the node stays RUNNING.
-Status gated_restart(Context& c, int n, Status prev) {
+// travelled, goal updated) is open; otherwise the node stays RUNNING. pc 1: the gate answered;
+// pc 2: the child returned.
+Step gated_restart(Context& c, Frame& f) {
+  const int n = f.node;
   std::int32_t* m = c.mem(n);  // [0] first tick of this activation
   const int child = c.child(n, 0);
-  if (!is_active(prev)) m[0] = 1;
-  c.set_status(n, Status::Running);
-  if (m[0] || c.status(child) == Status::Running || c.gate_open(n)) {
-    m[0] = 0;
-    Status s = c.execute(child);
-    if (s == Status::Running || s == Status::Success) return s;
-    if (c.node(n).kind == NodeKind::GoalUpdatedController) return s;
-    return Status::Failure;
+  if (f.pc == 0) {
+    if (!is_active(f.prev)) m[0] = 1;
+    c.set_status(n, Status::Running);
+    if (!m[0] && c.status(child) != Status::Running && c.can_ask()) return c.ask_gate(f, 1);
+  } else if (f.pc == 1) {
+    if (!c.answer_open) return done(Status::Running);
+  } else {
+    const Status s = c.child_status;
+    if (s == Status::Running || s == Status::Success) return done(s);
+    if (c.node(n).kind == NodeKind::GoalUpdatedController) return done(s);
+    return done(Status::Failure);
   }
-  return Status::Running;
+  m[0] = 0;
+  return c.call(f, child, 2);
 }
 
-Status path_longer(Context& c, int n, Status prev) {
+// pc 1: the gate answered; pc 2: the child returned.
+Step path_longer(Context& c, Frame& f) {
+  const int n = f.node;
   std::int32_t* m = c.mem(n);  // [0] not the first tick
   const int child = c.child(n, 0);
-  if (!is_active(prev)) m[0] = 0;
-  c.set_status(n, Status::Running);
-  if (m[0] && (c.status(child) == Status::Running || c.gate_open(n))) return c.execute(child);
+  if (f.pc == 2) return done(c.child_status);
+  if (f.pc == 0) {
+    if (!is_active(f.prev)) m[0] = 0;
+    c.set_status(n, Status::Running);
+    if (m[0] && c.status(child) == Status::Running) return c.call(f, child, 2);
+    if (m[0] && c.can_ask()) return c.ask_gate(f, 1);
+    if (m[0]) return c.call(f, child, 2);  // no oracle: the gate is open
+  } else if (c.answer_open) {
+    return c.call(f, child, 2);
+  }
   m[0] = 1;
-  return Status::Success;
+  return done(Status::Success);
 }
 
-Status blackboard_check(Context& c, int n) {
-  const Node& nd = c.node(n);
+Step blackboard_check(Context& c, Frame& f) {
+  if (f.pc == 1) return child_completed(c, f, nullptr);
+  const Node& nd = c.node(f.node);
   const std::int32_t* bb = c.blackboard();
   std::int32_t a = nd.params[2] & (1 << 8) ? bb[nd.params[0]] : nd.params[0];
   std::int32_t b = nd.params[2] & (1 << 9) ? bb[nd.params[1]] : nd.params[1];
-  const int child = c.child(n, 0);
+  const int child = c.child(f.node, 0);
   if (a != b) {
     c.reset(child);
-    return static_cast<Status>(nd.params[2] & 0xff);
+    return done(static_cast<Status>(nd.params[2] & 0xff));
   }
-  Status s = c.execute(child);
-  if (is_completed(s)) c.reset(child);
-  return s;
+  return c.call(f, child, 1);
 }
 
-Status single_trigger(Context& c, int n) {
-  std::int32_t* m = c.mem(n);  // [0] triggered already
-  if (m[0]) return Status::Failure;
-  Status s = c.execute(c.child(n, 0));
+Step single_trigger(Context& c, Frame& f) {
+  std::int32_t* m = c.mem(f.node);  // [0] triggered already
+  if (f.pc == 0) {
+    if (m[0]) return done(Status::Failure);
+    return c.call(f, c.child(f.node, 0), 1);
+  }
+  const Status s = c.child_status;
   if (is_completed(s)) m[0] = 1;
-  return s;
+  return done(s);
 }
 
 }  // namespace
 
-Status tick_decorator(Context& c, int n, Status prev) {
-  const NodeKind kind = c.node(n).kind;
+Step tick_decorator(Context& c, Frame& f) {
+  const NodeKind kind = c.node(f.node).kind;
   switch (kind) {
     case NodeKind::Inverter:
     case NodeKind::ForceSuccess:
     case NodeKind::ForceFailure:
-      return invert_or_force(c, n, kind);
+      return invert_or_force(c, f, kind);
     case NodeKind::Repeat:
-      return loop(c, n, true);
+      return loop(c, f, true);
     case NodeKind::RetryUntilSuccessful:
-      return loop(c, n, false);
+      return loop(c, f, false);
     case NodeKind::KeepRunningUntilFailure:
-      return keep_running(c, n);
+      return keep_running(c, f);
     case NodeKind::RunOnce:
-      return run_once(c, n);
+      return run_once(c, f);
     case NodeKind::Delay:
-      return delay(c, n);
+      return delay(c, f);
     case NodeKind::Timeout:
-      return timeout(c, n);
+      return timeout(c, f);
     case NodeKind::Precondition:
-      return precondition(c, n);
+      return precondition(c, f);
     case NodeKind::SubTree:
-      return subtree(c, n, prev);
+      return subtree(c, f);
     case NodeKind::GoalUpdater:
-      return c.execute(c.child(n, 0));
+      return pass_through(c, f);
     case NodeKind::RateController:
     case NodeKind::DistanceController:
     case NodeKind::SpeedController:
     case NodeKind::GoalUpdatedController:
-      return gated_restart(c, n, prev);
+      return gated_restart(c, f);
     case NodeKind::PathLongerOnApproach:
-      return path_longer(c, n, prev);
+      return path_longer(c, f);
     case NodeKind::SingleTrigger:
-      return single_trigger(c, n);
+      return single_trigger(c, f);
     case NodeKind::BlackboardCheck:
-      return blackboard_check(c, n);
+      return blackboard_check(c, f);
     default:
-      return c.fail(n, "not a decorator");
+      return done(c.fail(f.node, "not a decorator"));
   }
 }
 
-Status tick_sleep(Context& c, int n) {
+Status tick_sleep(Context& c, int n) {  // a leaf: no frame needed
   const int ticks = c.node(n).params[0];
   advance_timer(c, n, ticks);
   if (c.mem(n)[1] < ticks) return Status::Running;

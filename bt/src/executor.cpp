@@ -25,22 +25,31 @@ TreeState initial_state(const Tree& tree) {
 namespace detail {
 
 Status Context::fail(int n, const char* message) {
-  if (out.error.empty()) {
-    out.error = message;
-    out.error_node = n;
+  if (out->error.empty()) {
+    out->error = message;
+    out->error_node = n;
   }
   return Status::Failure;
 }
 
 std::int32_t Context::run(int script) {
   static const logic::Valuation kNoFacts;
-  return run_script(tree.scripts[static_cast<std::size_t>(script)], blackboard(),
-                    in.facts ? *in.facts : kNoFacts);
+  return run_script(tree->scripts[static_cast<std::size_t>(script)], blackboard(),
+                    in->facts ? *in->facts : kNoFacts);
 }
 
-bool Context::gate_open(int n) {
-  if (!in.oracle) return true;
-  return in.oracle->gate_open(n);
+Step Context::ask_leaf(Frame& f, StatusMask allowed, std::uint8_t resume) {
+  f.pc = resume;
+  question_ = {f.node, false, allowed};
+  asking_ = true;
+  return {Step::Kind::Ask, Status::Idle, -1};
+}
+
+Step Context::ask_gate(Frame& f, std::uint8_t resume) {
+  f.pc = resume;
+  question_ = {f.node, true, 0};
+  asking_ = true;
+  return {Step::Kind::Ask, Status::Idle, -1};
 }
 
 std::optional<Status> Context::check_pre(int n, Status prev) {
@@ -71,35 +80,57 @@ void Context::check_post(int n, Status s) {
   if (post[kPost] >= 0) run(post[kPost]);
 }
 
-Status Context::tick_kind(int n, Status prev, NodeCategory category) {
-  switch (category) {
+Step Context::tick_kind(Frame& f) {
+  const Node& nd = node(f.node);
+  switch (kind_info(nd.kind).category) {
     case NodeCategory::Control:
-      return node(n).kind == NodeKind::OpaqueControl ? tick_leaf(*this, n, prev)
-                                                     : tick_control(*this, n, prev);
+      return nd.kind == NodeKind::OpaqueControl ? tick_leaf(*this, f) : tick_control(*this, f);
     case NodeCategory::Decorator:
     case NodeCategory::SubTree:
-      return node(n).child_count == 0 ? tick_leaf(*this, n, prev) : tick_decorator(*this, n, prev);
+      return nd.child_count == 0 ? tick_leaf(*this, f) : tick_decorator(*this, f);
     default:
-      return tick_leaf(*this, n, prev);
+      return tick_leaf(*this, f);
   }
 }
 
-Status Context::execute(int n) {
-  if (aborted_) return Status::Failure;
+void Context::start(int root, bool asks) {
+  asks_ = asks;
+  asking_ = false;
+  returns_ = 0;
+  aborted_ = false;
+  child_status = Status::Idle;
+  stack_.clear();
+  stack_.push_back(Frame{root});
+}
+
+// The entry half of BT.CPP's executeTick: the loop guard and the pre-conditions. Leaves the
+// frame at pc 0 when its tick() is to run, or pops it with its return.
+void Context::enter(Frame& f) {
+  const int n = f.node;
+  if (aborted_) {
+    stack_.pop_back();
+    child_status = Status::Failure;
+    return;
+  }
   if (++returns_ > Executor::kMaxReturnsPerTick) {
     aborted_ = true;
-    return fail(n, "the tick does not terminate (a loop never yields)");
+    Status s = fail(n, "the tick does not terminate (a loop never yields)");
+    stack_.pop_back();
+    child_status = s;
+    return;
   }
-  Status prev = status(n);
+  f.prev = status(n);
+  f.pc = 0;
+  if (auto pre = check_pre(n, f.prev)) finish(*pre);
+}
+
+// The exit half of executeTick for the frame on top: post-conditions, the status update, the
+// decorator's reset of a completed child, the event.
+void Context::finish(Status s) {
+  const int n = stack_.back().node;
+  stack_.pop_back();
   const Node& nd = node(n);
   const NodeCategory cat = kind_info(nd.kind).category;
-  Status s;
-  if (auto pre = check_pre(n, prev)) {
-    s = *pre;
-  } else {
-    s = tick_kind(n, prev, cat);
-    if (s == Status::Idle) s = fail(n, "a node returned IDLE (BT.CPP throws a LogicError)");
-  }
   if (is_completed(s)) check_post(n, s);
   if (s != Status::Skipped) set_status(n, s);
   // DecoratorNode::executeTick resets a completed child.
@@ -107,18 +138,64 @@ Status Context::execute(int n) {
     int c = child(n, 0);
     if (is_completed(status(c))) set_status(c, Status::Idle);
   }
-  out.events.push_back({n, s});
-  out.returned[static_cast<std::size_t>(n)] = s;
-  return s;
+  out->events.push_back({n, s});
+  out->returned[static_cast<std::size_t>(n)] = s;
+  child_status = s;
+}
+
+void Context::advance() {
+  while (!asking_ && !stack_.empty()) {
+    Frame& f = stack_.back();
+    if (f.pc == Frame::kEnter) {
+      enter(f);
+      continue;
+    }
+    const Step step = tick_kind(f);
+    switch (step.kind) {
+      case Step::Kind::Call:
+        stack_.push_back(Frame{step.child});  // invalidates f
+        break;
+      case Step::Kind::Ask:
+        return;
+      case Step::Kind::Done:
+        finish(step.status == Status::Idle
+                   ? fail(f.node, "a node returned IDLE (BT.CPP throws a LogicError)")
+                   : step.status);
+        break;
+    }
+  }
 }
 
 void Context::halt_node(int n) {
   const Node& nd = node(n);
-  if (status(n) == Status::Running && nd.is_leaf()) out.halted.push_back(n);
+  if (status(n) == Status::Running && nd.is_leaf()) out->halted.push_back(n);
   reset_children(n);
   halt_memory(*this, n);
   set_status(n, Status::Idle);
   if (nd.post[kOnHalted] >= 0) run(nd.post[kOnHalted]);
+}
+
+void begin_tick(const Tree& t, int action_count, const TickInput& input, TickResult& out) {
+  out.root = Status::Idle;
+  out.events.clear();
+  out.returned.assign(t.nodes.size(), Status::Idle);
+  out.halted.clear();
+  out.gated.clear();
+  out.executed.clear();
+  out.executing.assign(static_cast<std::size_t>(action_count), 0);
+  if (input.facts) {
+    out.next_facts = *input.facts;
+  } else {
+    out.next_facts.clear();
+  }
+  out.error.clear();
+  out.error_node = -1;
+}
+
+void end_tick(Context& c) {
+  c.out->root = c.root_status();
+  std::int32_t* bb = c.blackboard();
+  for (const auto& p : *c.pending) bb[p.slot] = p.value;
 }
 
 }  // namespace detail
@@ -128,27 +205,21 @@ Executor::Executor(const Tree& tree, int action_count)
 
 void Executor::tick(TreeState& state, const TickInput& input, TickResult& out) const {
   const Tree& t = *tree_;
-  out.root = Status::Idle;
-  out.events.clear();
-  out.returned.assign(t.nodes.size(), Status::Idle);
-  out.halted.clear();
-  out.gated.clear();
-  out.executed.clear();
-  out.executing.assign(static_cast<std::size_t>(action_count_), 0);
-  if (input.facts) {
-    out.next_facts = *input.facts;
-  } else {
-    out.next_facts.clear();
-  }
-  out.error.clear();
-  out.error_node = -1;
+  detail::begin_tick(t, action_count_, input, out);
   if (t.nodes.empty()) return;
   std::vector<detail::PendingVar> pending;
   detail::Context c(t, state, input, out);
   c.pending = &pending;
-  out.root = c.execute(0);
-  std::int32_t* bb = c.blackboard();
-  for (const auto& p : pending) bb[p.slot] = p.value;
+  c.start(0, input.oracle != nullptr);
+  for (c.advance(); c.asking(); c.advance()) {
+    const detail::Question& q = c.question();
+    if (q.gate) {
+      c.answer_gate(input.oracle->gate_open(q.node));
+    } else {
+      c.answer_leaf(input.oracle->leaf_outcome(q.node, q.allowed));
+    }
+  }
+  detail::end_tick(c);
 }
 
 TreeState Executor::step(const TreeState& state, const TickInput& input, TickResult& out) const {

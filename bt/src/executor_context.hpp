@@ -1,7 +1,16 @@
 #pragma once
-// The per-tick working context of the executor (executor.cpp, controls.cpp, decorators.cpp,
-// leaves.cpp). One context lives for one tick; it holds raw pointers into the state and result.
+// The tick machine of the executor (executor.cpp, controls.cpp, decorators.cpp, leaves.cpp,
+// successors.cpp): BT.CPP's recursive executeTick written with an explicit stack of frames, so
+// that a tick can stop at an oracle question and be resumed with the answer. A copy of the
+// machine taken at a question resumes independently; for_each_successor branches that way
+// instead of replaying the tick's prefix once per answer sequence.
+//
+// Each kind's tick() is a function (Context&, Frame&) -> Step. It returns Done with its status,
+// or Call a child (the frame's pc says where to resume; the child's status is then in
+// Context::child_status), or Ask the oracle (the answer is then in Context::answer_*). Halting
+// never asks the oracle and stays recursive.
 #include <cstdint>
+#include <vector>
 
 #include "builder.hpp"
 #include "pdbt/bt/executor.hpp"
@@ -13,13 +22,77 @@ struct PendingVar {
   std::int32_t value;
 };
 
+/// One node being ticked. `pc` 0 is the start of its tick(); resume points are kind-specific.
+struct Frame {
+  int node;
+  std::uint8_t pc = kEnter;
+  Status prev = Status::Idle;    // the node's stored status when the tick reached it
+  Status before = Status::Idle;  // the stored status of the child being called
+  bool flag = false;             // kind-specific (ReactiveSequence: all children skipped)
+  std::int32_t i = 0;            // kind-specific loop index
+  std::int32_t skipped = 0;      // kind-specific count of skipped children
+
+  static constexpr std::uint8_t kEnter = 255;  // before the pre-conditions
+};
+
+struct Step {
+  enum class Kind : std::uint8_t { Done, Call, Ask };
+  Kind kind;
+  Status status;  // Done: the node's return
+  int child;      // Call: the child to tick
+};
+inline Step done(Status s) {
+  return {Step::Kind::Done, s, -1};
+}
+
+/// A pending oracle question.
+struct Question {
+  int node = -1;
+  bool gate = false;
+  StatusMask allowed = 0;  // leaf questions
+};
+
 class Context {
  public:
   Context(const Tree& t, TreeState& state, const TickInput& input, TickResult& result)
-      : tree(t), w(state.words.data()), in(input), out(result) {}
+      : tree(&t), w(state.words.data()), in(&input), out(&result) {}
 
-  /// BT.CPP's TreeNode::executeTick: pre-conditions, tick(), post-conditions, status update.
-  Status execute(int n);
+  /// Points the machine at (a copy of) its state, result and pending effects.
+  void rebind(TreeState& state, TickResult& result, std::vector<PendingVar>* pending_vars) {
+    w = state.words.data();
+    out = &result;
+    pending = pending_vars;
+  }
+
+  // --- The machine.
+  /// Starts a tick of `root`; `asks`: questions stop the machine (else leaves that need the
+  /// oracle fail and gates are open, as without an oracle).
+  void start(int root, bool asks);
+  /// Runs until the tick ends or a question is pending.
+  void advance();
+  bool asking() const { return asking_; }
+  const Question& question() const { return question_; }
+  /// Answers the pending question (advance() continues the tick).
+  void answer_leaf(Status s) {
+    answer_status = s;
+    asking_ = false;
+  }
+  void answer_gate(bool open) {
+    answer_open = open;
+    asking_ = false;
+  }
+  /// The root's return, once the tick ended.
+  Status root_status() const { return child_status; }
+
+  // --- Used by the kinds' tick() functions.
+  Step call(Frame& f, int child, std::uint8_t resume) {
+    f.pc = resume;
+    return {Step::Kind::Call, Status::Idle, child};
+  }
+  Step ask_leaf(Frame& f, StatusMask allowed, std::uint8_t resume);
+  Step ask_gate(Frame& f, std::uint8_t resume);
+  bool can_ask() const { return asks_; }
+
   /// TreeNode::haltNode: halt() of the kind, then the _onHalted script.
   void halt_node(int n);
   /// ControlNode::haltChild / DecoratorNode::resetChild: halt if RUNNING, then IDLE.
@@ -28,46 +101,58 @@ class Context {
     set_status(n, Status::Idle);
   }
   void reset_children(int n) {
-    for (int c : tree.children(n)) reset(c);
+    for (int c : tree->children(n)) reset(c);
   }
   void reset_children_from(int n, int first) {
-    auto cs = tree.children(n);
+    auto cs = tree->children(n);
     for (std::size_t i = static_cast<std::size_t>(first); i < cs.size(); ++i) reset(cs[i]);
   }
 
   Status status(int n) const { return static_cast<Status>(w[n]); }
   void set_status(int n, Status s) { w[n] = static_cast<std::int32_t>(s); }
-  std::int32_t* mem(int n) { return w + tree.nodes[static_cast<std::size_t>(n)].memory; }
-  std::int32_t* blackboard() { return w + tree.status_words + tree.memory_words; }
-  const Node& node(int n) const { return tree.nodes[static_cast<std::size_t>(n)]; }
+  std::int32_t* mem(int n) { return w + tree->nodes[static_cast<std::size_t>(n)].memory; }
+  std::int32_t* blackboard() { return w + tree->status_words + tree->memory_words; }
+  const Node& node(int n) const { return tree->nodes[static_cast<std::size_t>(n)]; }
   int child(int n, int i) const {
-    return tree.child_ids[static_cast<std::size_t>(node(n).first_child + i)];
+    return tree->child_ids[static_cast<std::size_t>(node(n).first_child + i)];
   }
-  bool yields() const { return tree.format >= 4; }  // v4 wake-up: loops yield between iterations
+  bool yields() const { return tree->format >= 4; }  // v4 wake-up: loops yield between iterations
   std::int32_t run(int script);
-  bool gate_open(int n);
   Status fail(int n, const char* message);
   bool aborted() const { return aborted_; }
 
-  const Tree& tree;
+  const Tree* tree;
   std::int32_t* w;
-  const TickInput& in;
-  TickResult& out;
+  const TickInput* in;
+  TickResult* out;
   std::vector<PendingVar>* pending = nullptr;
+  Status child_status = Status::Idle;  // the return of the child that was called last
+  Status answer_status = Status::Idle;
+  bool answer_open = false;
 
  private:
-  Status tick_kind(int n, Status prev, NodeCategory category);
+  Step tick_kind(Frame& f);
+  void enter(Frame& f);
+  void finish(Status s);
   std::optional<Status> check_pre(int n, Status prev);
   void check_post(int n, Status s);
-  void halt_kind(int n);
+  std::vector<Frame> stack_;
+  Question question_;
+  bool asking_ = false;
+  bool asks_ = false;
   int returns_ = 0;
   bool aborted_ = false;
 };
 
+/// Resets `out` for a tick (Executor::tick and for_each_successor).
+void begin_tick(const Tree& t, int action_count, const TickInput& input, TickResult& out);
+/// After the machine finished: the root's status and the mission variables' effects.
+void end_tick(Context& c);
+
 // One function per family; each implements BT.CPP's tick() of its kinds.
-Status tick_control(Context& c, int n, Status prev);
-Status tick_decorator(Context& c, int n, Status prev);
-Status tick_leaf(Context& c, int n, Status prev);
+Step tick_control(Context& c, Frame& f);
+Step tick_decorator(Context& c, Frame& f);
+Step tick_leaf(Context& c, Frame& f);
 /// Kind-specific memory reset of halt() (children are reset by the caller).
 void halt_memory(Context& c, int n);
 

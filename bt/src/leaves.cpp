@@ -12,47 +12,18 @@ bool blocked(logic::ActionStatus s) {
   return s == logic::ActionStatus::Forbidden || s == logic::ActionStatus::Conflict;
 }
 
-Status bound_leaf(Context& c, int n, Status prev) {
-  const Node& nd = c.node(n);
-  const LeafBehavior& leaf = nd.leaf;
+// What a bound leaf's return does: the executed action and, on SUCCESS, the effects.
+Status perform(Context& c, const LeafBehavior& leaf, int n, Status s) {
   const auto action = static_cast<std::size_t>(leaf.performs);
-  // The policy gate, on every tick the node is ticked (also while RUNNING).
-  if (leaf.performs >= 0 && leaf.gated && c.in.statuses && action < c.in.statuses->size() &&
-      blocked((*c.in.statuses)[action])) {
-    if (prev == Status::Running) c.halt_node(n);
-    c.out.gated.push_back(n);
-    return Status::Failure;
-  }
-  Status s;
-  if (leaf.reads >= 0) {
-    const auto atom = static_cast<std::size_t>(leaf.reads);
-    s = c.in.facts && atom < c.in.facts->size() && (*c.in.facts)[atom] ? Status::Success
-                                                                       : Status::Failure;
-  } else {
-    StatusMask allowed = leaf.outcomes;
-    if (allowed == mask_of(Status::Running)) {
-      s = Status::Running;
-    } else if (allowed == mask_of(Status::Success)) {
-      s = Status::Success;
-    } else if (allowed == mask_of(Status::Failure)) {
-      s = Status::Failure;
-    } else if (!c.in.oracle) {
-      return c.fail(n, "a non-deterministic leaf was ticked without an oracle");
-    } else {
-      s = c.in.oracle->leaf_outcome(n, allowed);
-      if (!contains(allowed, s))
-        return c.fail(n, "the oracle chose an outcome the binding does not allow");
-    }
-  }
   if (leaf.performs >= 0 && (s == Status::Running || s == Status::Success)) {
-    if (action < c.out.executing.size()) c.out.executing[action] = 1;
-    c.out.executed.push_back(n);
+    if (action < c.out->executing.size()) c.out->executing[action] = 1;
+    c.out->executed.push_back(n);
   }
   if (s == Status::Success) {
     for (const Effect& e : leaf.effects) {
       if (e.target == Effect::Atom) {
-        if (static_cast<std::size_t>(e.index) < c.out.next_facts.size())
-          c.out.next_facts[static_cast<std::size_t>(e.index)] = e.value != 0;
+        if (static_cast<std::size_t>(e.index) < c.out->next_facts.size())
+          c.out->next_facts[static_cast<std::size_t>(e.index)] = e.value != 0;
       } else {
         c.pending->push_back({e.index, e.value});
       }
@@ -61,27 +32,60 @@ Status bound_leaf(Context& c, int n, Status prev) {
   return s;
 }
 
+// pc 1: the oracle answered.
+Step bound_leaf(Context& c, Frame& f) {
+  const int n = f.node;
+  const LeafBehavior& leaf = c.node(n).leaf;
+  if (f.pc == 1) {
+    const Status s = c.answer_status;
+    if (!contains(leaf.outcomes, s))
+      return done(c.fail(n, "the oracle chose an outcome the binding does not allow"));
+    return done(perform(c, leaf, n, s));
+  }
+  const auto action = static_cast<std::size_t>(leaf.performs);
+  // The policy gate, on every tick the node is ticked (also while RUNNING).
+  if (leaf.performs >= 0 && leaf.gated && c.in->statuses && action < c.in->statuses->size() &&
+      blocked((*c.in->statuses)[action])) {
+    if (f.prev == Status::Running) c.halt_node(n);
+    c.out->gated.push_back(n);
+    return done(Status::Failure);
+  }
+  if (leaf.reads >= 0) {
+    const auto atom = static_cast<std::size_t>(leaf.reads);
+    const bool holds = c.in->facts && atom < c.in->facts->size() && (*c.in->facts)[atom];
+    return done(perform(c, leaf, n, holds ? Status::Success : Status::Failure));
+  }
+  const StatusMask allowed = leaf.outcomes;
+  for (Status only : {Status::Running, Status::Success, Status::Failure}) {
+    if (allowed == mask_of(only)) return done(perform(c, leaf, n, only));
+  }
+  if (!c.can_ask()) return done(c.fail(n, "a non-deterministic leaf was ticked without an oracle"));
+  return c.ask_leaf(f, allowed, 1);
+}
+
 }  // namespace
 
-Status tick_leaf(Context& c, int n, Status prev) {
+Step tick_leaf(Context& c, Frame& f) {
+  const int n = f.node;
   const Node& nd = c.node(n);
   switch (nd.kind) {
     case NodeKind::AlwaysSuccess:
-      return Status::Success;
+      return done(Status::Success);
     case NodeKind::AlwaysFailure:
-      return Status::Failure;
+      return done(Status::Failure);
     case NodeKind::Script:
       if (nd.params[0] >= 0) c.run(nd.params[0]);
-      return Status::Success;
+      return done(Status::Success);
     case NodeKind::ScriptCondition:
-      return nd.params[0] >= 0 && c.run(nd.params[0]) != 0 ? Status::Success : Status::Failure;
+      return done(nd.params[0] >= 0 && c.run(nd.params[0]) != 0 ? Status::Success
+                                                                : Status::Failure);
     case NodeKind::SetBlackboard:
       c.blackboard()[nd.params[0]] = nd.params[1] ? c.blackboard()[nd.params[2]] : nd.params[2];
-      return Status::Success;
+      return done(Status::Success);
     case NodeKind::Sleep:
-      return tick_sleep(c, n);
+      return done(tick_sleep(c, n));
     default:
-      return bound_leaf(c, n, prev);
+      return bound_leaf(c, f);
   }
 }
 

@@ -1,18 +1,13 @@
 // for_each_successor: depth-first enumeration of the oracle's answer sequences of one tick.
-// Each successor costs one tick: the oracle replays a prefix of answers and then always picks
-// the first option, recording how many options each question had; the next prefix increments
-// the last answer that has an untried option.
-#include "pdbt/bt/executor.hpp"
+// The tick machine stops at each question; every answer but the last continues on a copy of
+// the machine, the last on the machine itself. The prefix of a tick is thus run once, not once
+// per answer sequence (a tick that can stop at any of k leaves costs O(k), not O(k^2)).
+#include <deque>
+
+#include "executor_context.hpp"
 
 namespace pdbt::bt {
 namespace {
-
-struct Question {
-  OracleChoice choice;
-  int option = 0;   // index of the answer given
-  int options = 1;  // number of possible answers
-  StatusMask allowed = 0;
-};
 
 Status nth_outcome(StatusMask allowed, int index) {
   for (Status s : {Status::Running, Status::Success, Status::Failure}) {
@@ -28,34 +23,99 @@ int outcome_count(StatusMask allowed) {
   return count;
 }
 
-class ReplayOracle final : public Oracle {
- public:
-  std::vector<Question> questions;
-  std::size_t next = 0;
+/// A tick in progress with everything it writes, so that it can be copied at a question.
+struct Branch {
+  TreeState state;
+  TickResult result;
+  std::vector<detail::PendingVar> pending;
+  std::vector<OracleChoice> choices;
+  detail::Context machine;
 
-  Status leaf_outcome(int node, StatusMask allowed) override {
-    Question& q = ask(node, false, outcome_count(allowed));
-    q.allowed = allowed;
-    q.choice.outcome = nth_outcome(allowed, q.option);
-    return q.choice.outcome;
+  Branch(const Tree& tree, const TickInput& input) : machine(tree, state, input, result) {}
+
+  void copy_from(const Branch& other) {
+    state.words.assign(other.state.words.begin(), other.state.words.end());
+    copy_result(other.result);
+    pending.assign(other.pending.begin(), other.pending.end());
+    choices.assign(other.choices.begin(), other.choices.end());
+    machine = other.machine;
+    machine.rebind(state, result, &pending);
   }
-  bool gate_open(int node) override {
-    Question& q = ask(node, true, 2);
-    q.choice.open = q.option == 1;
-    return q.choice.open;
+
+  int options() const {
+    const detail::Question& q = machine.question();
+    return q.gate ? 2 : outcome_count(q.allowed);
+  }
+
+  void answer(int option) {
+    const detail::Question& q = machine.question();
+    OracleChoice choice{q.node, q.gate, Status::Idle, false};
+    if (q.gate) {
+      choice.open = option == 1;
+      machine.answer_gate(choice.open);
+    } else {
+      choice.outcome = nth_outcome(q.allowed, option);
+      machine.answer_leaf(choice.outcome);
+    }
+    choices.push_back(choice);
+    machine.advance();
   }
 
  private:
-  Question& ask(int node, bool gate, int options) {
-    if (next == questions.size())
-      questions.push_back({{node, gate, Status::Idle, false}, 0, options, 0});
-    Question& q = questions[next++];
-    // A replayed prefix asks the same questions (the tick is deterministic up to here).
-    q.choice.node = node;
-    q.choice.gate = gate;
-    q.options = options;
-    return q;
+  // Element-wise assignment keeps the buffers of a reused branch (no allocation per question).
+  void copy_result(const TickResult& r) {
+    result.root = r.root;
+    result.events.assign(r.events.begin(), r.events.end());
+    result.returned.assign(r.returned.begin(), r.returned.end());
+    result.halted.assign(r.halted.begin(), r.halted.end());
+    result.gated.assign(r.gated.begin(), r.gated.end());
+    result.executed.assign(r.executed.begin(), r.executed.end());
+    result.executing.assign(r.executing.begin(), r.executing.end());
+    result.next_facts = r.next_facts;
+    result.error = r.error;
+    result.error_node = r.error_node;
   }
+};
+
+using Visit =
+    std::function<bool(const TreeState&, const TickResult&, const std::vector<OracleChoice>&)>;
+
+class Enumeration {
+ public:
+  Enumeration(const Tree& tree, const TickInput& input, const Visit& visit)
+      : tree_(tree), input_(input), visit_(visit) {}
+
+  Branch& branch(std::size_t depth) {
+    while (branches_.size() <= depth) branches_.emplace_back(tree_, input_);
+    return branches_[depth];  // a deque: earlier branches do not move
+  }
+
+  /// Explores every answer sequence from branch `depth`; false when `visit` asked to stop.
+  bool explore(std::size_t depth) {
+    Branch& b = branch(depth);
+    while (b.machine.asking()) {
+      const int options = b.options();
+      for (int option = 0; option + 1 < options; ++option) {
+        Branch& copy = branch(depth + 1);
+        copy.copy_from(b);
+        copy.answer(option);
+        if (!explore(depth + 1)) return false;
+      }
+      b.answer(options - 1);
+    }
+    detail::end_tick(b.machine);
+    ++count_;
+    return visit_(b.state, b.result, b.choices);
+  }
+
+  std::size_t count() const { return count_; }
+
+ private:
+  const Tree& tree_;
+  const TickInput& input_;
+  const Visit& visit_;
+  std::deque<Branch> branches_;
+  std::size_t count_ = 0;
 };
 
 }  // namespace
@@ -63,30 +123,22 @@ class ReplayOracle final : public Oracle {
 std::size_t for_each_successor(const Executor& executor, const TreeState& state,
                                const logic::Valuation* facts,
                                const std::vector<logic::ActionStatus>* statuses,
-                               const std::function<bool(const TreeState&, const TickResult&,
-                                                        const std::vector<OracleChoice>&)>& visit) {
-  ReplayOracle oracle;
-  TickInput input{facts, statuses, &oracle};
-  TickResult result;
-  TreeState next;
-  std::vector<OracleChoice> choices;
-  std::size_t count = 0;
-  while (true) {
-    oracle.next = 0;
-    next = state;
-    executor.tick(next, input, result);
-    oracle.questions.resize(oracle.next);  // questions beyond this run belong to another branch
-    choices.clear();
-    for (const auto& q : oracle.questions) choices.push_back(q.choice);
-    ++count;
-    if (!visit(next, result, choices)) return count;
-    // Backtrack to the last question with an untried answer.
-    while (!oracle.questions.empty() &&
-           oracle.questions.back().option + 1 >= oracle.questions.back().options)
-      oracle.questions.pop_back();
-    if (oracle.questions.empty()) return count;
-    ++oracle.questions.back().option;
+                               const Visit& visit) {
+  const Tree& tree = executor.tree();
+  TickInput input{facts, statuses, nullptr};
+  Enumeration enumeration(tree, input, visit);
+  Branch& root = enumeration.branch(0);
+  root.state = state;
+  detail::begin_tick(tree, executor.action_count(), input, root.result);
+  if (tree.nodes.empty()) {
+    visit(root.state, root.result, root.choices);
+    return 1;
   }
+  root.machine.rebind(root.state, root.result, &root.pending);
+  root.machine.start(0, true);
+  root.machine.advance();
+  enumeration.explore(0);
+  return enumeration.count();
 }
 
 }  // namespace pdbt::bt

@@ -24,8 +24,13 @@
 //  * Effects of leaves that return SUCCESS are collected in TickResult::next_facts (atoms) and
 //    applied to mission variables in the state at the end of the tick: a condition ticked later
 //    in the same tick still sees the tick's facts.
-//  * The tick does not allocate once a TickResult has been used with the same tree (except a
-//    small buffer on ticks where a leaf with variable effects succeeds).
+//  * The tick allocates one buffer of frames (as deep as the tree) and, on ticks where a leaf
+//    with variable effects succeeds, a small buffer of pending values; the TickResult's
+//    buffers are reused once it has been used with the same tree.
+//  * A tick is an explicit-stack machine (bt/src/executor_context.hpp) that stops at each
+//    oracle question; for_each_successor copies it there instead of replaying the tick's
+//    prefix, so enumerating the k answer sequences of a tick costs O(k) ticks' work in total
+//    when each answer ends or continues the tick.
 #include <cstdint>
 #include <functional>
 #include <string>
