@@ -70,7 +70,7 @@ class PassSearch final : public detail::PassVisitor {
              bool guarded = false)
       : model_(model),
         pass_(model, std::move(properties)),
-        store_(pass_.words()),
+        store_(pass_.words(), pass_.store_widths()),
         options_(options),
         guarded_(guarded) {}
 

@@ -134,6 +134,13 @@ const std::vector<PassChoice>& PassModel::choices(std::uint64_t base, std::uint6
   return cache_.back().second;
 }
 
+std::vector<int> PassModel::store_widths() const {
+  std::vector<int> widths(static_cast<std::size_t>(words_), 0);
+  const int statuses = model_->spec().tree->status_words;
+  for (int w = 0; w < statuses && w < words_; ++w) widths[static_cast<std::size_t>(w)] = 3;
+  return widths;
+}
+
 std::size_t PassModel::class_of(const std::vector<std::int32_t>& state, const PassChoice& choice) {
   const std::uint64_t v = choice.valuation;
   const std::uint64_t key = choice.blocked;

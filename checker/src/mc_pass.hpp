@@ -76,6 +76,9 @@ class PassModel {
   /// Global indices of the properties still evaluated, in MonitorResult order.
   const std::vector<int>& active() const { return active_; }
   int words() const { return words_; }
+  /// Initial store widths: 3 bits for each node's stored status (IDLE..FAILURE; SKIPPED is
+  /// never stored), which nearly every node of a mission's tree takes; 0 for the rest.
+  std::vector<int> store_widths() const;
   /// The words [begin, end) of a pass state that hold the respond counters.
   std::pair<int, int> counter_words() const {
     return {counter_begin_, counter_begin_ + counter_count_};

@@ -1,6 +1,7 @@
 // Packed, hashed state store (mc_store.hpp).
 #include "pdbt/checker/mc_store.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cstring>
 
@@ -34,8 +35,11 @@ std::uint32_t read_bits(const std::uint64_t* p, int offset, int width) {
 }
 }  // namespace
 
-StateStore::StateStore(int words) : words_(words) {
-  relayout(std::vector<int>(static_cast<std::size_t>(words), 0));
+StateStore::StateStore(int words, const std::vector<int>& initial_widths) : words_(words) {
+  std::vector<int> widths(static_cast<std::size_t>(words), 0);
+  for (std::size_t i = 0; i < widths.size() && i < initial_widths.size(); ++i)
+    widths[i] = std::clamp(initial_widths[i], 0, 32);
+  relayout(widths);
   table_.assign(1024, kNone);
   mask_ = table_.size() - 1;
 }

@@ -2,6 +2,7 @@
 // (a value that no longer fits its word's width) keeps every state stored so far intact.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <random>
 
@@ -48,6 +49,34 @@ TEST(StateStore, WordsThatStayZeroCostNoBits) {
   EXPECT_EQ(store.bits_per_state(), 3);  // word 3 only: zig-zag 1 = 2 (2 bits) + 1 of headroom
   EXPECT_EQ(store.size(), 2u);
   EXPECT_EQ(store.parent(1), 0u);
+}
+
+TEST(StateStore, InitialWidthsHoldTheirValuesWithoutRepackingAndStillWiden) {
+  // Words 0..9 reserved 3 bits (values -3..3 in zig-zag); words 10..11 start at 0 bits.
+  std::vector<int> widths(12, 0);
+  std::fill(widths.begin(), widths.begin() + 10, 3);
+  StateStore store(12, widths);
+  EXPECT_EQ(store.bits_per_state(), 30);
+  std::vector<std::int32_t> state(12, 0), out;
+  std::vector<std::vector<std::int32_t>> inserted{state};
+  store.insert(state, StateStore::kNone);
+  for (std::int32_t v = 1; v <= 3; ++v) {
+    for (int w = 0; w < 10; ++w) {
+      state[static_cast<std::size_t>(w)] = v;
+      ASSERT_TRUE(store.insert(state, StateStore::kNone).second);
+      inserted.push_back(state);
+    }
+  }
+  EXPECT_EQ(store.repacks(), 0);
+  state[3] = 4;    // one past the reserved range
+  state[11] = -7;  // a word without a reservation
+  ASSERT_TRUE(store.insert(state, StateStore::kNone).second);
+  inserted.push_back(state);
+  EXPECT_GT(store.repacks(), 0);
+  for (std::uint32_t i = 0; i < store.size(); ++i) {
+    store.get(i, out);
+    EXPECT_EQ(out, inserted[i]) << "state " << i;
+  }
 }
 
 }  // namespace

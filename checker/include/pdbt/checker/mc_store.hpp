@@ -16,7 +16,10 @@ class StateStore {
  public:
   static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
 
-  explicit StateStore(int words);
+  /// `initial_widths` (optional, one per word): bits to reserve from the start for words known
+  /// to become non-zero (a node's stored status); saves re-packing the store each time such a
+  /// word first changes. Values that do not fit still widen the layout.
+  explicit StateStore(int words, const std::vector<int>& initial_widths = {});
 
   /// Inserts `state` (with its parent's index, kNone for initial states) unless present.
   /// Returns {index, inserted}.
