@@ -2,6 +2,7 @@
 #include "mc_pass.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cstring>
 #include <unordered_set>
 
@@ -136,8 +137,16 @@ const std::vector<PassChoice>& PassModel::choices(std::uint64_t base, std::uint6
 
 std::vector<int> PassModel::store_widths() const {
   std::vector<int> widths(static_cast<std::size_t>(words_), 0);
-  const int statuses = model_->spec().tree->status_words;
-  for (int w = 0; w < statuses && w < words_; ++w) widths[static_cast<std::size_t>(w)] = 3;
+  const bt::Tree& tree = *model_->spec().tree;
+  for (int w = 0; w < tree.status_words && w < words_; ++w) widths[static_cast<std::size_t>(w)] = 3;
+  for (const bt::Node& node : tree.nodes) {
+    const std::vector<std::int64_t> maxima = bt::memory_maxima(node);
+    for (std::size_t i = 0; i < maxima.size(); ++i) {
+      const std::size_t w = static_cast<std::size_t>(node.memory) + i;
+      if (maxima[i] > 0 && maxima[i] < (1 << 30) && w < widths.size())
+        widths[w] = std::bit_width(static_cast<std::uint32_t>(2 * maxima[i]));  // zig-zag
+    }
+  }
   return widths;
 }
 

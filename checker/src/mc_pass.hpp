@@ -77,7 +77,9 @@ class PassModel {
   const std::vector<int>& active() const { return active_; }
   int words() const { return words_; }
   /// Initial store widths: 3 bits for each node's stored status (IDLE..FAILURE; SKIPPED is
-  /// never stored), which nearly every node of a mission's tree takes; 0 for the rest.
+  /// never stored), the zig-zag width of its bound for each bounded memory word
+  /// (bt::memory_maxima), 0 for the rest. Reserving them costs a few bits per state and saves
+  /// re-packing the whole store each time one of these words is first non-zero.
   std::vector<int> store_widths() const;
   /// The words [begin, end) of a pass state that hold the respond counters.
   std::pair<int, int> counter_words() const {
