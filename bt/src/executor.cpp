@@ -99,8 +99,8 @@ void Context::start(int root, bool asks) {
   returns_ = 0;
   aborted_ = false;
   child_status = Status::Idle;
-  stack_.clear();
-  stack_.push_back(Frame{root});
+  stack_->clear();
+  stack_->push_back(Frame{root});
 }
 
 // The entry half of BT.CPP's executeTick: the loop guard and the pre-conditions. Leaves the
@@ -108,14 +108,14 @@ void Context::start(int root, bool asks) {
 void Context::enter(Frame& f) {
   const int n = f.node;
   if (aborted_) {
-    stack_.pop_back();
+    stack_->pop_back();
     child_status = Status::Failure;
     return;
   }
   if (++returns_ > Executor::kMaxReturnsPerTick) {
     aborted_ = true;
     Status s = fail(n, "the tick does not terminate (a loop never yields)");
-    stack_.pop_back();
+    stack_->pop_back();
     child_status = s;
     return;
   }
@@ -127,8 +127,8 @@ void Context::enter(Frame& f) {
 // The exit half of executeTick for the frame on top: post-conditions, the status update, the
 // decorator's reset of a completed child, the event.
 void Context::finish(Status s) {
-  const int n = stack_.back().node;
-  stack_.pop_back();
+  const int n = stack_->back().node;
+  stack_->pop_back();
   const Node& nd = node(n);
   const NodeCategory cat = kind_info(nd.kind).category;
   if (is_completed(s)) check_post(n, s);
@@ -144,8 +144,8 @@ void Context::finish(Status s) {
 }
 
 void Context::advance() {
-  while (!asking_ && !stack_.empty()) {
-    Frame& f = stack_.back();
+  while (!asking_ && !stack_->empty()) {
+    Frame& f = stack_->back();
     if (f.pc == Frame::kEnter) {
       enter(f);
       continue;
@@ -153,7 +153,7 @@ void Context::advance() {
     const Step step = tick_kind(f);
     switch (step.kind) {
       case Step::Kind::Call:
-        stack_.push_back(Frame{step.child});  // invalidates f
+        stack_->push_back(Frame{step.child});  // invalidates f
         break;
       case Step::Kind::Ask:
         return;
@@ -208,7 +208,21 @@ void Executor::tick(TreeState& state, const TickInput& input, TickResult& out) c
   detail::begin_tick(t, action_count_, input, out);
   if (t.nodes.empty()) return;
   std::vector<detail::PendingVar> pending;
-  detail::Context c(t, state, input, out);
+  // The frame buffer is reused across ticks of this thread (no allocation per tick); a tick
+  // started from inside an oracle callback gets its own.
+  thread_local std::vector<detail::Frame> reused;
+  thread_local bool in_use = false;
+  std::vector<detail::Frame> own;
+  const bool reuse = !in_use;
+  std::vector<detail::Frame>& frames = reuse ? reused : own;
+  in_use = true;
+  struct Release {
+    bool reuse;
+    ~Release() {
+      if (reuse) in_use = false;
+    }
+  } release{reuse};
+  detail::Context c(t, state, input, out, frames);
   c.pending = &pending;
   c.start(0, input.oracle != nullptr);
   for (c.advance(); c.asking(); c.advance()) {
@@ -233,7 +247,8 @@ void Executor::halt_all(TreeState& state) const {
   TickResult scratch;
   scratch.returned.assign(tree_->nodes.size(), Status::Idle);
   TickInput none;
-  detail::Context c(*tree_, state, none, scratch);
+  std::vector<detail::Frame> frames;  // halting asks nothing: no frame is pushed
+  detail::Context c(*tree_, state, none, scratch, frames);
   c.reset(0);
 }
 

@@ -54,14 +54,18 @@ struct Question {
 
 class Context {
  public:
-  Context(const Tree& t, TreeState& state, const TickInput& input, TickResult& result)
-      : tree(&t), w(state.words.data()), in(&input), out(&result) {}
+  /// `frames`: the machine's stack (kept outside so that a caller can reuse its buffer).
+  Context(const Tree& t, TreeState& state, const TickInput& input, TickResult& result,
+          std::vector<Frame>& frames)
+      : tree(&t), w(state.words.data()), in(&input), out(&result), stack_(&frames) {}
 
-  /// Points the machine at (a copy of) its state, result and pending effects.
-  void rebind(TreeState& state, TickResult& result, std::vector<PendingVar>* pending_vars) {
+  /// Points the machine at (a copy of) its state, result, pending effects and stack.
+  void rebind(TreeState& state, TickResult& result, std::vector<PendingVar>* pending_vars,
+              std::vector<Frame>& frames) {
     w = state.words.data();
     out = &result;
     pending = pending_vars;
+    stack_ = &frames;
   }
 
   // --- The machine.
@@ -136,7 +140,7 @@ class Context {
   void finish(Status s);
   std::optional<Status> check_pre(int n, Status prev);
   void check_post(int n, Status s);
-  std::vector<Frame> stack_;
+  std::vector<Frame>* stack_;
   Question question_;
   bool asking_ = false;
   bool asks_ = false;

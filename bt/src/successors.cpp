@@ -29,17 +29,19 @@ struct Branch {
   TickResult result;
   std::vector<detail::PendingVar> pending;
   std::vector<OracleChoice> choices;
+  std::vector<detail::Frame> frames;
   detail::Context machine;
 
-  Branch(const Tree& tree, const TickInput& input) : machine(tree, state, input, result) {}
+  Branch(const Tree& tree, const TickInput& input) : machine(tree, state, input, result, frames) {}
 
   void copy_from(const Branch& other) {
     state.words.assign(other.state.words.begin(), other.state.words.end());
     copy_result(other.result);
     pending.assign(other.pending.begin(), other.pending.end());
     choices.assign(other.choices.begin(), other.choices.end());
+    frames.assign(other.frames.begin(), other.frames.end());
     machine = other.machine;
-    machine.rebind(state, result, &pending);
+    machine.rebind(state, result, &pending, frames);
   }
 
   int options() const {
@@ -134,7 +136,7 @@ std::size_t for_each_successor(const Executor& executor, const TreeState& state,
     visit(root.state, root.result, root.choices);
     return 1;
   }
-  root.machine.rebind(root.state, root.result, &root.pending);
+  root.machine.rebind(root.state, root.result, &root.pending, root.frames);
   root.machine.start(0, true);
   root.machine.advance();
   enumeration.explore(0);
