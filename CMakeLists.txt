@@ -17,14 +17,13 @@ option(PDBT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 include(cmake/Dependencies.cmake)
 include(cmake/Warnings.cmake)
 
-# One library per layer; the link graph is the layering: logic <- bt <- checker, bt <- sim, all <- cli.
-# PDBT_LAYERS lets one build a prefix of the layers (e.g. "logic;checker") while others are in flux.
-set(PDBT_LAYERS "logic;bt;checker;sim" CACHE STRING "Layers to build")
-foreach(layer logic bt checker sim)
-  if(layer IN_LIST PDBT_LAYERS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
-    add_subdirectory(${layer})
-  endif()
-endforeach()
+# One library per folder; the link graph is the layering (docs/architecture.md):
+# logic <- policy; logic <- bt <- mc; bt <- sim; mc, sim <- mission; all <- cli.
+add_subdirectory(logic)
+add_subdirectory(bt)
+add_subdirectory(checker)
+add_subdirectory(sim)
+add_subdirectory(mission)
 add_subdirectory(cli)
 
 if(PDBT_BUILD_TESTS)

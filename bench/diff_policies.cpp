@@ -15,8 +15,8 @@
 #include <set>
 #include <string>
 
-#include "pdbt/checker/diff.hpp"
 #include "pdbt/logic/policy_writer.hpp"
+#include "pdbt/policy/diff.hpp"
 #include "policy_generator.hpp"
 
 namespace {
@@ -100,8 +100,8 @@ int main(int argc, char** argv) {
       json_file = argv[++i];
     }
   }
-  pdbt::checker::DiffResult r = pdbt::checker::diff(old_set, new_set);
-  if (json_file) std::ofstream(json_file) << pdbt::checker::diff_json(r);
+  pdbt::policy::DiffResult r = pdbt::policy::diff(old_set, new_set);
+  if (json_file) std::ofstream(json_file) << pdbt::policy::diff_json(r);
   if (r.internal_error) {
     std::fprintf(stderr, "%s\n", r.internal_error->c_str());
     return 4;
@@ -111,6 +111,6 @@ int main(int argc, char** argv) {
   std::printf("| %d | %d | %d | %.2f s | %.0f MiB | %llu | %zu | %s%s |\n", shape.policies,
               shape.atoms, edits, r.seconds, static_cast<double>(usage.ru_maxrss) / 1024.0,
               static_cast<unsigned long long>(r.queries), r.differences.size(),
-              pdbt::checker::to_string(r.status), r.complete ? "" : " (incomplete)");
+              pdbt::policy::to_string(r.status), r.complete ? "" : " (incomplete)");
   return 0;
 }

@@ -8,8 +8,8 @@
 #include <string>
 
 #include "pdbt/bt/mission.hpp"
-#include "pdbt/checker/mc_explicit.hpp"
 #include "pdbt/logic/diagnostic.hpp"
+#include "pdbt/mc/explicit.hpp"
 
 namespace {
 std::string default_mission() {
@@ -20,7 +20,7 @@ std::string default_mission() {
 
 int main(int argc, char** argv) {
   std::string mission_file = default_mission();
-  pdbt::checker::ExplicitOptions options;
+  pdbt::mc::ExplicitOptions options;
   options.max_states = 20'000'000;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
@@ -42,9 +42,9 @@ int main(int argc, char** argv) {
   auto properties = pdbt::bt::compile_properties(
       mission.mission.properties, mission.property_scope(), mission.mission.builtins);
   if (!properties.ok()) return 2;
-  auto model = pdbt::checker::McModel::create(pdbt::checker::spec_of(mission, *properties.value));
+  auto model = pdbt::mc::McModel::create(pdbt::mc::spec_of(mission, *properties.value));
   if (!model.ok()) return 2;
-  pdbt::checker::McResult r = pdbt::checker::check_explicit(**model.value, options);
+  pdbt::mc::McResult r = pdbt::mc::check_explicit(**model.value, options);
 
   std::printf(
       "| pass | states | transitions | executor ticks | depth | complete | s | states/s | "
@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
       s.bytes_per_state);
   std::printf("\n| property | verdict | ticks | note |\n|---|---|---|---|\n");
   for (const auto& p : r.properties) {
-    std::printf("| %s | %s%s | %s | %s |\n", p.name.c_str(), pdbt::checker::to_string(p.verdict),
+    std::printf("| %s | %s%s | %s | %s |\n", p.name.c_str(), pdbt::mc::to_string(p.verdict),
                 p.bound ? (" up to " + std::to_string(*p.bound)).c_str() : "",
                 p.trace ? std::to_string(p.trace->steps.size()).c_str() : "-", p.message.c_str());
   }

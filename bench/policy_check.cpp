@@ -10,8 +10,8 @@
 #include <fstream>
 #include <string>
 
-#include "pdbt/checker/checker.hpp"
 #include "pdbt/logic/policy_writer.hpp"
+#include "pdbt/policy/checker.hpp"
 #include "policy_generator.hpp"
 
 int main(int argc, char** argv) {
@@ -26,9 +26,9 @@ int main(int argc, char** argv) {
   if (argc >= 5 && std::string(argv[3]) == "--write") {
     std::ofstream(argv[4]) << pdbt::logic::write_policy_text(set, {});
   }
-  pdbt::checker::CheckOptions options;
+  pdbt::policy::CheckOptions options;
   options.findings = std::getenv("PDBT_BENCH_NO_FINDINGS") == nullptr;
-  pdbt::checker::CheckResult r = pdbt::checker::check(set, options);
+  pdbt::policy::CheckResult r = pdbt::policy::check(set, options);
   if (r.internal_error) {
     std::fprintf(stderr, "%s\n", r.internal_error->c_str());
     return 4;
@@ -40,6 +40,6 @@ int main(int argc, char** argv) {
               shape.atoms, r.stats.seconds, static_cast<double>(usage.ru_maxrss) / 1024.0,
               static_cast<unsigned long long>(r.stats.queries), unresolved,
               r.conflicts.size() - unresolved, r.findings.size(),
-              pdbt::checker::to_string(r.status));
+              pdbt::policy::to_string(r.status));
   return 0;
 }

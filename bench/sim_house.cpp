@@ -6,7 +6,7 @@
 
 #include <filesystem>
 
-#include "pdbt/checker/conformance.hpp"
+#include "pdbt/mc/conformance.hpp"
 #include "pdbt/sim/campaign.hpp"
 #include "pdbt/sim/replay.hpp"
 #include "pdbt/sim/sim_mission.hpp"
@@ -70,7 +70,7 @@ void BM_ConformanceOfARun(benchmark::State& state) {
   pdbt::sim::Simulation sim(m.model(), m.config(1));
   const pdbt::sim::SimResult run = sim.run();
   for (auto _ : state) {
-    auto r = pdbt::checker::check_conformance(m.loaded, run.trace);
+    auto r = pdbt::mc::check_conformance(m.loaded, run.trace);
     if (!r.conforms()) state.SkipWithError("the run does not conform");
     benchmark::DoNotOptimize(r.ticks_checked);
   }

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "pdbt/bt/mission.hpp"
-#include "pdbt/checker/mc_explicit.hpp"
-#include "pdbt/checker/symbolic.hpp"
+#include "pdbt/mc/explicit.hpp"
+#include "pdbt/mc/symbolic.hpp"
 
 namespace {
 
@@ -18,14 +18,14 @@ std::string default_mission() {
   return here.substr(0, here.rfind('/')) + "/../specs/house_search/mission.json";
 }
 
-void row(const char* engine, int depth, const pdbt::checker::McResult& r) {
+void row(const char* engine, int depth, const pdbt::mc::McResult& r) {
   int holds = 0, violated = 0, unknown = 0, bounded = 0, proved = 0;
   for (const auto& p : r.properties) {
-    holds += p.verdict == pdbt::checker::Verdict::Holds;
-    violated += p.verdict == pdbt::checker::Verdict::Violated;
-    unknown += p.verdict == pdbt::checker::Verdict::Unknown;
+    holds += p.verdict == pdbt::mc::Verdict::Holds;
+    violated += p.verdict == pdbt::mc::Verdict::Violated;
+    unknown += p.verdict == pdbt::mc::Verdict::Unknown;
     bounded += p.bound.has_value();
-    proved += p.k > 0 || (p.verdict != pdbt::checker::Verdict::Unknown && !p.bound);
+    proved += p.k > 0 || (p.verdict != pdbt::mc::Verdict::Unknown && !p.bound);
   }
   std::printf("| %-8s | %5d | %9.3f | %5d | %8d | %7d | %7d | %6d | %s |\n", engine, depth,
               r.stats.seconds, holds, violated, unknown, bounded, proved,
@@ -49,8 +49,8 @@ int main(int argc, char** argv) {
                                                  mission.value->property_scope(),
                                                  mission.value->mission.builtins);
   if (!properties.ok()) return 2;
-  auto spec = pdbt::checker::spec_of(*mission.value, *properties.value);
-  auto model = pdbt::checker::McModel::create(spec);
+  auto spec = pdbt::mc::spec_of(*mission.value, *properties.value);
+  auto model = pdbt::mc::McModel::create(spec);
   if (!model.ok()) return 2;
   std::printf("%s: %zu nodes, %zu properties\n\n", path.c_str(), mission.value->tree.nodes.size(),
               properties.value->properties.size());
@@ -60,16 +60,15 @@ int main(int argc, char** argv) {
   std::printf(
       "|----------|------:|----------:|------:|---------:|--------:|--------:|-------:|----------|"
       "\n");
-  auto explicit_result = pdbt::checker::check_explicit(**model.value);
+  auto explicit_result = pdbt::mc::check_explicit(**model.value);
   row("explicit", explicit_result.stats.depth, explicit_result);
-  for (auto engine : {pdbt::checker::SymbolicEngine::Bmc, pdbt::checker::SymbolicEngine::Kind}) {
+  for (auto engine : {pdbt::mc::SymbolicEngine::Bmc, pdbt::mc::SymbolicEngine::Kind}) {
     for (int depth : depths) {
-      pdbt::checker::SymbolicOptions options;
+      pdbt::mc::SymbolicOptions options;
       options.engine = engine;
       options.depth = depth;
       options.timeout_ms = 300000;
-      row(pdbt::checker::to_string(engine), depth,
-          pdbt::checker::verify_symbolic(**model.value, options));
+      row(pdbt::mc::to_string(engine), depth, pdbt::mc::verify_symbolic(**model.value, options));
       std::fflush(stdout);
     }
   }

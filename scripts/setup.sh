@@ -1,13 +1,27 @@
 #!/usr/bin/env bash
 # Installs the Debian packages pdbt needs, only those that are missing. Idempotent; quiet when all
 # is present. Runs as root, or through sudo when available.
+#
+#   bash scripts/setup.sh           what the build needs
+#   bash scripts/setup.sh --tests   also the small tools the test suite cross-checks against
+#                                   (SPIN, Graphviz, ABC); a missing one only skips its tests
+#   bash scripts/setup.sh --all     also Chromium (the report's browser test, ~600 MiB) and clang
+#                                   with its sanitizer runtime (fuzzing, fuzz/README.md)
 set -euo pipefail
 
 required=(cmake g++ make pkg-config libz3-dev libbox2d-dev libeigen3-dev nlohmann-json3-dev
           libgtest-dev libgmock-dev libtinyxml2-dev libcli11-dev libbenchmark-dev)
-# Optional tools: SPIN (cross-check and benchmark baseline), clang (fuzzing), Graphviz (SVG),
-# Chromium (report test). Missing ones only skip the tests that need them.
-optional=(spin clang libclang-rt-14-dev graphviz chromium)
+test_tools=(spin graphviz berkeley-abc)
+heavy_tools=(chromium clang libclang-rt-14-dev)
+
+optional=()
+for arg in "$@"; do
+  case "$arg" in
+    --tests) optional+=("${test_tools[@]}") ;;
+    --all) optional+=("${test_tools[@]}" "${heavy_tools[@]}") ;;
+    *) echo "setup: unknown option '$arg' (use --tests or --all)" >&2; exit 2 ;;
+  esac
+done
 
 missing() {
   local pkg

@@ -12,19 +12,16 @@ function(pdbt_test name)
                                              PDBT_BINARY_DIR="${PROJECT_BINARY_DIR}"
                                              PDBT_CORPUS_DIR="${PDBT_CORPUS_DIR}")
   pdbt_target_defaults(${name})
+  # The program first: a build stopped half-way still leaves a usable build/pdbt.
+  add_dependencies(${name} pdbt)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
-# Every sub-folder with a CMakeLists.txt is a test suite. A suite whose layer is not built
-# (PDBT_LAYERS) is skipped: tests/<layer>/ needs pdbt_<layer>; other suites guard themselves
-# with `if(NOT TARGET ...) return()`.
+# Every sub-folder with a CMakeLists.txt is a test suite, named after the library it tests.
 file(GLOB PDBT_TEST_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${PDBT_TEST_DIRS})
   get_filename_component(sub ${dir} NAME)
   if(NOT EXISTS ${dir}/CMakeLists.txt)
-    continue()
-  endif()
-  if(sub MATCHES "^(logic|bt|checker|sim)$" AND NOT TARGET pdbt_${sub})
     continue()
   endif()
   add_subdirectory(${sub})

@@ -4,10 +4,10 @@
 #include <iostream>
 
 #include "command.hpp"
-#include "pdbt/checker/checker.hpp"
-#include "pdbt/checker/report.hpp"
 #include "pdbt/logic/drl.hpp"
 #include "pdbt/logic/parser.hpp"
+#include "pdbt/policy/checker.hpp"
+#include "pdbt/policy/report.hpp"
 
 namespace pdbt::cli {
 namespace {
@@ -55,13 +55,13 @@ logic::Result<logic::PolicySet> load(const CheckArgs& args) {
   return imported;
 }
 
-int exit_code(checker::Status status) {
+int exit_code(policy::Status status) {
   switch (status) {
-    case checker::Status::Consistent:
+    case policy::Status::Consistent:
       return kExitOk;
-    case checker::Status::Conflicting:
+    case policy::Status::Conflicting:
       return kExitFindings;
-    case checker::Status::Unknown:
+    case policy::Status::Unknown:
       return kExitUnknown;
   }
   return kExitInternal;
@@ -72,19 +72,19 @@ int run_check(const CheckArgs& args) {
   print(loaded.diagnostics);
   if (!loaded.ok()) return kExitInput;
   const logic::PolicySet& set = *loaded.value;
-  checker::CheckOptions options;
+  policy::CheckOptions options;
   options.timeout_ms = args.timeout_ms;
-  checker::CheckResult result = checker::check(set, options);
+  policy::CheckResult result = policy::check(set, options);
   if (result.internal_error) {
     std::cerr << "pdbt: " << *result.internal_error << "\n";
     return kExitInternal;
   }
   if (args.format == "json") {
-    std::cout << checker::to_json(set, result);
+    std::cout << policy::to_json(set, result);
   } else if (args.format == "sarif") {
-    std::cout << checker::to_sarif(set, result);
+    std::cout << policy::to_sarif(set, result);
   } else {
-    std::cout << checker::to_text(set, result);
+    std::cout << policy::to_text(set, result);
   }
   return exit_code(result.status);
 }

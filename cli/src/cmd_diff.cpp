@@ -6,9 +6,9 @@
 #include <sstream>
 
 #include "command.hpp"
-#include "pdbt/checker/diff.hpp"
 #include "pdbt/logic/drl.hpp"
 #include "pdbt/logic/suggest.hpp"
+#include "pdbt/policy/diff.hpp"
 
 namespace pdbt::cli {
 namespace {
@@ -36,20 +36,20 @@ std::optional<logic::PolicySet> load(const std::string& path, const std::string&
 }
 
 // Parses `--fail-on a,b`; an unknown kind is reported and makes the result empty.
-std::optional<std::set<checker::ChangeKind>> parse_fail_on(const std::string& text) {
-  std::set<checker::ChangeKind> kinds;
+std::optional<std::set<policy::ChangeKind>> parse_fail_on(const std::string& text) {
+  std::set<policy::ChangeKind> kinds;
   std::stringstream in(text);
   std::string word;
   std::vector<std::string> known;
-  for (auto k : {checker::ChangeKind::NewObligation, checker::ChangeKind::LostObligation,
-                 checker::ChangeKind::NewProhibition, checker::ChangeKind::LostProhibition,
-                 checker::ChangeKind::NewPermission, checker::ChangeKind::LostPermission,
-                 checker::ChangeKind::NewConflict, checker::ChangeKind::LostConflict}) {
-    known.emplace_back(checker::to_string(k));
+  for (auto k : {policy::ChangeKind::NewObligation, policy::ChangeKind::LostObligation,
+                 policy::ChangeKind::NewProhibition, policy::ChangeKind::LostProhibition,
+                 policy::ChangeKind::NewPermission, policy::ChangeKind::LostPermission,
+                 policy::ChangeKind::NewConflict, policy::ChangeKind::LostConflict}) {
+    known.emplace_back(policy::to_string(k));
   }
   while (std::getline(in, word, ',')) {
     if (word.empty()) continue;
-    auto kind = checker::parse_change_kind(word);
+    auto kind = policy::parse_change_kind(word);
     if (!kind) {
       std::string suggestion = logic::closest_name(word, known);
       std::cerr << "pdbt diff: error: unknown change kind '" << word << "' in --fail-on"
@@ -61,10 +61,10 @@ std::optional<std::set<checker::ChangeKind>> parse_fail_on(const std::string& te
   return kinds;
 }
 
-int exit_code(const checker::DiffResult& result, const std::set<checker::ChangeKind>& fail_on) {
+int exit_code(const policy::DiffResult& result, const std::set<policy::ChangeKind>& fail_on) {
   if (fail_on.empty()) {
-    if (result.status == checker::DiffStatus::Different) return kExitFindings;
-    return result.status == checker::DiffStatus::Unknown ? kExitUnknown : kExitOk;
+    if (result.status == policy::DiffStatus::Different) return kExitFindings;
+    return result.status == policy::DiffStatus::Unknown ? kExitUnknown : kExitOk;
   }
   for (const auto& d : result.differences) {
     for (auto k : d.kinds) {
@@ -91,10 +91,10 @@ int run_diff(const DiffArgs& args) {
       load(args.new_path, args.new_ontology.empty() ? args.ontology : args.new_ontology, options);
   if (!old_set || !new_set) return kExitInput;
 
-  checker::DiffOptions diff_options;
+  policy::DiffOptions diff_options;
   diff_options.timeout_ms = args.timeout_ms;
   diff_options.max_differences = args.max_differences;
-  checker::DiffResult result = checker::diff(*old_set, *new_set, diff_options);
+  policy::DiffResult result = policy::diff(*old_set, *new_set, diff_options);
   if (result.internal_error) {
     std::cerr << "pdbt: internal error: " << *result.internal_error << "\n";
     return kExitInternal;
@@ -105,11 +105,11 @@ int run_diff(const DiffArgs& args) {
     return kExitInput;
   }
   if (args.format == "json") {
-    std::cout << checker::diff_json(result);
+    std::cout << policy::diff_json(result);
   } else if (args.format == "sarif") {
-    std::cout << checker::diff_sarif(result, args.old_path, args.new_path);
+    std::cout << policy::diff_sarif(result, args.old_path, args.new_path);
   } else {
-    std::cout << checker::diff_text(result, args.old_path, args.new_path);
+    std::cout << policy::diff_text(result, args.old_path, args.new_path);
   }
   return exit_code(result, *fail_on);
 }

@@ -19,14 +19,25 @@
 #include <sstream>
 
 #include "command.hpp"
+#include "outcome_exit.hpp"
+#include "pdbt/mission/sim_conformance.hpp"
+#include "pdbt/mission/sim_replay.hpp"
 #include "pdbt/sim/campaign.hpp"
 #include "pdbt/sim/report.hpp"
 #include "pdbt/sim/sim_mission.hpp"
-#include "sim_conformance.hpp"
-#include "sim_replay.hpp"
 
 namespace pdbt::cli {
 namespace {
+
+using pdbt::mission::CampaignConformance;
+using pdbt::mission::check_run_conformance;
+using pdbt::mission::CheckedCampaign;
+using pdbt::mission::conformance_json;
+using pdbt::mission::conformance_text;
+using pdbt::mission::replay_json;
+using pdbt::mission::replay_outcome;
+using pdbt::mission::replay_text;
+using pdbt::mission::run_checked_campaign;
 
 struct SimArgs {
   std::string mission;
@@ -84,7 +95,7 @@ int single_run(const SimArgs& args, const sim::SimMission& mission) {
   sim::Simulation simulation(mission.model(), mission.config(args.seed));
   sim::SimResult result = simulation.run();
   if (!write_run_files(args, mission, result)) return kExitInput;
-  std::optional<checker::ConformanceResult> conformance;
+  std::optional<mc::ConformanceResult> conformance;
   if (args.check_conformance) conformance = check_run_conformance(mission, result);
   if (args.format == "json") {
     nlohmann::json j = sim::summary_json(result, mission.world, args.seed);
@@ -111,7 +122,7 @@ int replay_run(const SimArgs& args, const sim::SimMission& mission) {
   if (!replayed.ok()) return kExitInput;
   const sim::ReplayResult& r = *replayed.value;
   if (!write_run_files(args, mission, r.run)) return kExitInput;
-  std::optional<checker::ConformanceResult> conformance;
+  std::optional<mc::ConformanceResult> conformance;
   if (args.check_conformance) conformance = check_run_conformance(mission, r.run);
   if (args.format == "json") {
     nlohmann::json j = replay_json(r);
@@ -122,7 +133,7 @@ int replay_run(const SimArgs& args, const sim::SimMission& mission) {
     if (conformance) std::cout << conformance_text(*conformance);
   }
   if (r.run.summary.ending == sim::Ending::Error) return kExitInternal;
-  return with_conformance(replay_exit_code(r), !conformance || conformance->conforms());
+  return with_conformance(exit_code_of(replay_outcome(r)), !conformance || conformance->conforms());
 }
 
 void progress_bar(int done, int total) {

@@ -1,5 +1,5 @@
 // `pdbt export promela MISSION.json [-o FILE] [--property NAME]`: the mission's abstract model
-// as Promela for SPIN (checker/include/pdbt/checker/promela.hpp, docs/verification.md).
+// as Promela for SPIN (checker/include/pdbt/mc/promela.hpp, docs/verification.md).
 #include <CLI/CLI.hpp>
 #include <fstream>
 #include <iostream>
@@ -7,8 +7,8 @@
 #include "command.hpp"
 #include "export_registry.hpp"
 #include "pdbt/bt/mission.hpp"
-#include "pdbt/checker/mc_model.hpp"
-#include "pdbt/checker/promela.hpp"
+#include "pdbt/mc/model.hpp"
+#include "pdbt/mc/promela.hpp"
 
 namespace pdbt::cli {
 namespace {
@@ -35,7 +35,7 @@ int export_promela(const PromelaArgs& args) {
                                            mission.mission.builtins);
   print(properties.diagnostics, args.mission);
   if (!properties.ok()) return kExitInput;
-  auto model = checker::to_promela(checker::spec_of(mission, *properties.value), args.mission);
+  auto model = mc::to_promela(mc::spec_of(mission, *properties.value), args.mission);
   print(model.diagnostics, args.mission);
   if (!model.ok()) return kExitInput;
   std::string text = model.value->text;

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "command.hpp"
+#include "help.hpp"
 
 int main(int argc, char** argv) {
   using namespace pdbt::cli;
@@ -16,6 +17,8 @@ int main(int argc, char** argv) {
   std::sort(registry.begin(), registry.end(),
             [](const CommandInfo& a, const CommandInfo& b) { return a.name < b.name; });
   std::map<CLI::App*, CommandRunner> runners;
+  std::string help_topic;
+  CLI::App* help = add_help_command(app, help_topic);
   for (auto& info : registry) {
     CLI::App* sub = app.add_subcommand(info.name, info.description);
     runners[sub] = info.setup(*sub);
@@ -26,6 +29,7 @@ int main(int argc, char** argv) {
     int code = app.exit(e);
     return code == 0 ? kExitOk : kExitInput;
   }
+  if (help->parsed()) return run_help(app, help_topic);
   try {
     for (auto& [sub, run] : runners) {
       if (sub->parsed()) return run();

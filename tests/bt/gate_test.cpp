@@ -1,4 +1,4 @@
-// The policy gate (issue 3, thesis 4.3): a gated action node performing a forbidden action
+// The policy gate (thesis 4.3): a gated action node performing a forbidden action
 // fails without executing, on every tick, also while RUNNING.
 #include "harness.hpp"
 

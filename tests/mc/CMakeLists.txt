@@ -1,8 +1,5 @@
-if(NOT TARGET pdbt_checker OR NOT TARGET pdbt_bt)
-  return()
-endif()
-# Model checking: the abstraction per node kind, explicit engine vs a brute-force reference on
-# generated models, counterexample replay, the house search's golden counterexamples.
-file(GLOB PDBT_MC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-pdbt_test(mc_tests SOURCES ${PDBT_MC_TEST_SOURCES} DEPS pdbt::checker pdbt::bt)
-target_include_directories(mc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# Model checking (pdbt::mc): one suite per engine or concern.
+add_subdirectory(explicit)
+add_subdirectory(symbolic)
+add_subdirectory(promela)
+add_subdirectory(conformance)

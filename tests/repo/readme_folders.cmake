@@ -1,5 +1,17 @@
-# Fails when README.md's Layout table and the top-level folders disagree.
+# Fails when README.md's Layout table and the top-level folders disagree. Folders that
+# .gitignore ignores at the top level (/build*/, /out/: what the README's commands write) are
+# not part of the tree.
 file(READ ${SOURCE_DIR}/README.md readme)
+set(ignored "^\\.")
+if(EXISTS ${SOURCE_DIR}/.gitignore)
+  file(STRINGS ${SOURCE_DIR}/.gitignore patterns REGEX "^/[A-Za-z0-9_.*-]+/$")
+  foreach(pattern ${patterns})
+    string(REGEX REPLACE "^/(.*)/$" "\\1" glob "${pattern}")
+    string(REPLACE "." "\\." glob "${glob}")
+    string(REPLACE "*" ".*" glob "${glob}")
+    string(APPEND ignored "|^${glob}$")
+  endforeach()
+endif()
 string(REGEX MATCHALL "\n\\| `([a-z_]+)/` \\|" rows "${readme}")
 set(listed "")
 foreach(row ${rows})
@@ -11,7 +23,7 @@ foreach(row ${rows})
 endforeach()
 file(GLOB entries RELATIVE ${SOURCE_DIR} ${SOURCE_DIR}/*)
 foreach(entry ${entries})
-  if(IS_DIRECTORY ${SOURCE_DIR}/${entry} AND NOT entry MATCHES "^(\\.|build)")
+  if(IS_DIRECTORY ${SOURCE_DIR}/${entry} AND NOT entry MATCHES "${ignored}")
     list(FIND listed ${entry} found)
     if(found EQUAL -1)
       message(FATAL_ERROR "top-level folder ${entry}/ is missing from README.md's Layout table")

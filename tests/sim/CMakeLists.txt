@@ -1,6 +1,3 @@
 # Tests of pdbt::sim; one file per feature.
-if(NOT TARGET pdbt_sim)
-  return()
-endif()
 file(GLOB PDBT_SIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 pdbt_test(sim_tests SOURCES ${PDBT_SIM_TEST_SOURCES} DEPS pdbt::sim)

@@ -1,5 +1,5 @@
 #pragma once
-// `pdbt lint`: static checks of a behavior tree, optionally against a mission (issue 3, "Lint").
+// `pdbt lint`: static checks of a behavior tree, optionally against a mission.
 // Every finding has a rule name, a located diagnostic and, where it helps, a suggestion.
 //   load             the tree does not load or build (unknown nodes, child counts, scripts)
 //   undefined-subtree, unbound-leaf, unmatched-binding   (from building and binding)

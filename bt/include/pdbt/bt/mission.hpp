@@ -19,7 +19,7 @@
 
 namespace pdbt::bt {
 
-/// How the environment may change an atom from tick to tick (issue 5, "Semantics").
+/// How the environment may change an atom from tick to tick (docs/verification.md).
 enum class Dynamics : std::uint8_t {
   Free,      // any value at any tick
   Sticky,    // once true, stays true

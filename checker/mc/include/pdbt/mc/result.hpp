@@ -1,0 +1,83 @@
+#pragma once
+// Verdicts and counterexamples of the model-checking engines (docs/verification.md, "Results").
+// Every engine (explicit, bmc, kind) reports in these terms so that the CLI prints one format.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pdbt/bt/executor.hpp"
+
+namespace pdbt::mc {
+
+enum class Verdict : std::uint8_t { Holds, Violated, Unknown };
+const char* to_string(Verdict verdict);  // "holds", "violated", "unknown"
+
+/// One tick of a counterexample or witness: the environment's choice and the executor's
+/// full answer to it (replayed through the bt/ executor from the recorded choices).
+struct TraceStep {
+  int tick = 1;
+  std::vector<bool> facts;                    // the tick's facts and orders, per atom
+  std::vector<logic::ActionStatus> statuses;  // per action
+  std::vector<int> fired;                     // policies whose condition held
+  bool any_conflict = false;
+  std::vector<bt::OracleChoice> choices;  // the oracle's answers (leaf outcomes, gates)
+  bt::TickResult result;                  // events, returns, executed actions, effects
+  bt::TreeState after;                    // the tree state after the tick
+};
+
+struct Counterexample {
+  std::vector<TraceStep> steps;  // ticks 1..n; the property is decided at the last one
+  std::string cause;             // bt::explain() at the last tick
+};
+
+struct PropertyResult {
+  std::string name;
+  Verdict verdict = Verdict::Unknown;
+  /// Set when the verdict holds only up to this many ticks (a bounded search found nothing).
+  std::optional<int> bound;
+  /// Violation of always/respond, witness of reachable (empty otherwise).
+  std::optional<Counterexample> trace;
+  std::string message;  // why unknown; notes ("reached at tick 7")
+  int k = 0;            // k-induction: the k that proved it
+};
+
+/// One search pass of the explicit engine (a subset of the properties, mc_explicit.hpp).
+struct McPassStats {
+  std::vector<std::string> properties;  // names
+  std::uint64_t states = 0;
+  std::uint64_t transitions = 0;
+  std::uint64_t executor_ticks = 0;
+  int depth = 0;
+  bool complete = false;
+  double seconds = 0;
+  std::uint64_t store_bytes = 0;
+  double bytes_per_state = 0;
+  int bits_per_state = 0;
+  std::string stop_reason;
+};
+
+struct McStats {
+  std::string engine;
+  std::uint64_t states = 0;
+  std::uint64_t transitions = 0;
+  std::uint64_t executor_ticks = 0;  // executor calls (grouped valuations share one)
+  int depth = 0;                     // deepest BFS level completed (ticks)
+  bool complete = false;             // the whole reachable state space was explored
+  double seconds = 0;
+  double states_per_second = 0;
+  std::uint64_t store_bytes = 0;
+  double bytes_per_state = 0;
+  int bits_per_state = 0;
+  std::string stop_reason;  // non-empty when a cap stopped the search
+  /// Explicit engine: per pass (states, transitions and time above are their sums, store
+  /// bytes the largest pass's, bytes per state the average over passes).
+  std::vector<McPassStats> passes;
+};
+
+struct McResult {
+  std::vector<PropertyResult> properties;
+  McStats stats;
+};
+
+}  // namespace pdbt::mc

@@ -1,0 +1,45 @@
+#pragma once
+// The Z3 engines of `pdbt verify` (docs/verification.md, "BMC and k-induction"): the mission's
+// transition system (mc::McModel: the same state layout, environment dynamics, monitor
+// and end-of-run rules as the explicit engine) encoded symbolically, one tick per unrolling
+// step, with the tick itself encoded node kind by node kind after the bt/ executor
+// (cross-checked against it in tests/mc/symbolic).
+//
+//  * Bmc: unrolls 1..depth ticks in one incremental solver and asks, per tick and per property,
+//    whether that tick can violate it (always, respond) or witness it (reachable). The first hit
+//    is a shortest counterexample / witness; its state path is extracted from the model and
+//    rebuilt and replayed through the bt/ executor (rebuild_trace / replay_trace) — a trace that
+//    does not reproduce is reported `unknown`, never as a verdict. Nothing found means "holds up
+//    to depth N" (bound = N); `reachable` then stays `unknown` ("not reached within N ticks").
+//    If no run can last longer than the ticks unrolled, the search is complete: plain verdicts.
+//  * Kind: k-induction for always / respond (via the monitor counters) and for the
+//    unreachability of `reachable` formulas: base case = the BMC above to depth k; step case =
+//    k+1 pairwise distinct states (simple path) from an arbitrary state satisfying the
+//    (checked) domain invariants, no violation on the first k ticks, a violation on the last.
+//    Unsat proves the property; PropertyResult::k reports that k. The simple-path constraint
+//    makes it complete for finite state spaces.
+// One Z3 context per call; a timeout makes the affected properties `unknown`.
+#include <cstdint>
+#include <string>
+
+#include "pdbt/mc/model.hpp"
+#include "pdbt/mc/result.hpp"
+
+namespace pdbt::mc {
+
+enum class SymbolicEngine : std::uint8_t { Bmc, Kind };
+const char* to_string(SymbolicEngine engine);  // "bmc", "kind"
+
+struct SymbolicOptions {
+  SymbolicEngine engine = SymbolicEngine::Bmc;
+  int depth = 20;                   // Bmc: ticks unrolled; Kind: the largest k tried
+  std::int64_t timeout_ms = 60000;  // whole call; 0: none
+};
+
+/// Returns a result per property (McSpec::properties order). McStats::engine is "bmc" or
+/// "kind", depth the ticks unrolled, complete whether every run ended within them. Never
+/// throws; a model the encoder cannot handle (a node kind without encoding) gives every
+/// property `unknown` with a message naming the kind.
+McResult verify_symbolic(const McModel& model, const SymbolicOptions& options = {});
+
+}  // namespace pdbt::mc

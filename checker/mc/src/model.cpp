@@ -1,0 +1,330 @@
+// The abstract transition system of a mission (mc_model.hpp). Successors come from the bt/
+// executor; this file only chooses the environment's values and assembles states.
+#include "pdbt/mc/model.hpp"
+
+#include <algorithm>
+#include <unordered_set>
+
+#include "valuation_signature.hpp"
+
+namespace pdbt::mc {
+
+McSpec spec_of(const bt::LoadedMission& mission, const bt::PropertySet& properties) {
+  McSpec spec;
+  spec.tree = &mission.tree;
+  spec.policies = &mission.policies;
+  spec.properties = &properties;
+  spec.dynamics = mission.dynamics;
+  spec.repeat = mission.mission.repeat;
+  return spec;
+}
+
+namespace {
+constexpr std::uint64_t bit(int i) {
+  return std::uint64_t{1} << i;
+}
+
+// The largest constant a `ticks` comparison uses, + 1 (1 when no formula uses ticks).
+int tick_cap(const bt::PropertySet& properties) {
+  int cap = 1;
+  auto scan = [&](const bt::Formula& f) {
+    for (const auto& node : f.nodes) {
+      if (node.op == bt::FormulaOp::Ticks) cap = std::max(cap, node.value + 1);
+    }
+  };
+  for (const auto& p : properties.properties) {
+    scan(p.formula);
+    scan(p.response);
+  }
+  return cap;
+}
+
+std::uint64_t atoms_read_by(const bt::Tree& tree) {
+  std::uint64_t mask = 0;
+  for (const auto& node : tree.nodes) {
+    if (node.leaf.reads >= 0) mask |= bit(node.leaf.reads);
+  }
+  for (const auto& script : tree.scripts) {
+    for (const auto& op : script.code) {
+      if (op.code == bt::ScriptOpCode::LoadFact) mask |= bit(op.arg);
+    }
+  }
+  return mask;
+}
+}  // namespace
+
+McModel::McModel(const McSpec& spec)
+    : spec_(spec),
+      executor_(*spec.tree, static_cast<int>(spec.policies->actions.size())),
+      evaluator_(*spec.policies) {
+  McLayout& l = layout_;
+  l.tree_words = static_cast<int>(spec.tree->state_words());
+  l.persistent_begin = l.tree_words;
+  for (std::size_t a = 0; a < spec.dynamics.size(); ++a) {
+    Dynamics d = spec.dynamics[a];
+    if (d == Dynamics::Sticky || d == Dynamics::Fixed || d == Dynamics::Never) {
+      l.persistent_atoms.push_back(static_cast<int>(a));
+      persistent_mask_ |= bit(static_cast<int>(a));
+    }
+  }
+  l.counter_begin = l.persistent_begin + static_cast<int>(l.persistent_atoms.size());
+  l.counter_count = static_cast<int>(spec.properties->counter_count());
+  l.tick_word = l.counter_begin + l.counter_count;
+  l.tick_cap = tick_cap(*spec.properties);
+  l.words = l.tick_word + 1;
+  tree_relevant_ = atoms_read_by(*spec.tree);
+  for (const auto& p : spec.properties->properties) {
+    for (const bt::Formula* f : {&p.formula, &p.response}) {
+      for (const auto& node : f->nodes) {
+        if (node.op == bt::FormulaOp::Atom) property_atoms_ |= bit(node.index);
+      }
+      property_observables_.add(*f);
+    }
+  }
+}
+
+logic::Result<std::shared_ptr<McModel>> McModel::create(const McSpec& spec) {
+  logic::Result<std::shared_ptr<McModel>> result;
+  auto error = [&](std::string message) {
+    result.diagnostics.push_back({logic::Severity::Error, {}, std::move(message), {}});
+    return result;
+  };
+  if (!spec.tree || !spec.policies || !spec.properties) return error("incomplete model spec");
+  if (spec.policies->atoms.size() > 64) {
+    return error("the model checker handles at most 64 atoms; the policies declare " +
+                 std::to_string(spec.policies->atoms.size()));
+  }
+  if (spec.policies->actions.size() > 21)
+    return error("the model checker handles at most 21 actions");
+  if (spec.dynamics.size() != spec.policies->atoms.size()) {
+    return error("the environment must give every atom a dynamics");
+  }
+  result.value = std::shared_ptr<McModel>(new McModel(spec));
+  return result;
+}
+
+std::vector<std::int32_t> McModel::initial_state() const {
+  std::vector<std::int32_t> words = bt::initial_state(*spec_.tree).words;
+  words.resize(static_cast<std::size_t>(layout_.words), 0);
+  return words;
+}
+
+std::vector<bool> McModel::facts_of(std::uint64_t valuation) const {
+  std::vector<bool> facts(spec_.policies->atoms.size());
+  for (std::size_t a = 0; a < facts.size(); ++a) facts[a] = (valuation >> a) & 1;
+  return facts;
+}
+
+const Situation& McModel::situation(std::uint64_t valuation) const {
+  auto it = situations_.find(valuation);
+  if (it != situations_.end()) return it->second;
+  return situations_.emplace(valuation, compute_situation(valuation)).first->second;
+}
+
+Situation McModel::compute_situation(std::uint64_t valuation) const {
+  Situation s;
+  std::vector<bool> facts = facts_of(valuation);
+  s.valid = evaluator_.is_situation(facts);
+  if (s.valid) {
+    logic::Evaluation e = evaluator_.evaluate(facts);
+    s.statuses = e.status;
+    s.any_conflict = !e.unresolved.empty();
+    for (std::size_t p = 0; p < e.fired.size(); ++p) {
+      if (e.fired[p]) s.fired.push_back(static_cast<int>(p));
+    }
+    for (std::size_t x = 0; x < s.statuses.size(); ++x) {
+      s.status_key |= std::uint64_t(s.statuses[x]) << (3 * x);
+    }
+  }
+  return s;
+}
+
+void McModel::successors_for(const std::vector<std::int32_t>& state, std::uint64_t valuation,
+                             const Situation& situation, std::vector<Successor>& out) const {
+  out.clear();
+  bt::TreeState tree_state;
+  tree_state.words.assign(state.begin(), state.begin() + layout_.tree_words);
+  std::vector<bool> facts = facts_of(valuation);
+  std::size_t actions = spec_.policies->actions.size();
+  bt::for_each_successor(executor_, tree_state, &facts, &situation.statuses,
+                         [&](const bt::TreeState& next, const bt::TickResult& r,
+                             const std::vector<bt::OracleChoice>& choices) {
+                           Successor s;
+                           s.tree_words = next.words;
+                           s.returned = r.returned;
+                           s.executing.assign(actions, false);
+                           for (std::size_t x = 0; x < actions && x < r.executing.size(); ++x) {
+                             s.executing[x] = r.executing[x] != 0;
+                           }
+                           for (std::size_t a = 0; a < r.next_facts.size(); ++a) {
+                             if (r.next_facts[a]) s.next_facts |= bit(static_cast<int>(a));
+                           }
+                           s.root = r.root;
+                           s.ok = r.ok();
+                           s.error = r.error;
+                           s.choices = choices;
+                           out.push_back(std::move(s));
+                           return true;
+                         });
+  executor_ticks_ += out.size();
+}
+
+const std::vector<McModel::Choice>& McModel::choices(std::uint64_t base, std::uint64_t open) const {
+  auto key = std::make_pair(base, open);
+  auto it = choice_cache_.find(key);
+  if (it != choice_cache_.end()) return it->second;
+  std::vector<int> bits;
+  for (int i = 0; i < 64; ++i) {
+    if ((open >> i) & 1) bits.push_back(i);
+  }
+  // Valuations that agree on every atom the tree or the next state looks at, on the values of
+  // the properties' atom-only sub-formulas and on the policy statuses give identical
+  // transitions: keep one of each (a quotient, not an approximation). Only the kept ones are
+  // cached, so a tick with many free atoms does not keep a situation per valuation.
+  const bool by_observables = property_observables_.usable();
+  const std::uint64_t observable =
+      tree_relevant_ | persistent_mask_ | (by_observables ? 0 : property_atoms_);
+  std::vector<Choice> out;
+  std::unordered_set<detail::ValuationSignature, detail::ValuationSignatureHash> seen;
+  const std::uint64_t combinations = std::uint64_t{1} << bits.size();
+  std::vector<bool> facts;
+  for (std::uint64_t m = 0; m < combinations; ++m) {
+    std::uint64_t v = base;
+    for (std::size_t j = 0; j < bits.size(); ++j) {
+      if ((m >> j) & 1) v |= bit(bits[j]);
+    }
+    auto cached = situations_.find(v);
+    Situation local;
+    if (cached == situations_.end()) local = compute_situation(v);
+    const Situation& sit = cached == situations_.end() ? local : cached->second;
+    if (!sit.valid) continue;
+    facts = facts_of(v);
+    const std::uint64_t seen_by_properties =
+        by_observables ? property_observables_.values(facts) : 0;
+    if (!seen.insert({v & observable, sit.status_key, seen_by_properties, sit.any_conflict}).second)
+      continue;
+    const Situation* kept = cached == situations_.end()
+                                ? &situations_.emplace(v, std::move(local)).first->second
+                                : &cached->second;
+    out.push_back({v, kept, facts});
+  }
+  return choice_cache_.emplace(key, std::move(out)).first->second;
+}
+
+bt::TickView McModel::tick_view(int tick, const std::vector<bool>& facts,
+                                const std::vector<logic::ActionStatus>& statuses, bool any_conflict,
+                                const std::vector<bool>& executing, const bt::Status* returned,
+                                const std::int32_t* tree_words, bool tick_ok) const {
+  bt::TickView view;
+  view.tick = tick;
+  view.facts = &facts;
+  view.statuses = &statuses;
+  view.any_conflict = any_conflict;
+  view.executing = &executing;
+  view.node_status = returned;
+  view.blackboard = tree_words + (spec_.tree->status_words + spec_.tree->memory_words);
+  view.tick_ended = tick_ok;
+  return view;
+}
+
+std::uint64_t McModel::persistent_values(const std::vector<std::int32_t>& state) const {
+  std::uint64_t values = 0;
+  for (std::size_t p = 0; p < layout_.persistent_atoms.size(); ++p) {
+    if (state[static_cast<std::size_t>(layout_.persistent_begin) + p] != 0)
+      values |= bit(layout_.persistent_atoms[p]);
+  }
+  return values;
+}
+
+McModel::Environment McModel::environment(bool first, std::uint64_t persistent) const {
+  // Which atoms the environment may choose this tick; the others keep their stored value.
+  Environment env;
+  for (std::size_t a = 0; a < spec_.dynamics.size(); ++a) {
+    const int i = static_cast<int>(a);
+    const bool stored = (persistent >> i) & 1;
+    switch (spec_.dynamics[a]) {
+      case Dynamics::Free:
+      case Dynamics::Operator:
+        env.open |= bit(i);
+        break;
+      case Dynamics::Sticky:
+        (first || !stored ? env.open : env.base) |= bit(i);
+        break;
+      case Dynamics::Fixed:
+        if (first)
+          env.open |= bit(i);
+        else if (stored)
+          env.base |= bit(i);
+        break;
+      case Dynamics::Never:
+        if (!first && stored) env.base |= bit(i);
+        break;
+    }
+  }
+  return env;
+}
+
+bool McModel::for_each_transition(const std::vector<std::int32_t>& state,
+                                  const std::function<bool(const McTransition&)>& visit) const {
+  const McLayout& l = layout_;
+  const int tick = state[static_cast<std::size_t>(l.tick_word)];
+  const bool first = tick == 0;
+  const int view_tick = std::min(tick + 1, l.tick_cap);
+  const Environment env = environment(first, persistent_values(state));
+  const std::uint64_t base = env.base, open = env.open;
+  // Choices that agree on what the tree reads, on persistent atoms and on the statuses give
+  // the same ticks: run the executor once per such group.
+  const std::uint64_t key_mask = tree_relevant_ | persistent_mask_;
+  groups_.clear();
+  bt::MonitorState& monitor = monitor_scratch_;
+  bt::MonitorResult& outcomes = outcome_scratch_;
+  std::vector<std::int32_t>& next = next_scratch_;
+  next.assign(static_cast<std::size_t>(l.words), 0);
+  for (const Choice& choice : choices(base, open)) {
+    const std::uint64_t v = choice.valuation;
+    const Situation& sit = *choice.situation;
+    std::pair<std::uint64_t, std::uint64_t> key{v & key_mask, sit.status_key};
+    std::size_t g = 0;
+    while (g < groups_.size() && groups_[g].first != key) ++g;
+    if (g == groups_.size()) {
+      groups_.emplace_back(key, std::vector<Successor>{});
+      successors_for(state, v, sit, groups_[g].second);
+    }
+    for (const Successor& s : groups_[g].second) {
+      const bt::TickView view =
+          tick_view(view_tick, choice.facts, sit.statuses, sit.any_conflict, s.executing,
+                    s.returned.data(), s.tree_words.data(), s.ok);
+      const bool last = ends_run(s.ok, s.root);
+      monitor.counters.assign(state.begin() + l.counter_begin,
+                              state.begin() + l.counter_begin + l.counter_count);
+      bt::monitor_tick(*spec_.properties, view, last, monitor, outcomes);
+      if (!last) {
+        std::copy(s.tree_words.begin(), s.tree_words.end(), next.begin());
+        for (std::size_t p = 0; p < l.persistent_atoms.size(); ++p) {
+          next[static_cast<std::size_t>(l.persistent_begin) + p] =
+              (s.next_facts >> l.persistent_atoms[p]) & 1;
+        }
+        for (int c = 0; c < l.counter_count; ++c) {
+          next[static_cast<std::size_t>(l.counter_begin + c)] =
+              monitor.counters[static_cast<std::size_t>(c)];
+        }
+        next[static_cast<std::size_t>(l.tick_word)] = view_tick;
+      }
+      McTransition t;
+      t.valuation = v;
+      t.situation = &sit;
+      t.choices = &s.choices;
+      t.root = s.root;
+      t.tick_ok = s.ok;
+      t.tick_error = &s.error;
+      t.last = last;
+      t.view = &view;
+      t.monitor = &outcomes;
+      t.next = last ? nullptr : &next;
+      if (!visit(t)) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace pdbt::mc

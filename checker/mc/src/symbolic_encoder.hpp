@@ -1,0 +1,223 @@
+#pragma once
+// Private to the symbolic engines: the Z3 encoding of one tick of a bt::Tree. It mirrors
+// bt/src/executor.cpp, controls.cpp, decorators.cpp and leaves.cpp statement by statement as a
+// guarded symbolic execution: every node invocation runs under a guard (the Boolean condition
+// under which the executor reaches it), writes become `word := ite(guard, value, word)`, loops
+// over children are unrolled, and every oracle question becomes a fresh variable. The result is
+// the successor state, each node's return, executing(x) and the next facts as terms over the
+// current state words, the tick's facts, the gate's blocked(x) and the oracle variables.
+// tests/mc/symbolic/tick_crosscheck_test.cpp holds it to bt::Executor word for word.
+#include <z3++.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "pdbt/bt/tree.hpp"
+#include "pdbt/logic/policy_set.hpp"
+
+namespace pdbt::mc::symbolic {
+
+using Expr = z3::expr;
+
+/// Constant-folding constructors: keep terms small where the state is known (the initial
+/// state, static parameters) and let guards that fold to false prune whole sub-encodings.
+class Terms {
+ public:
+  explicit Terms(z3::context& ctx) : ctx_(ctx) {}
+  z3::context& ctx() const { return ctx_; }
+  Expr truth(bool value) const { return ctx_.bool_val(value); }
+  Expr bv(std::int64_t value, unsigned width) const;
+  Expr conj(const Expr& a, const Expr& b) const;
+  Expr disj(const Expr& a, const Expr& b) const;
+  Expr neg(const Expr& a) const;
+  Expr ite(const Expr& c, const Expr& a, const Expr& b) const;
+  Expr eq(const Expr& a, const Expr& b) const;
+  Expr zext32(const Expr& v) const;                    // a word read as a 32-bit value
+  Expr narrow(const Expr& v32, unsigned width) const;  // stored back into a word
+  /// Folds an operation whose arguments are all numerals (or Boolean constants).
+  Expr fold(const Expr& e) const;
+  static bool is_false(const Expr& e) { return e.is_false(); }
+  static bool is_true(const Expr& e) { return e.is_true(); }
+  static bool numeral(const Expr& e, std::uint64_t& value);
+
+ private:
+  z3::context& ctx_;
+};
+
+/// The width in bits of every state word: statuses 3, node memory just wide enough for the
+/// kind's range, blackboard 32 (scripts compute in int32 with wrap-around).
+std::vector<unsigned> word_widths(const bt::Tree& tree, std::string& unsupported);
+/// The largest value each tree word holds in reachable states as far as the executor's code
+/// shows (-1: unknown). Only candidates: the k-induction engine keeps the inductive ones.
+std::vector<std::int64_t> word_maxima(const bt::Tree& tree);
+/// Bits for values 0..max_value.
+unsigned bits_for(std::int64_t max_value);
+
+/// One oracle question of the tick: the k-th time `node` asks in this tick (k = occurrence).
+struct OracleVar {
+  explicit OracleVar(z3::context& ctx) : var(ctx) {}
+  int node = 0;
+  int occurrence = 0;
+  bool gate = false;         // a Nav2 gate (Bool); else a leaf outcome (3-bit status)
+  std::uint8_t allowed = 0;  // leaf: the binding's StatusMask
+  Expr var;
+};
+
+struct TickInputs {
+  std::vector<Expr> words;    // current state words (bit-vectors of word_widths)
+  std::vector<Expr> facts;    // Bool per policy atom
+  std::vector<Expr> blocked;  // Bool per policy action: Forbidden or Conflict this tick
+};
+
+struct TickOutputs {
+  explicit TickOutputs(z3::context& ctx) : root(ctx), error(ctx) {}
+  std::vector<Expr> words;       // successor state words
+  std::vector<Expr> returned;    // per node, 3-bit: last return this tick, IDLE if not ticked
+  std::vector<Expr> executing;   // Bool per action
+  std::vector<Expr> next_facts;  // Bool per atom: the facts with the effects applied
+  Expr root;                     // the root's return
+  Expr error;                    // BT.CPP would throw (TickResult::error non-empty)
+  std::vector<Expr> domain;      // constraints on the oracle variables (allowed outcomes)
+  std::vector<OracleVar> oracle;
+};
+
+/// Encodes ticks of one tree. Construction checks that every node can be encoded; encode()
+/// may then be called once per unrolled step (names of fresh variables get `prefix`).
+class TickEncoder {
+ public:
+  TickEncoder(z3::context& ctx, const bt::Tree& tree, int atom_count, int action_count);
+  /// Non-empty when some node cannot be encoded: names the node kind and path.
+  const std::string& unsupported() const { return unsupported_; }
+  const std::vector<unsigned>& widths() const { return widths_; }
+  const bt::Tree& tree() const { return tree_; }
+  TickOutputs encode(const TickInputs& in, const std::string& prefix);
+
+ private:
+  struct PendingVar {
+    int slot;
+    Expr value;
+    Expr guard;
+  };
+
+  // The executor's Context, symbolically (symbolic_tick.cpp).
+  Expr execute(int n, const Expr& g);
+  Expr check_pre(int n, const Expr& prev, const Expr& g, Expr& decided);
+  void check_post(int n, const Expr& s, const Expr& g);
+  Expr tick_kind(int n, const Expr& prev, const Expr& g);
+  void halt_node(int n, const Expr& g);
+  void reset(int n, const Expr& g);
+  void reset_children(int n, const Expr& g);
+  void reset_children_from(int n, int first, const Expr& g);
+  void halt_memory(int n, const Expr& g);
+  Expr run_script(int script, const Expr& g);
+  Expr gate_open(int n, const Expr& g);
+  Expr question(OracleVar v, const Expr& g);  // records v, returns the answer by ask count
+  Expr leaf_outcome(int n, std::uint8_t allowed, const Expr& g);
+  void fail(const Expr& g) { error_ = t_.disj(error_, g); }
+
+  // Families (symbolic_tick.cpp: leaves; symbolic_controls.cpp; symbolic_decorators.cpp).
+  Expr tick_leaf(int n, const Expr& prev, const Expr& g);
+  Expr bound_leaf(int n, const Expr& prev, const Expr& g);
+  Expr tick_sleep(int n, const Expr& g);
+  Expr tick_control(int n, const Expr& prev, const Expr& g);
+  Expr tick_decorator(int n, const Expr& prev, const Expr& g);
+  Expr sequence(int n, const Expr& prev, const Expr& g, bool memory);
+  Expr fallback(int n, const Expr& prev, const Expr& g);
+  Expr reactive(int n, const Expr& g, bool sequence);
+  Expr parallel(int n, const Expr& g);
+  Expr parallel_all(int n, const Expr& g);
+  Expr if_then_else(int n, const Expr& g);
+  Expr while_do_else(int n, const Expr& g);
+  Expr pipeline_sequence(int n, const Expr& g);
+  Expr recovery(int n, const Expr& g);
+  Expr round_robin(int n, const Expr& g);
+  Expr loop(int n, const Expr& g, bool repeat);
+  Expr invert_or_force(int n, const Expr& g);
+  Expr keep_running(int n, const Expr& g);
+  Expr run_once(int n, const Expr& g);
+  Expr advance_timer(int n, int ticks, const Expr& g);
+  Expr delay(int n, const Expr& g);
+  Expr timeout(int n, const Expr& g);
+  Expr precondition(int n, const Expr& g);
+  Expr subtree(int n, const Expr& prev, const Expr& g);
+  Expr gated_restart(int n, const Expr& prev, const Expr& g);
+  Expr path_longer(int n, const Expr& prev, const Expr& g);
+  Expr single_trigger(int n, const Expr& g);
+  Expr blackboard_check(int n, const Expr& g);
+
+  // State access. Statuses are 3-bit; memory and blackboard are read as 32-bit values.
+  const bt::Node& node(int n) const { return tree_.nodes[static_cast<std::size_t>(n)]; }
+  int child(int n, int i) const {
+    return tree_.child_ids[static_cast<std::size_t>(node(n).first_child + i)];
+  }
+  Expr st(int n) const { return w_[static_cast<std::size_t>(n)]; }
+  Expr status(bt::Status s) const { return t_.bv(static_cast<int>(s), 3); }
+  Expr is(const Expr& s, bt::Status v) const { return t_.eq(s, status(v)); }
+  Expr completed(const Expr& s) const {
+    return t_.disj(is(s, bt::Status::Success), is(s, bt::Status::Failure));
+  }
+  /// !is_active(s): IDLE or SKIPPED.
+  Expr inactive(const Expr& s) const {
+    return t_.disj(is(s, bt::Status::Idle), is(s, bt::Status::Skipped));
+  }
+  void set_status(int n, bt::Status s, const Expr& g) { set_status(n, status(s), g); }
+  void set_status(int n, const Expr& s, const Expr& g);
+  std::size_t mem_index(int n, int j) const {
+    return static_cast<std::size_t>(node(n).memory + j);  // memory is a word offset
+  }
+  Expr mem(int n, int j) const;
+  void set_mem(int n, int j, const Expr& v32, const Expr& g);
+  void set_mem(int n, int j, std::int64_t v, const Expr& g) { set_mem(n, j, i32(v), g); }
+  std::size_t bb_index(int slot) const {
+    return static_cast<std::size_t>(tree_.status_words + tree_.memory_words + slot);
+  }
+  Expr i32(std::int64_t v) const { return t_.bv(v, 32); }
+  void put(std::size_t word, const Expr& v32, const Expr& g);
+  Expr get(std::size_t word) const;
+  /// `result := ite(g, value, result)`: the status of a return under guard g.
+  void ret(Expr& result, const Expr& g, const Expr& value) const {
+    result = t_.ite(g, value, result);
+  }
+
+  z3::context& ctx_;
+  Terms t_;
+  const bt::Tree& tree_;
+  int atom_count_;
+  int action_count_;
+  std::vector<unsigned> widths_;
+  std::string unsupported_;
+
+  // Per encode() call.
+  std::string prefix_;
+  std::vector<Expr> w_;
+  std::vector<Expr> returned_;
+  std::vector<Expr> executing_;
+  std::vector<Expr> next_facts_;
+  const TickInputs* in_ = nullptr;
+  Expr error_;
+  std::vector<PendingVar> pending_;
+  std::vector<Expr> domain_;
+  std::vector<OracleVar> oracle_;
+  std::vector<Expr> asks_;      // per node: how many questions it asked so far (8-bit)
+  std::vector<int> instances_;  // per node: oracle variables created so far
+};
+
+/// pdbt::logic's semantics (logic/src/evaluator.cpp) over symbolic facts: which policies fire,
+/// which literals survive defeat by higher levels, every action's effective status (3-bit,
+/// logic::ActionStatus numbering). symbolic_policy.cpp; cross-checked against logic::Evaluator.
+struct PolicyTerms {
+  std::vector<Expr> fired;    // Bool per policy
+  std::vector<Expr> status;   // 3-bit per action
+  std::vector<Expr> blocked;  // Bool per action: Forbidden or Conflict
+  Expr any_conflict;          // some unresolved conflict (some action in Conflict)
+  explicit PolicyTerms(z3::context& ctx) : any_conflict(ctx) {}
+};
+PolicyTerms encode_policies(const Terms& t, const logic::PolicySet& set,
+                            const std::vector<Expr>& facts);
+/// A policy-language formula over symbolic facts.
+Expr encode_formula(const Terms& t, const logic::Expr& formula, const std::vector<Expr>& facts);
+/// Every axiom and constraint holds (the facts form a situation).
+Expr situation(const Terms& t, const logic::PolicySet& set, const std::vector<Expr>& facts);
+
+}  // namespace pdbt::mc::symbolic

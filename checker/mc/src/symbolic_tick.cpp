@@ -1,0 +1,634 @@
+// The symbolic tick: term constructors, word widths, BT.CPP's executeTick / haltNode wrappers,
+// scripts and leaves (mirrors bt/src/executor.cpp, leaves.cpp and script.cpp).
+#include <algorithm>
+#include <bit>
+#include <functional>
+
+#include "symbolic_encoder.hpp"
+
+namespace pdbt::mc::symbolic {
+
+using bt::NodeKind;
+using bt::Status;
+
+// --- Terms --------------------------------------------------------------------------------
+
+Expr Terms::bv(std::int64_t value, unsigned width) const {
+  std::uint64_t mask = width >= 64 ? ~0ull : (1ull << width) - 1;
+  return ctx_.bv_val(static_cast<std::uint64_t>(value) & mask, width);
+}
+
+bool Terms::numeral(const Expr& e, std::uint64_t& value) {
+  return e.is_numeral() && e.is_numeral_u64(value);
+}
+
+Expr Terms::conj(const Expr& a, const Expr& b) const {
+  if (a.is_false() || b.is_false()) return truth(false);
+  if (a.is_true()) return b;
+  if (b.is_true() || z3::eq(a, b)) return a;
+  return a && b;
+}
+
+Expr Terms::disj(const Expr& a, const Expr& b) const {
+  if (a.is_true() || b.is_true()) return truth(true);
+  if (a.is_false()) return b;
+  if (b.is_false() || z3::eq(a, b)) return a;
+  return a || b;
+}
+
+Expr Terms::neg(const Expr& a) const {
+  if (a.is_true()) return truth(false);
+  if (a.is_false()) return truth(true);
+  if (a.is_app() && a.decl().decl_kind() == Z3_OP_NOT) return a.arg(0);
+  return !a;
+}
+
+Expr Terms::ite(const Expr& c, const Expr& a, const Expr& b) const {
+  if (c.is_true() || z3::eq(a, b)) return a;
+  if (c.is_false()) return b;
+  if (a.is_bool()) {
+    if (a.is_true()) return disj(c, b);
+    if (a.is_false()) return conj(neg(c), b);
+    if (b.is_true()) return disj(neg(c), a);
+    if (b.is_false()) return conj(c, a);
+  }
+  return z3::ite(c, a, b);
+}
+
+namespace {
+bool is_ite(const Expr& e) {
+  return e.is_app() && e.decl().decl_kind() == Z3_OP_ITE;
+}
+// eq(ite(c, x, y), k) = ite(c, x == k, y == k), a few levels deep: status chains fold.
+Expr eq_depth(const Terms& t, const Expr& a, const Expr& b, int depth) {
+  std::uint64_t x = 0, y = 0;
+  if (z3::eq(a, b)) return t.truth(true);
+  if (Terms::numeral(a, x) && Terms::numeral(b, y)) return t.truth(x == y);
+  if (a.is_bool() && (a.is_true() || a.is_false()) && (b.is_true() || b.is_false()))
+    return t.truth(a.is_true() == b.is_true());
+  if (depth > 0 && b.is_numeral() && is_ite(a))
+    return t.ite(a.arg(0), eq_depth(t, a.arg(1), b, depth - 1),
+                 eq_depth(t, a.arg(2), b, depth - 1));
+  if (depth > 0 && a.is_numeral() && is_ite(b)) return eq_depth(t, b, a, depth);
+  return a == b;
+}
+}  // namespace
+
+Expr Terms::eq(const Expr& a, const Expr& b) const {
+  return eq_depth(*this, a, b, 6);
+}
+
+Expr Terms::fold(const Expr& e) const {
+  if (!e.is_app()) return e;
+  for (unsigned i = 0; i < e.num_args(); ++i) {
+    Expr a = e.arg(i);
+    if (!a.is_numeral() && !a.is_true() && !a.is_false()) return e;
+  }
+  return e.simplify();
+}
+
+Expr Terms::zext32(const Expr& v) const {
+  unsigned width = v.get_sort().bv_size();
+  if (width == 32) return v;
+  std::uint64_t x = 0;
+  if (numeral(v, x)) return bv(static_cast<std::int64_t>(x), 32);
+  return z3::zext(v, 32 - width);
+}
+
+Expr Terms::narrow(const Expr& v32, unsigned width) const {
+  if (width == 32) return v32;
+  std::uint64_t x = 0;
+  if (numeral(v32, x)) return bv(static_cast<std::int64_t>(x), width);
+  return v32.extract(width - 1, 0);
+}
+
+// --- Word widths ---------------------------------------------------------------------------
+
+unsigned bits_for(std::int64_t max_value) {
+  if (max_value <= 1) return 1;
+  return std::min(32u,
+                  static_cast<unsigned>(std::bit_width(static_cast<std::uint64_t>(max_value))));
+}
+
+std::vector<std::int64_t> word_maxima(const bt::Tree& tree) {
+  std::vector<std::int64_t> maxima(tree.state_words(), -1);
+  std::fill(maxima.begin(), maxima.begin() + tree.status_words, 3);  // SKIPPED is never stored
+  for (const bt::Node& n : tree.nodes) {
+    auto m = bt::memory_maxima(n);
+    for (std::size_t j = 0; j < m.size(); ++j) {
+      auto word = static_cast<std::size_t>(n.memory) + j;
+      if (word < maxima.size()) maxima[word] = m[j];
+    }
+  }
+  return maxima;
+}
+
+std::vector<unsigned> word_widths(const bt::Tree& tree, std::string& unsupported) {
+  std::vector<unsigned> widths(tree.state_words(), 32);
+  std::fill(widths.begin(), widths.begin() + tree.status_words, 3u);
+  int offset = 0;
+  for (const bt::Node& n : tree.nodes) {
+    auto maxima = bt::memory_maxima(n);
+    if (!maxima.empty() && n.memory != tree.status_words + offset) {
+      unsupported = "the memory layout of node '" + n.path +
+                    "' is not the one pdbt's symbolic "
+                    "engine knows";
+      return widths;
+    }
+    for (std::size_t j = 0; j < maxima.size(); ++j) {
+      widths[static_cast<std::size_t>(tree.status_words + offset) + j] =
+          maxima[j] < 0 ? 32u : bits_for(maxima[j]);
+    }
+    offset += static_cast<int>(maxima.size());
+  }
+  if (offset != tree.memory_words && unsupported.empty())
+    unsupported = "the tree's memory layout is not the one pdbt's symbolic engine knows";
+  return widths;
+}
+
+// --- Encoder ---------------------------------------------------------------------------------
+
+namespace {
+// The kinds this encoder mirrors. A kind added to bt::NodeKind later is refused (the engine
+// answers `unknown`) until it is encoded here, never guessed.
+bool encodable(NodeKind kind) {
+  switch (kind) {
+    case NodeKind::Sequence:
+    case NodeKind::SequenceWithMemory:
+    case NodeKind::ReactiveSequence:
+    case NodeKind::Fallback:
+    case NodeKind::ReactiveFallback:
+    case NodeKind::Parallel:
+    case NodeKind::ParallelAll:
+    case NodeKind::IfThenElse:
+    case NodeKind::WhileDoElse:
+    case NodeKind::PipelineSequence:
+    case NodeKind::RecoveryNode:
+    case NodeKind::RoundRobin:
+    case NodeKind::Inverter:
+    case NodeKind::ForceSuccess:
+    case NodeKind::ForceFailure:
+    case NodeKind::Repeat:
+    case NodeKind::RetryUntilSuccessful:
+    case NodeKind::KeepRunningUntilFailure:
+    case NodeKind::RunOnce:
+    case NodeKind::Delay:
+    case NodeKind::Timeout:
+    case NodeKind::Precondition:
+    case NodeKind::SubTree:
+    case NodeKind::RateController:
+    case NodeKind::DistanceController:
+    case NodeKind::SpeedController:
+    case NodeKind::GoalUpdatedController:
+    case NodeKind::GoalUpdater:
+    case NodeKind::PathLongerOnApproach:
+    case NodeKind::SingleTrigger:
+    case NodeKind::BlackboardCheck:
+    case NodeKind::AlwaysSuccess:
+    case NodeKind::AlwaysFailure:
+    case NodeKind::Script:
+    case NodeKind::ScriptCondition:
+    case NodeKind::SetBlackboard:
+    case NodeKind::Sleep:
+    case NodeKind::Action:
+    case NodeKind::Condition:
+    case NodeKind::OpaqueControl:
+      return true;
+    default:
+      return false;
+  }
+}
+}  // namespace
+
+TickEncoder::TickEncoder(z3::context& ctx, const bt::Tree& tree, int atom_count, int action_count)
+    : ctx_(ctx),
+      t_(ctx),
+      tree_(tree),
+      atom_count_(atom_count),
+      action_count_(action_count),
+      error_(ctx.bool_val(false)) {
+  widths_ = word_widths(tree, unsupported_);
+  for (const bt::Node& n : tree.nodes) {
+    if (!unsupported_.empty()) break;
+    if (!encodable(n.kind)) {
+      unsupported_ = "node kind " + std::string(bt::kind_info(n.kind).name) + " ('" + n.path +
+                     "') has no symbolic encoding yet; use --engine explicit";
+      break;
+    }
+    bool loop = n.kind == NodeKind::Repeat || n.kind == NodeKind::RetryUntilSuccessful;
+    // BTCPP_format 3 loops do not yield: a whole loop runs inside one tick. Unrolled when short.
+    if (loop && n.child_count == 1 && tree.format < 4 && (n.params[0] < 0 || n.params[0] > 16)) {
+      unsupported_ = "node kind " + std::string(bt::kind_info(n.kind).name) + " ('" + n.path +
+                     "') with " + std::to_string(n.params[0]) +
+                     " cycles in a BTCPP_format 3 tree loops inside one tick; the symbolic "
+                     "engines unroll at most 16 cycles";
+    }
+  }
+}
+
+void TickEncoder::set_status(int n, const Expr& s, const Expr& g) {
+  auto i = static_cast<std::size_t>(n);
+  w_[i] = t_.ite(g, s, w_[i]);
+}
+
+Expr TickEncoder::get(std::size_t word) const {
+  return t_.zext32(w_[word]);
+}
+
+void TickEncoder::put(std::size_t word, const Expr& v32, const Expr& g) {
+  w_[word] = t_.ite(g, t_.narrow(v32, widths_[word]), w_[word]);
+}
+
+Expr TickEncoder::mem(int n, int j) const {
+  return get(mem_index(n, j));
+}
+
+void TickEncoder::set_mem(int n, int j, const Expr& v32, const Expr& g) {
+  put(mem_index(n, j), v32, g);
+}
+
+TickOutputs TickEncoder::encode(const TickInputs& in, const std::string& prefix) {
+  prefix_ = prefix;
+  in_ = &in;
+  w_ = in.words;
+  const std::size_t nodes = tree_.nodes.size();
+  returned_.assign(nodes, status(Status::Idle));
+  executing_.assign(static_cast<std::size_t>(action_count_), t_.truth(false));
+  next_facts_ = in.facts;
+  error_ = t_.truth(false);
+  pending_.clear();
+  domain_.clear();
+  oracle_.clear();
+  asks_.assign(nodes, t_.bv(0, 8));
+  instances_.assign(nodes, 0);
+  TickOutputs out(ctx_);
+  out.root = status(Status::Idle);
+  if (nodes > 0) out.root = execute(0, t_.truth(true));
+  for (const PendingVar& p : pending_) put(bb_index(p.slot), p.value, p.guard);
+  out.words = w_;
+  out.returned = returned_;
+  out.executing = executing_;
+  out.next_facts = next_facts_;
+  out.error = error_;
+  out.domain = domain_;
+  out.oracle = oracle_;
+  in_ = nullptr;
+  return out;
+}
+
+// --- executeTick / haltNode ------------------------------------------------------------------
+
+Expr TickEncoder::execute(int n, const Expr& g) {
+  if (g.is_false()) return status(Status::Failure);  // never reached: any value will do
+  Expr prev = st(n);
+  Expr decided = t_.truth(false);
+  Expr pre = check_pre(n, prev, g, decided);
+  Expr tick_guard = t_.conj(g, t_.neg(decided));
+  Expr s = tick_kind(n, prev, tick_guard);
+  Expr idle = is(s, Status::Idle);
+  fail(t_.conj(tick_guard, idle));  // a node returned IDLE: BT.CPP throws
+  s = t_.ite(idle, status(Status::Failure), s);
+  s = t_.ite(decided, pre, s);
+  check_post(n, s, g);
+  set_status(n, s, t_.conj(g, t_.neg(is(s, Status::Skipped))));
+  const bt::Node& nd = node(n);
+  auto cat = bt::kind_info(nd.kind).category;
+  if ((cat == bt::NodeCategory::Decorator || cat == bt::NodeCategory::SubTree) &&
+      nd.child_count == 1) {
+    int c = child(n, 0);
+    set_status(c, Status::Idle, t_.conj(g, completed(st(c))));
+  }
+  auto i = static_cast<std::size_t>(n);
+  returned_[i] = t_.ite(g, s, returned_[i]);
+  return s;
+}
+
+Expr TickEncoder::check_pre(int n, const Expr& prev, const Expr& g, Expr& decided) {
+  Expr result = status(Status::Failure);
+  const auto& pre = node(n).pre;
+  const Expr idle_like = t_.disj(is(prev, Status::Idle), is(prev, Status::Skipped));
+  const Expr running = is(prev, Status::Running);
+  for (int i = 0; i < 4; ++i) {
+    int script = pre[static_cast<std::size_t>(i)];
+    if (script < 0) continue;
+    Expr open = t_.conj(g, t_.neg(decided));
+    Expr checked = t_.conj(open, idle_like);
+    Expr while_running = i == bt::kWhile ? t_.conj(open, running) : t_.truth(false);
+    Expr holds = t_.neg(t_.eq(run_script(script, t_.disj(checked, while_running)), i32(0)));
+    Expr fires = t_.truth(false);
+    Status outcome = Status::Skipped;
+    switch (i) {
+      case bt::kFailureIf:
+        fires = t_.conj(checked, holds);
+        outcome = Status::Failure;
+        break;
+      case bt::kSuccessIf:
+        fires = t_.conj(checked, holds);
+        outcome = Status::Success;
+        break;
+      case bt::kSkipIf:
+        fires = t_.conj(checked, holds);
+        break;
+      default: {
+        fires = t_.conj(checked, t_.neg(holds));
+        Expr halts = t_.conj(while_running, t_.neg(holds));
+        halt_node(n, halts);
+        fires = t_.disj(fires, halts);
+      }
+    }
+    ret(result, fires, status(outcome));
+    decided = t_.disj(decided, fires);
+  }
+  return result;
+}
+
+void TickEncoder::check_post(int n, const Expr& s, const Expr& g) {
+  const auto& post = node(n).post;
+  if (post[bt::kOnSuccess] >= 0)
+    run_script(post[bt::kOnSuccess], t_.conj(g, is(s, Status::Success)));
+  if (post[bt::kOnFailure] >= 0)
+    run_script(post[bt::kOnFailure], t_.conj(g, is(s, Status::Failure)));
+  if (post[bt::kPost] >= 0) run_script(post[bt::kPost], t_.conj(g, completed(s)));
+}
+
+Expr TickEncoder::tick_kind(int n, const Expr& prev, const Expr& g) {
+  if (g.is_false()) return status(Status::Failure);
+  switch (bt::kind_info(node(n).kind).category) {
+    case bt::NodeCategory::Control:
+      return node(n).kind == NodeKind::OpaqueControl ? tick_leaf(n, prev, g)
+                                                     : tick_control(n, prev, g);
+    case bt::NodeCategory::Decorator:
+    case bt::NodeCategory::SubTree:
+      return node(n).child_count == 0 ? tick_leaf(n, prev, g) : tick_decorator(n, prev, g);
+    default:
+      return tick_leaf(n, prev, g);
+  }
+}
+
+void TickEncoder::halt_node(int n, const Expr& g) {
+  if (g.is_false()) return;
+  reset_children(n, g);
+  halt_memory(n, g);
+  set_status(n, Status::Idle, g);
+  const bt::Node& nd = node(n);
+  if (nd.post[bt::kOnHalted] >= 0) run_script(nd.post[bt::kOnHalted], g);
+}
+
+void TickEncoder::reset(int n, const Expr& g) {
+  if (g.is_false()) return;
+  halt_node(n, t_.conj(g, is(st(n), Status::Running)));
+  set_status(n, Status::Idle, g);
+}
+
+void TickEncoder::reset_children(int n, const Expr& g) {
+  reset_children_from(n, 0, g);
+}
+
+void TickEncoder::reset_children_from(int n, int first, const Expr& g) {
+  if (g.is_false()) return;
+  for (int i = first; i < node(n).child_count; ++i) reset(child(n, i), g);
+}
+
+void TickEncoder::halt_memory(int n, const Expr& g) {
+  const bt::Node& nd = node(n);
+  if (!bt::halt_clears_memory(nd.kind)) return;
+  for (std::size_t j = 0; j < bt::memory_maxima(nd).size(); ++j)
+    set_mem(n, static_cast<int>(j), 0, g);
+}
+
+// --- Oracle questions ------------------------------------------------------------------------
+
+namespace {
+// The answer of the k-th question of a node: the variable selected by the node's ask count.
+Expr select_answer(const Terms& t, const Expr& asks, const std::vector<Expr>& vars) {
+  Expr answer = vars.back();
+  for (std::size_t k = vars.size() - 1; k-- > 0;)
+    answer = t.ite(t.eq(asks, t.bv(static_cast<std::int64_t>(k), 8)), vars[k], answer);
+  return answer;
+}
+}  // namespace
+
+Expr TickEncoder::question(OracleVar v, const Expr& g) {
+  auto i = static_cast<std::size_t>(v.node);
+  oracle_.push_back(v);
+  std::vector<Expr> vars;
+  for (const OracleVar& o : oracle_) {
+    if (o.node == v.node) vars.push_back(o.var);
+  }
+  Expr answer = select_answer(t_, asks_[i], vars);
+  asks_[i] = t_.ite(g, t_.fold(asks_[i] + 1), asks_[i]);
+  return answer;
+}
+
+Expr TickEncoder::leaf_outcome(int n, std::uint8_t allowed, const Expr& g) {
+  OracleVar v(ctx_);
+  v.node = n;
+  v.occurrence = instances_[static_cast<std::size_t>(n)]++;
+  v.allowed = allowed;
+  std::string name = prefix_ + "leaf" + std::to_string(n) + "_" + std::to_string(v.occurrence);
+  v.var = ctx_.bv_const(name.c_str(), 3);
+  Expr in_domain = t_.truth(false);
+  for (Status s : {Status::Running, Status::Success, Status::Failure}) {
+    if (bt::contains(allowed, s)) in_domain = t_.disj(in_domain, v.var == status(s));
+  }
+  domain_.push_back(in_domain);
+  return question(v, g);
+}
+
+Expr TickEncoder::gate_open(int n, const Expr& g) {
+  OracleVar v(ctx_);
+  v.node = n;
+  v.occurrence = instances_[static_cast<std::size_t>(n)]++;
+  v.gate = true;
+  std::string name = prefix_ + "gate" + std::to_string(n) + "_" + std::to_string(v.occurrence);
+  v.var = ctx_.bool_const(name.c_str());
+  return question(v, g);
+}
+
+// --- Scripts ---------------------------------------------------------------------------------
+
+namespace {
+struct ScriptRun {
+  const Terms& t;
+  const std::vector<bt::ScriptOp>& code;
+  const std::vector<Expr>& facts;
+  std::function<Expr(int)> load;
+  std::function<void(int, const Expr&, const Expr&)> store;
+
+  Expr boolean(const Expr& c) const { return t.ite(c, t.bv(1, 32), t.bv(0, 32)); }
+
+  // Runs code[begin, end) on `stack`; forward jumps of && / || become if-then-else terms.
+  void range(std::size_t begin, std::size_t end, std::vector<Expr>& stack, const Expr& g) const {
+    using Op = bt::ScriptOpCode;
+    for (std::size_t pc = begin; pc < end; ++pc) {
+      const bt::ScriptOp op = code[pc];
+      switch (op.code) {
+        case Op::Const:
+          stack.push_back(t.bv(op.arg, 32));
+          break;
+        case Op::Load:
+          stack.push_back(load(op.arg));
+          break;
+        case Op::LoadFact: {
+          auto a = static_cast<std::size_t>(op.arg);
+          stack.push_back(a < facts.size() ? boolean(facts[a]) : t.bv(0, 32));
+          break;
+        }
+        case Op::Store:
+          store(op.arg, stack.back(), g);
+          break;
+        case Op::Pop:
+          stack.pop_back();
+          break;
+        case Op::Not:
+          stack.back() = boolean(t.eq(stack.back(), t.bv(0, 32)));
+          break;
+        case Op::Neg:
+          stack.back() = t.fold(-stack.back());
+          break;
+        case Op::AndJump:
+        case Op::OrJump: {
+          Expr c = stack.back();
+          stack.pop_back();
+          auto target = static_cast<std::size_t>(op.arg);
+          Expr zero = t.eq(c, t.bv(0, 32));
+          bool is_and = op.code == Op::AndJump;
+          range(pc + 1, target, stack, t.conj(g, is_and ? t.neg(zero) : zero));
+          Expr r = stack.back();
+          stack.pop_back();
+          stack.push_back(t.ite(is_and ? zero : t.neg(zero), c, r));
+          pc = target - 1;
+          break;
+        }
+        default: {
+          Expr b = stack.back();
+          stack.pop_back();
+          Expr a = stack.back();
+          stack.back() = binary(op.code, a, b);
+        }
+      }
+    }
+  }
+
+  Expr binary(bt::ScriptOpCode opcode, const Expr& a, const Expr& b) const {
+    using Op = bt::ScriptOpCode;
+    switch (opcode) {
+      case Op::Add:
+        return t.fold(a + b);
+      case Op::Sub:
+        return t.fold(a - b);
+      case Op::Mul:
+        return t.fold(a * b);
+      case Op::Div: {
+        Expr undefined = t.disj(t.eq(b, t.bv(0, 32)),
+                                t.conj(t.eq(a, t.bv(INT32_MIN, 32)), t.eq(b, t.bv(-1, 32))));
+        return t.ite(undefined, t.bv(0, 32), t.fold(a / b));
+      }
+      case Op::Eq:
+        return boolean(t.eq(a, b));
+      case Op::Ne:
+        return boolean(t.neg(t.eq(a, b)));
+      case Op::Lt:
+        return boolean(t.fold(a < b));
+      case Op::Le:
+        return boolean(t.fold(a <= b));
+      case Op::Gt:
+        return boolean(t.fold(a > b));
+      case Op::Ge:
+        return boolean(t.fold(a >= b));
+      default:
+        return a;
+    }
+  }
+};
+}  // namespace
+
+Expr TickEncoder::run_script(int script, const Expr& g) {
+  const bt::Script& s = tree_.scripts[static_cast<std::size_t>(script)];
+  ScriptRun run{
+      t_, s.code, in_->facts, [this](int slot) { return get(bb_index(slot)); },
+      [this](int slot, const Expr& v, const Expr& guard) { put(bb_index(slot), v, guard); }};
+  std::vector<Expr> stack;
+  run.range(0, s.code.size(), stack, g);
+  return stack.empty() ? i32(0) : stack.back();
+}
+
+// --- Leaves ----------------------------------------------------------------------------------
+
+Expr TickEncoder::bound_leaf(int n, const Expr& prev, const Expr& g) {
+  const bt::LeafBehavior& leaf = node(n).leaf;
+  const auto action = static_cast<std::size_t>(leaf.performs);
+  const bool acts = leaf.performs >= 0 && leaf.performs < action_count_;
+  Expr blocked = t_.truth(false);
+  if (acts && leaf.gated) {
+    blocked = t_.conj(g, in_->blocked[action]);
+    halt_node(n, t_.conj(blocked, is(prev, Status::Running)));
+  }
+  Expr go = t_.conj(g, t_.neg(blocked));
+  Expr s = status(Status::Failure);
+  if (leaf.reads >= 0) {
+    if (leaf.reads < atom_count_)
+      s = t_.ite(in_->facts[static_cast<std::size_t>(leaf.reads)], status(Status::Success),
+                 status(Status::Failure));
+  } else if (leaf.outcomes == bt::mask_of(Status::Running)) {
+    s = status(Status::Running);
+  } else if (leaf.outcomes == bt::mask_of(Status::Success)) {
+    s = status(Status::Success);
+  } else if (leaf.outcomes == bt::mask_of(Status::Failure)) {
+    s = status(Status::Failure);
+  } else if (!go.is_false()) {
+    s = leaf_outcome(n, leaf.outcomes, go);
+  }
+  if (acts) {
+    Expr runs = t_.conj(go, t_.disj(is(s, Status::Running), is(s, Status::Success)));
+    executing_[action] = t_.disj(executing_[action], runs);
+  }
+  Expr succeeded = t_.conj(go, is(s, Status::Success));
+  for (const bt::Effect& e : leaf.effects) {
+    if (e.target == bt::Effect::Atom) {
+      if (e.index >= 0 && e.index < atom_count_) {
+        auto a = static_cast<std::size_t>(e.index);
+        next_facts_[a] = t_.ite(succeeded, t_.truth(e.value != 0), next_facts_[a]);
+      }
+    } else {
+      pending_.push_back({e.index, i32(e.value), succeeded});
+    }
+  }
+  return t_.ite(blocked, status(Status::Failure), s);
+}
+
+Expr TickEncoder::tick_sleep(int n, const Expr& g) {
+  const int ticks = node(n).params[0];
+  advance_timer(n, ticks, g);
+  Expr waiting = t_.fold(mem(n, 1) < i32(ticks));
+  set_mem(n, 0, 0, t_.conj(g, t_.neg(waiting)));
+  return t_.ite(waiting, status(Status::Running), status(Status::Success));
+}
+
+Expr TickEncoder::tick_leaf(int n, const Expr& prev, const Expr& g) {
+  const bt::Node& nd = node(n);
+  switch (nd.kind) {
+    case NodeKind::AlwaysSuccess:
+      return status(Status::Success);
+    case NodeKind::AlwaysFailure:
+      return status(Status::Failure);
+    case NodeKind::Script:
+      if (nd.params[0] >= 0) run_script(nd.params[0], g);
+      return status(Status::Success);
+    case NodeKind::ScriptCondition:
+      if (nd.params[0] < 0) return status(Status::Failure);
+      return t_.ite(t_.eq(run_script(nd.params[0], g), i32(0)), status(Status::Failure),
+                    status(Status::Success));
+    case NodeKind::SetBlackboard: {
+      Expr value = nd.params[1] ? get(bb_index(nd.params[2])) : i32(nd.params[2]);
+      put(bb_index(nd.params[0]), value, g);
+      return status(Status::Success);
+    }
+    case NodeKind::Sleep:
+      return tick_sleep(n, g);
+    default:
+      return bound_leaf(n, prev, g);
+  }
+}
+
+}  // namespace pdbt::mc::symbolic

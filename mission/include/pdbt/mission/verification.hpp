@@ -1,0 +1,50 @@
+#pragma once
+// `pdbt verify`: the model checking of a mission's properties with a chosen engine, and its
+// rendering as JSON and text (docs/verification.md, docs/cli.md). Nothing here prints.
+#include <cstdint>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "pdbt/bt/mission.hpp"
+#include "pdbt/bt/property.hpp"
+#include "pdbt/logic/diagnostic.hpp"
+#include "pdbt/mc/result.hpp"
+#include "pdbt/mission/outcome.hpp"
+
+namespace pdbt::mission {
+
+enum class Engine { Explicit, Bmc, KInduction };
+
+struct VerifyOptions {
+  Engine engine = Engine::Explicit;
+  int depth = 0;                          // bound in ticks; 0: unbounded
+  std::uint64_t max_states = 50'000'000;  // explicit engine: beyond it, unknown
+  std::uint64_t max_memory_mb = 4096;     // explicit engine: beyond it, unknown
+};
+
+/// Builds the mission's model and checks every property. A model that cannot be built gives its
+/// diagnostics (located in `mission_file`) and no value. A `no-reachable-conflict` that holds
+/// although the policy checker finds unresolved conflicts gets a message saying so.
+logic::Result<mc::McResult> verify_mission(const bt::LoadedMission& mission,
+                                           const bt::PropertySet& properties,
+                                           const std::string& mission_file,
+                                           const VerifyOptions& options);
+
+/// Violated if any property is, else unknown if any is, else holds.
+Outcome outcome_of(const mc::McResult& result);
+
+/// The first violated property's counterexample, if any.
+const mc::PropertyResult* first_counterexample(const mc::McResult& result);
+
+/// { "mission", "properties": [ { name, form, property, verdict, bound, message, trace } ],
+///   "stats": { engine, states, ..., passes: [...] } }
+nlohmann::json verification_json(const bt::LoadedMission& mission,
+                                 const bt::PropertySet& properties, const std::string& mission_file,
+                                 const mc::McResult& result);
+
+/// One line per property, the search statistics, and every counterexample and witness in words.
+std::string verification_text(const bt::LoadedMission& mission, const bt::PropertySet& properties,
+                              const std::string& mission_file, const mc::McResult& result);
+
+}  // namespace pdbt::mission

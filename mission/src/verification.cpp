@@ -1,0 +1,87 @@
+// Running `pdbt verify`'s model checking (verification.hpp).
+#include "pdbt/mission/verification.hpp"
+
+#include "pdbt/mc/explicit.hpp"
+#include "pdbt/mc/model.hpp"
+#include "pdbt/mc/symbolic.hpp"
+#include "pdbt/policy/checker.hpp"
+
+namespace pdbt::mission {
+namespace {
+
+// A conflict the static checker finds but no run reaches deserves a sentence.
+std::string static_conflict_note(const logic::PolicySet& policies, const mc::PropertyResult& r) {
+  if (r.verdict != mc::Verdict::Holds || r.bound) return "";
+  policy::CheckOptions options;
+  options.timeout_ms = 10000;
+  options.findings = false;
+  policy::CheckResult check = policy::check(policies, options);
+  std::size_t unresolved = 0;
+  for (const auto& c : check.conflicts) unresolved += !c.overridden;
+  if (unresolved == 0) return "";
+  return "the policies have " + std::to_string(unresolved) +
+         " unresolved conflict(s) (pdbt check), but no run of this mission reaches one";
+}
+
+mc::McResult run_engine(const mc::McModel& model, const VerifyOptions& options) {
+  switch (options.engine) {
+    case Engine::Bmc:
+    case Engine::KInduction: {
+      mc::SymbolicOptions symbolic;
+      symbolic.engine =
+          options.engine == Engine::KInduction ? mc::SymbolicEngine::Kind : mc::SymbolicEngine::Bmc;
+      if (options.depth > 0) symbolic.depth = options.depth;
+      return mc::verify_symbolic(model, symbolic);
+    }
+    case Engine::Explicit:
+      break;
+  }
+  mc::ExplicitOptions explicit_options;
+  explicit_options.max_states = options.max_states;
+  explicit_options.max_memory_mb = options.max_memory_mb;
+  explicit_options.max_depth = options.depth;
+  return mc::check_explicit(model, explicit_options);
+}
+
+}  // namespace
+
+logic::Result<mc::McResult> verify_mission(const bt::LoadedMission& mission,
+                                           const bt::PropertySet& properties,
+                                           const std::string& mission_file,
+                                           const VerifyOptions& options) {
+  logic::Result<mc::McResult> out;
+  auto model = mc::McModel::create(mc::spec_of(mission, properties));
+  if (!model.ok()) {
+    for (auto d : model.diagnostics) {
+      d.location.file = mission_file;
+      out.diagnostics.push_back(std::move(d));
+    }
+    return out;
+  }
+  mc::McResult result = run_engine(**model.value, options);
+  for (std::size_t i = 0; i < result.properties.size(); ++i) {
+    if (properties.properties[i].builtin != bt::BuiltinProperty::NoReachableConflict) continue;
+    std::string note = static_conflict_note(mission.policies, result.properties[i]);
+    if (!note.empty()) result.properties[i].message = note;
+  }
+  out.value = std::move(result);
+  return out;
+}
+
+Outcome outcome_of(const mc::McResult& result) {
+  Outcome outcome = Outcome::Holds;
+  for (const auto& r : result.properties) {
+    if (r.verdict == mc::Verdict::Violated) outcome = worst(outcome, Outcome::Violated);
+    if (r.verdict == mc::Verdict::Unknown) outcome = worst(outcome, Outcome::Unknown);
+  }
+  return outcome;
+}
+
+const mc::PropertyResult* first_counterexample(const mc::McResult& result) {
+  for (const auto& r : result.properties) {
+    if (r.verdict == mc::Verdict::Violated && r.trace) return &r;
+  }
+  return nullptr;
+}
+
+}  // namespace pdbt::mission

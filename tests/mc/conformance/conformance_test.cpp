@@ -1,0 +1,166 @@
+// The conformance checker on scripted runs (bt/ run_mission) and simulated runs (sim/), against
+// the right mission and against missions whose bindings are deliberately wrong.
+#include "pdbt/mc/conformance.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "pdbt/bt/run_script.hpp"
+#include "pdbt/sim/sim_mission.hpp"
+
+namespace pdbt::mc {
+namespace {
+
+const std::string kHouse = std::string(PDBT_SOURCE_DIR) + "/specs/house_search/";
+
+std::string read(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+bt::LoadedMission load(const std::string& path) {
+  auto m = bt::load_mission(path);
+  if (!m.ok()) ADD_FAILURE() << logic::format(m.diagnostics.front());
+  return std::move(*m.value);
+}
+
+// The house mission with `edit` applied to its JSON (paths made absolute), written next to the
+// build so that it loads like any mission.
+bt::LoadedMission house_variant(const std::string& name,
+                                const std::function<void(nlohmann::json&)>& edit) {
+  nlohmann::json j = nlohmann::json::parse(read(kHouse + "mission.json"));
+  for (const char* key : {"policies", "tree", "world"}) j[key] = kHouse + j[key].get<std::string>();
+  edit(j);
+  std::string path = std::string(PDBT_BINARY_DIR) + "/conformance_" + name + ".json";
+  std::ofstream(path) << j.dump(1);
+  return load(path);
+}
+
+bt::Trace scripted(const bt::LoadedMission& mission, const std::string& script) {
+  auto s = bt::load_run_script_file(kHouse + "scripts/" + script, mission);
+  if (!s.ok()) ADD_FAILURE() << logic::format(s.diagnostics.front());
+  return bt::run_mission(mission, **s.value);
+}
+
+const ConformanceDeviation* find(const ConformanceResult& r, const std::string& field) {
+  for (const auto& d : r.deviations) {
+    if (d.field == field) return &d;
+  }
+  return nullptr;
+}
+
+TEST(Conformance, ScriptedRunsOfTheMissionConform) {
+  bt::LoadedMission house = load(kHouse + "mission.json");
+  for (const char* script : {"boobytrap.json", "front_door.json"}) {
+    bt::Trace run = scripted(house, script);
+    ConformanceResult r = check_conformance(house, run);
+    EXPECT_TRUE(r.conforms()) << script << ": " << describe(r.deviations.front());
+    EXPECT_EQ(r.ticks_checked, static_cast<int>(run.ticks.size()));
+    EXPECT_FALSE(r.stopped);
+  }
+}
+
+TEST(Conformance, OutcomeOutsideTheBindingIsReportedAtItsTick) {
+  bt::LoadedMission house = load(kHouse + "mission.json");
+  bt::Trace run = scripted(house, "boobytrap.json");  // MoveTowardsFrontDoor RUNNING at tick 1
+  bt::LoadedMission wrong = house_variant("no_running_move", [](nlohmann::json& j) {
+    j["bindings"]["MoveTowardsLocation"]["outcomes"] = {"SUCCESS", "FAILURE"};
+  });
+  ConformanceResult r = check_conformance(wrong, run);
+  ASSERT_FALSE(r.conforms());
+  const ConformanceDeviation& d = r.deviations.front();
+  EXPECT_EQ(d.field, "outcome");
+  EXPECT_EQ(d.tick, 1);
+  EXPECT_NE(d.node.find("MoveTowardsFrontDoor"), std::string::npos) << d.node;
+  EXPECT_EQ(d.actual, "RUNNING");
+  EXPECT_TRUE(r.stopped);
+  EXPECT_EQ(r.ticks_checked, 1);
+}
+
+TEST(Conformance, MissingEffectIsReportedWhereTheLeafSucceeds) {
+  bt::LoadedMission house = load(kHouse + "mission.json");
+  bt::Trace run = scripted(house, "boobytrap.json");  // reaches the front door at tick 2
+  bt::LoadedMission wrong = house_variant("no_location_effect", [](nlohmann::json& j) {
+    j["bindings"]["MoveTowardsLocation"].erase("effects");
+  });
+  ConformanceResult r = check_conformance(wrong, run);
+  ASSERT_FALSE(r.conforms());
+  const ConformanceDeviation& d = r.deviations.front();
+  EXPECT_EQ(d.field, "variables") << describe(d);
+  EXPECT_EQ(d.tick, 2);
+  EXPECT_EQ(d.expected, "[location=StartPoint]");
+  EXPECT_EQ(d.actual, "[location=FrontDoor]");
+}
+
+TEST(Conformance, FactsAgainstTheirDynamicsAreReportedAndCheckingGoesOn) {
+  bt::LoadedMission house = load(kHouse + "mission.json");
+  bt::Trace run = scripted(house, "boobytrap.json");
+  run.ticks[2].facts.push_back("Stairs");   // dynamics never
+  run.ticks[3].orders.push_back("Weapon");  // a fact listed as an order, and not closed under
+                                            // Weapon -> DangerousObject
+  ConformanceResult r = check_conformance(house, run);
+  std::string all;
+  for (const auto& d : r.deviations) all += describe(d) + "\n";
+  ASSERT_EQ(r.deviations.size(), 3u) << all;
+  EXPECT_EQ(r.deviations[0].field, "dynamics");
+  EXPECT_EQ(r.deviations[0].tick, 3);
+  EXPECT_EQ(r.deviations[1].field, "orders");
+  EXPECT_EQ(r.deviations[1].tick, 4);
+  EXPECT_EQ(r.deviations[2].field, "situation");
+  EXPECT_EQ(r.deviations[2].tick, 4);
+  EXPECT_FALSE(r.stopped);
+  EXPECT_EQ(r.ticks_checked, static_cast<int>(run.ticks.size()));
+}
+
+TEST(Conformance, StatusesThatAreNotTheEvaluatorsAreReported) {
+  bt::LoadedMission house = load(kHouse + "mission.json");
+  bt::Trace run = scripted(house, "boobytrap.json");
+  for (auto& [action, status] : run.ticks[0].statuses) {
+    if (action == "move") status = "forbidden";
+  }
+  ConformanceResult r = check_conformance(house, run);
+  ASSERT_NE(find(r, "statuses"), nullptr);
+  EXPECT_EQ(find(r, "statuses")->tick, 1);
+}
+
+TEST(Conformance, ARunGoingOnAfterTheRootEndedIsReported) {
+  bt::LoadedMission house = load(kHouse + "mission.json");
+  bt::Trace run = scripted(house, "boobytrap.json");
+  ASSERT_TRUE(bt::is_completed(run.ticks.back().root));
+  run.ticks.push_back(run.ticks.back());
+  run.ticks.back().tick += 1;
+  ConformanceResult r = check_conformance(house, run);
+  ASSERT_NE(find(r, "length"), nullptr);
+  EXPECT_EQ(find(r, "length")->tick, static_cast<int>(run.ticks.size()) - 1);
+}
+
+TEST(Conformance, AnotherTreesRunIsRejectedByItsNodeTable) {
+  bt::LoadedMission house = load(kHouse + "mission.json");
+  bt::Trace run = scripted(house, "boobytrap.json");
+  run.nodes[5].path = "Elsewhere/Node";
+  ConformanceResult r = check_conformance(house, run);
+  ASSERT_EQ(r.deviations.size(), 1u);
+  EXPECT_EQ(r.deviations[0].field, "node-table");
+  EXPECT_EQ(r.ticks_checked, 0);
+}
+
+// The simulation's own runs of the house search are steps of its model (the bindings and the
+// environment dynamics describe what the physics world does).
+TEST(Conformance, SimulatedHouseSearchRunsConform) {
+  auto mission = sim::load_sim_mission(kHouse + "mission.json");
+  ASSERT_TRUE(mission.ok()) << logic::format(mission.diagnostics.front());
+  for (std::uint64_t seed : {42u}) {
+    sim::Simulation simulation((*mission.value)->model(), (*mission.value)->config(seed));
+    sim::SimResult run = simulation.run();
+    ConformanceResult r = check_conformance((*mission.value)->loaded, run.trace);
+    EXPECT_TRUE(r.conforms()) << "seed " << seed << ": " << describe(r.deviations.front());
+    EXPECT_EQ(r.ticks_checked, run.summary.ticks);
+  }
+}
+
+}  // namespace
+}  // namespace pdbt::mc

@@ -1,0 +1,225 @@
+// All engines give the same verdicts on generated missions: a brute-force reference (BFS over
+// the executor's ticks for every environment choice and oracle answer, written here
+// independently of McModel), the explicit engine, BMC to a depth covering the reference's
+// diameter, and k-induction. Shortest counterexamples have the same length everywhere; every
+// symbolic trace was replayed through the executor by the engine itself.
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "pdbt/bt/property_monitor.hpp"
+#include "pdbt/mc/explicit.hpp"
+#include "pdbt/mc/symbolic.hpp"
+#include "random_models.hpp"
+
+namespace pdbt::symbolic_test {
+namespace {
+
+using mc::Verdict;
+
+struct RandomMission {
+  RandomModel model;
+  bt::PropertySet properties;
+  mc::McSpec spec;
+};
+
+bool random_mission(std::mt19937& rng, RandomMission& m, std::string& why) {
+  ModelShape shape;
+  shape.atoms = 2 + static_cast<int>(rng() % 2);
+  shape.actions = 2;
+  shape.policies = 2 + static_cast<int>(rng() % 2);
+  shape.max_depth = 2;
+  shape.scripts = false;
+  shape.bounded = true;
+  if (!random_model(rng, shape, m.model, why)) return false;
+  const logic::PolicySet& set = *m.model.policies;
+  bt::PropertyScope scope;
+  scope.policies = &set;
+  scope.tree = &m.model.tree;
+  std::vector<bt::PropertySource> sources;
+  auto add = [&](const char* name, bt::PropertyForm form, std::string f, std::string q = "",
+                 int within = 0) {
+    bt::PropertySource s;
+    s.name = name;
+    s.form = form;
+    s.formula = std::move(f);
+    s.response = std::move(q);
+    s.within = within;
+    sources.push_back(s);
+  };
+  std::string a = "a" + std::to_string(rng() % set.atoms.size());
+  add("never-x0-when", bt::PropertyForm::Always, "!(" + a + " & executing(x0))");
+  add("root-succeeds", bt::PropertyForm::Reachable, "status(root) == SUCCESS");
+  add("x1-while-forbidden", bt::PropertyForm::Reachable, "executing(x1) & forbidden(x1)");
+  add("answer", bt::PropertyForm::Respond, "a0", "executing(x1) | !a0",
+      static_cast<int>(rng() % 3));
+  add("late", bt::PropertyForm::Always, "ticks <= 3 | status(root) != RUNNING");
+  bt::BuiltinSelection builtins;
+  builtins.obligation_deadline = 1 + static_cast<int>(rng() % 2);
+  auto props = bt::compile_properties(sources, scope, builtins);
+  if (!props.ok()) {
+    why = "properties do not compile";
+    for (const auto& d : props.diagnostics) why += "\n" + logic::format(d);
+    return false;
+  }
+  m.properties = *props.value;
+  m.spec.tree = &m.model.tree;
+  m.spec.policies = &set;
+  m.spec.properties = &m.properties;
+  m.spec.repeat = rng() % 3 == 0;
+  for (std::size_t i = 0; i < set.atoms.size(); ++i)
+    m.spec.dynamics.push_back(static_cast<mc::Dynamics>(rng() % 5));
+  return true;
+}
+
+// --- The brute-force reference ------------------------------------------------------------
+
+struct Reference {
+  bool complete = true;
+  int diameter = 0;             // ticks of the longest shortest path to a state
+  std::vector<int> first_tick;  // per property: first tick it is hit (violated / witnessed), 0
+};
+
+Reference brute_force(const RandomMission& m, std::size_t max_states) {
+  const mc::McSpec& spec = m.spec;
+  const logic::PolicySet& set = *spec.policies;
+  const auto& props = spec.properties->properties;
+  bt::Executor executor(*spec.tree, static_cast<int>(set.actions.size()));
+  logic::Evaluator evaluator(set);
+  const int tick_cap = 4;  // "ticks <= 3" is the largest constant
+  struct Node {
+    bt::TreeState tree;
+    std::vector<bool> stored;  // per atom, after the last tick's effects
+    bt::MonitorState monitor;
+    int tick = 0;
+    auto key() const { return std::make_tuple(tree.words, stored, monitor.counters, tick); }
+  };
+  Reference ref;
+  ref.first_tick.assign(props.size(), 0);
+  std::map<decltype(Node{}.key()), int> seen;
+  Node init{bt::initial_state(*spec.tree), std::vector<bool>(set.atoms.size()),
+            bt::initial_monitor_state(*spec.properties), 0};
+  std::vector<Node> frontier{init};
+  seen[init.key()] = 0;
+  for (int depth = 0; !frontier.empty(); ++depth) {
+    std::vector<Node> next_frontier;
+    for (const Node& n : frontier) {
+      for (std::uint32_t v = 0; v < (1u << set.atoms.size()); ++v) {
+        logic::Valuation facts(set.atoms.size());
+        bool allowed = true;
+        for (std::size_t a = 0; a < facts.size(); ++a) {
+          facts[a] = (v >> a) & 1;
+          bool first = n.tick == 0, stored = n.stored[a];
+          switch (spec.dynamics[a]) {
+            case mc::Dynamics::Sticky:
+              allowed = allowed && (first || !stored || facts[a]);
+              break;
+            case mc::Dynamics::Fixed:
+              allowed = allowed && (first || facts[a] == stored);
+              break;
+            case mc::Dynamics::Never:
+              allowed = allowed && (first ? !facts[a] : facts[a] == stored);
+              break;
+            default:
+              break;
+          }
+        }
+        if (!allowed || !evaluator.is_situation(facts)) continue;
+        logic::Evaluation eval = evaluator.evaluate(facts);
+        bt::for_each_successor(
+            executor, n.tree, &facts, &eval.status,
+            [&](const bt::TreeState& next, const bt::TickResult& r,
+                const std::vector<bt::OracleChoice>&) {
+              std::vector<bool> executing(set.actions.size());
+              for (std::size_t x = 0; x < executing.size(); ++x) executing[x] = r.executing[x];
+              bt::TickView view;
+              view.tick = std::min(n.tick + 1, tick_cap);
+              view.facts = &facts;
+              view.statuses = &eval.status;
+              view.any_conflict = !eval.unresolved.empty();
+              view.executing = &executing;
+              view.node_status = r.returned.data();
+              view.blackboard =
+                  next.words.data() + spec.tree->status_words + spec.tree->memory_words;
+              view.tick_ended = r.ok();
+              bool last = !r.ok() || (!spec.repeat && bt::is_completed(r.root));
+              Node succ{next, {}, n.monitor, view.tick};
+              bt::MonitorResult outcomes;
+              bt::monitor_tick(*spec.properties, view, last, succ.monitor, outcomes);
+              for (std::size_t p = 0; p < props.size(); ++p) {
+                if (outcomes.outcomes[p] != bt::TickOutcome::None && ref.first_tick[p] == 0)
+                  ref.first_tick[p] = depth + 1;
+              }
+              if (last) return true;
+              succ.stored = r.next_facts;
+              if (seen.emplace(succ.key(), depth + 1).second) next_frontier.push_back(succ);
+              return true;
+            });
+      }
+    }
+    if (!next_frontier.empty()) ref.diameter = depth + 1;
+    frontier = std::move(next_frontier);
+    if (seen.size() > max_states) {
+      ref.complete = false;
+      break;
+    }
+  }
+  return ref;
+}
+
+// --- Comparison -------------------------------------------------------------------------------
+
+// The verdict the reference implies, and the tick a trace must have (0: no trace).
+std::pair<Verdict, int> expected(const bt::Property& p, const Reference& ref, std::size_t i) {
+  int t = ref.first_tick[i];
+  if (p.form == bt::PropertyForm::Reachable) return {t ? Verdict::Holds : Verdict::Violated, t};
+  return {t ? Verdict::Violated : Verdict::Holds, t};
+}
+
+void expect_agrees(const char* engine, const RandomMission& m, const Reference& ref,
+                   const mc::McResult& result, int* proved = nullptr) {
+  const auto& props = m.properties.properties;
+  ASSERT_EQ(result.properties.size(), props.size());
+  for (std::size_t i = 0; i < props.size(); ++i) {
+    const mc::PropertyResult& r = result.properties[i];
+    auto [verdict, tick] = expected(props[i], ref, i);
+    SCOPED_TRACE(std::string(engine) + " on '" + props[i].name + "': " + r.message + "\n" +
+                 m.model.xml + "\n" + m.model.policy);
+    ASSERT_EQ(mc::to_string(r.verdict), mc::to_string(verdict));
+    if (tick) {
+      ASSERT_TRUE(r.trace.has_value());
+      EXPECT_EQ(static_cast<int>(r.trace->steps.size()), tick) << "not a shortest trace";
+    }
+    if (proved && !r.bound) ++*proved;
+  }
+}
+
+TEST(SymbolicEngines, AgreeWithBruteForceAndExplicitOnGeneratedMissions) {
+  std::mt19937 rng(5);
+  int missions = 0, proved = 0, properties = 0;
+  for (int attempt = 0; missions < 200 && attempt < 400 && !HasFailure(); ++attempt) {
+    RandomMission m;
+    std::string why;
+    ASSERT_TRUE(random_mission(rng, m, why)) << why;
+    Reference ref = brute_force(m, 3000);
+    if (!ref.complete) continue;
+    ++missions;
+    auto model = mc::McModel::create(m.spec);
+    ASSERT_TRUE(model.ok());
+    expect_agrees("explicit", m, ref, mc::check_explicit(**model.value));
+    mc::SymbolicOptions bmc;
+    bmc.depth = ref.diameter + 1;
+    expect_agrees("bmc", m, ref, mc::verify_symbolic(**model.value, bmc));
+    mc::SymbolicOptions kind;
+    kind.engine = mc::SymbolicEngine::Kind;
+    kind.depth = ref.diameter + 2;
+    expect_agrees("kind", m, ref, mc::verify_symbolic(**model.value, kind), &proved);
+    properties += static_cast<int>(m.properties.properties.size());
+  }
+  EXPECT_EQ(missions, 200);
+  // Most properties are decided outright (proved or complete), not only up to a depth.
+  EXPECT_GT(proved, properties / 2);
+}
+
+}  // namespace
+}  // namespace pdbt::symbolic_test

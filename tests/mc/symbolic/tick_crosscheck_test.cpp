@@ -1,0 +1,75 @@
+// The symbolic tick equals bt::Executor::step word for word: for generated trees over every
+// node kind, random reachable states and every oracle answer sequence of one tick.
+#include <gtest/gtest.h>
+
+#include "random_models.hpp"
+#include "symbolic_probe.hpp"
+
+namespace pdbt::symbolic_test {
+namespace {
+
+// Walks a few random ticks from the initial state and checks every successor of the states
+// passed on the way. Returns the number of successors compared.
+int check_model(std::mt19937& rng, const RandomModel& m, int walk) {
+  const int actions = static_cast<int>(m.policies->actions.size());
+  bt::Executor executor(m.tree, actions);
+  mc::SymbolicTickProbe probe(m.tree, *m.policies);
+  EXPECT_EQ(probe.unsupported(), "") << m.xml;
+  if (!probe.unsupported().empty()) return 0;
+  logic::Evaluator evaluator(*m.policies);
+  bt::TreeState state = bt::initial_state(m.tree);
+  RandomOracle oracle(rng);
+  int compared = 0;
+  for (int step = 0; step < walk; ++step) {
+    logic::Valuation facts = random_facts(rng, m.policies->atoms.size());
+    auto statuses = evaluator.evaluate(facts).status;
+    std::size_t seen = 0;
+    bt::for_each_successor(
+        executor, state, &facts, &statuses,
+        [&](const bt::TreeState& next, const bt::TickResult& result,
+            const std::vector<bt::OracleChoice>& choices) {
+          std::string why = probe.compare(state, facts, choices, next, result);
+          EXPECT_EQ(why, "") << "step " << step << "\n" << m.xml << "\n" << m.policy;
+          ++compared;
+          return why.empty() && ++seen < 6;
+        });
+    if (::testing::Test::HasFailure()) return compared;
+    bt::TickResult result;
+    bt::TickInput in{&facts, &statuses, &oracle};
+    executor.tick(state, in, result);
+    if (bt::is_completed(result.root) && rng() % 3 == 0) state = bt::initial_state(m.tree);
+  }
+  return compared;
+}
+
+TEST(SymbolicTick, EqualsExecutorOnGeneratedTrees) {
+  std::mt19937 rng(20261214);
+  ModelShape shape;
+  int compared = 0;
+  for (int i = 0; i < 160 && !HasFailure(); ++i) {
+    RandomModel m;
+    std::string why;
+    ASSERT_TRUE(random_model(rng, shape, m, why)) << why;
+    compared += check_model(rng, m, 5);
+  }
+  EXPECT_GT(compared, 900);
+}
+
+TEST(SymbolicTick, EqualsExecutorOnDeepTreesWithoutScripts) {
+  std::mt19937 rng(7);
+  ModelShape shape;
+  shape.scripts = false;
+  shape.max_depth = 5;
+  shape.leaf_bias = 35;
+  int compared = 0;
+  for (int i = 0; i < 30 && !HasFailure(); ++i) {
+    RandomModel m;
+    std::string why;
+    ASSERT_TRUE(random_model(rng, shape, m, why)) << why;
+    compared += check_model(rng, m, 6);
+  }
+  EXPECT_GT(compared, 200);
+}
+
+}  // namespace
+}  // namespace pdbt::symbolic_test

@@ -1,0 +1,52 @@
+# Runs `pdbt mission` on the bundled house search (2 simulation runs) and checks the JSON summary:
+# every step of the pipeline in its order, the exit code, that the report files exist, that the
+# simulation lists only properties that some run violated, and that every counterexample got a
+# replay result. Called by ctest with -DPDBT=<pdbt> -DOUT=<folder>.
+execute_process(
+  COMMAND ${PDBT} mission specs/house_search/mission.json --runs 2 --jobs 2 --format json --out ${OUT}
+  RESULT_VARIABLE exit_code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT exit_code EQUAL 1)
+  message(FATAL_ERROR "exit ${exit_code}, expected 1 (the thesis's tree violates properties)\n${err}")
+endif()
+foreach(file report.html report.json)
+  if(NOT EXISTS ${OUT}/${file})
+    message(FATAL_ERROR "${OUT}/${file} was not written")
+  endif()
+endforeach()
+
+set(expected "policy check;tree lint;model checking;simulation campaign;counterexample replay;conformance")
+string(JSON steps LENGTH "${out}" steps)
+set(names "")
+math(EXPR last "${steps} - 1")
+foreach(i RANGE ${last})
+  string(JSON name GET "${out}" steps ${i} name)
+  list(APPEND names "${name}")
+endforeach()
+if(NOT names STREQUAL expected)
+  message(FATAL_ERROR "steps are '${names}', expected '${expected}'")
+endif()
+
+string(JSON violations LENGTH "${out}" simulation violations)
+if(violations GREATER 0)
+  math(EXPR last "${violations} - 1")
+  foreach(i RANGE ${last})
+    string(JSON count GET "${out}" simulation violations ${i} count)
+    string(JSON property GET "${out}" simulation violations ${i} property)
+    if(count LESS 1)
+      message(FATAL_ERROR "simulation lists '${property}' as violated by ${count} runs")
+    endif()
+  endforeach()
+endif()
+
+string(JSON properties LENGTH "${out}" properties)
+math(EXPR last "${properties} - 1")
+foreach(i RANGE ${last})
+  string(JSON verdict GET "${out}" properties ${i} verdict)
+  string(JSON name GET "${out}" properties ${i} name)
+  if(verdict STREQUAL "violated")
+    string(JSON replay ERROR_VARIABLE missing GET "${out}" properties ${i} replay verdict)
+    if(missing)
+      message(FATAL_ERROR "counterexample of '${name}' has no replay result")
+    endif()
+  endif()
+endforeach()

@@ -1,9 +1,0 @@
-# The mission report: HTML rendering, well-formedness, and a real headless browser.
-pdbt_test(pdbt_report_tests SOURCES report_html_test.cpp report_browser_test.cpp
-          DEPS pdbt_cli_objects tinyxml2::tinyxml2)
-
-# `pdbt mission` end to end on the house search (a few seconds: 2 simulation runs).
-add_test(NAME MissionCommand.RunsEveryStepInOrderAndWritesTheReport
-         COMMAND ${CMAKE_COMMAND} -DPDBT=$<TARGET_FILE:pdbt> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/mission_out
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_mission.cmake
-         WORKING_DIRECTORY ${PDBT_SOURCE_DIR})
