@@ -24,6 +24,38 @@ struct MissionArgs {
   std::string format = "text";
 };
 
+// The last line says what the exit code means for this mission, so that a red CI step (or a
+// newcomer's first run, which exits 1 on the bundled mission) explains itself.
+std::string verdict_line(const mission::MissionReport& result) {
+  const json& report = result.report;
+  std::vector<std::string> failed_steps, violated;
+  for (const auto& s : report["steps"]) {
+    std::string verdict = s["verdict"].get<std::string>();
+    if (verdict == "violated" || verdict == "conflicting" || verdict == "failed" ||
+        verdict == "unknown") {
+      failed_steps.push_back(s["name"].get<std::string>() + " " + verdict);
+    }
+  }
+  std::size_t properties = 0;
+  for (const auto& p : report.value("properties", json::array())) {
+    ++properties;
+    if (p["verdict"] == "violated") violated.push_back(p["name"].get<std::string>());
+  }
+  std::string line = std::string("verdict: ") + mission::to_string(result.outcome) + " (exit " +
+                     std::to_string(exit_code_of(result.outcome)) + ")";
+  if (!failed_steps.empty()) {
+    line += ": ";
+    for (std::size_t i = 0; i < failed_steps.size(); ++i) line += (i ? ", " : "") + failed_steps[i];
+  }
+  if (!violated.empty()) {
+    line += "; " + std::to_string(violated.size()) + " of " + std::to_string(properties) +
+            " properties violated (";
+    for (std::size_t i = 0; i < violated.size(); ++i) line += (i ? ", " : "") + violated[i];
+    line += "), counterexamples in the report";
+  }
+  return line;
+}
+
 void print_summary(const MissionArgs& args, const mission::MissionReport& result) {
   const json& report = result.report;
   std::cout << "pdbt mission " << args.pipeline.mission_file << ": "
@@ -39,6 +71,7 @@ void print_summary(const MissionArgs& args, const mission::MissionReport& result
                 p["verdict"].get<std::string>().c_str(), bound.c_str());
   }
   std::cout << "report: " << (std::filesystem::path(args.out) / "report.html").string() << "\n";
+  std::cout << verdict_line(result) << "\n";
 }
 
 int run_mission(const MissionArgs& args) {

@@ -16,7 +16,8 @@ CLI::App* add_help_command(CLI::App& app, std::string& command) {
 
 int run_help(const CLI::App& app, const std::string& command) {
   if (command.empty()) {
-    std::cout << app.help();
+    // App::help() would describe the parsed `help` subcommand itself.
+    std::cout << app.get_formatter()->make_help(&app, app.get_name(), CLI::AppFormatMode::Normal);
     return kExitOk;
   }
   for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {

@@ -17,7 +17,8 @@ int depth_of(const bt::Tree& tree, int node) {
   return depth;
 }
 
-// A short symbol per kind, as BT editors draw them.
+// A short symbol per kind, as BT editors draw them; none for decorators and leaves, whose label
+// says what they are. Every kind is listed, so a new kind must choose.
 std::string symbol(const bt::Node& node) {
   using K = bt::NodeKind;
   switch (node.kind) {
@@ -28,13 +29,45 @@ std::string symbol(const bt::Node& node) {
       return "\u2192";
     case K::Fallback:
     case K::ReactiveFallback:
+    case K::RecoveryNode:
+    case K::RoundRobin:
       return "?";
     case K::Parallel:
     case K::ParallelAll:
       return "\u21c9";
-    default:
+    case K::IfThenElse:
+    case K::WhileDoElse:
+    case K::Inverter:
+    case K::ForceSuccess:
+    case K::ForceFailure:
+    case K::Repeat:
+    case K::RetryUntilSuccessful:
+    case K::KeepRunningUntilFailure:
+    case K::RunOnce:
+    case K::Delay:
+    case K::Timeout:
+    case K::Precondition:
+    case K::SubTree:
+    case K::BlackboardCheck:
+    case K::RateController:
+    case K::DistanceController:
+    case K::SpeedController:
+    case K::GoalUpdatedController:
+    case K::GoalUpdater:
+    case K::PathLongerOnApproach:
+    case K::SingleTrigger:
+    case K::AlwaysSuccess:
+    case K::AlwaysFailure:
+    case K::Script:
+    case K::ScriptCondition:
+    case K::SetBlackboard:
+    case K::Sleep:
+    case K::Action:
+    case K::Condition:
+    case K::OpaqueControl:
       return "";
   }
+  return "";
 }
 
 std::string shape(const bt::Node& node, int x, int y, const std::string& css) {
@@ -52,12 +85,15 @@ std::string shape(const bt::Node& node, int x, int y, const std::string& css) {
              std::to_string(x + kBoxWidth - 8) + "," + std::to_string(y + h) + " " +
              std::to_string(x + 8) + "," + std::to_string(y + h) + " " + std::to_string(x) + "," +
              std::to_string(y + h / 2) + "\" class=\"" + css + "\"/>";
-    default:
-      return "<rect x=\"" + std::to_string(x) + "\" y=\"" + std::to_string(y) + "\" width=\"" +
-             std::to_string(kBoxWidth) + "\" height=\"" + std::to_string(h) + "\" rx=\"" +
-             (bt::kind_info(node.kind).category == C::Control ? "2" : "5") + "\" class=\"" + css +
-             "\"/>";
+    case C::Control:
+    case C::Action:
+    case C::SubTree:
+      break;
   }
+  return "<rect x=\"" + std::to_string(x) + "\" y=\"" + std::to_string(y) + "\" width=\"" +
+         std::to_string(kBoxWidth) + "\" height=\"" + std::to_string(h) + "\" rx=\"" +
+         (bt::kind_info(node.kind).category == C::Control ? "2" : "5") + "\" class=\"" + css +
+         "\"/>";
 }
 
 std::string css_class(const bt::Node& node, bool shaded) {

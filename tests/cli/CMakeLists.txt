@@ -31,3 +31,10 @@ pdbt_golden(check.unknown_name EXIT 2 STDERR OUTPUT golden/check_unknown_name.tx
 pdbt_golden(check.missing_file EXIT 2 STDERR OUTPUT golden/check_missing_file.txt ARGS check examples/policies/no_such.policy)
 pdbt_golden(check.bad_format EXIT 2 STDERR OUTPUT golden/check_bad_format.txt ARGS check examples/policies/conflict.policy --format yaml)
 pdbt_golden(check.drl_needs_ontology EXIT 2 STDERR OUTPUT golden/check_drl_needs_ontology.txt ARGS check specs/house_search/rules.drl)
+
+# Every example command line in docs/cli.md exits as the doc says.
+add_test(NAME cli.DocExamplesExitAsDocumented
+         COMMAND ${CMAKE_COMMAND} -DPDBT=$<TARGET_FILE:pdbt> -DDOC=${PDBT_SOURCE_DIR}/docs/cli.md
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/doc_examples
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_doc_examples.cmake
+         WORKING_DIRECTORY ${PDBT_SOURCE_DIR})

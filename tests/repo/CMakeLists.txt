@@ -16,6 +16,8 @@ if(header_sources)
   add_library(pdbt_standalone_headers OBJECT ${header_sources})
   target_link_libraries(pdbt_standalone_headers PRIVATE pdbt::policy pdbt::mc pdbt::mission)
   pdbt_target_defaults(pdbt_standalone_headers)
+  # Only whether each header compiles matters: no optimisation, no debug info.
+  target_compile_options(pdbt_standalone_headers PRIVATE -O0 -g0)
 endif()
 
 # The README's folder map names every top-level folder, and only folders that exist.
