@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <set>
 
+#include "pdbt/bt/diagnostic_codes.hpp"
 #include "pdbt/bt/json_form.hpp"
 #include "pdbt/bt/mission.hpp"
 #include "pdbt/bt/xml.hpp"
@@ -22,8 +23,9 @@ struct Applier {
   Tree& tree;
   std::vector<logic::Diagnostic>& diags;
 
-  void error(const logic::SourceLocation& at, std::string message, std::string suggestion = {}) {
-    diags.push_back({logic::Severity::Error, at, std::move(message), std::move(suggestion)});
+  void error(const char* code, const logic::SourceLocation& at, std::string message,
+             std::string suggestion = {}) {
+    diags.push_back({logic::Severity::Error, at, std::move(message), std::move(suggestion), code});
   }
 
   // "{port}" names the instance's port; anything else is literal.
@@ -35,13 +37,14 @@ struct Applier {
     if (!p) {
       std::vector<std::string> names;
       for (const auto& q : node.ports) names.push_back(q.name);
-      error(at, "node " + node.path + " has no port '" + port + "'",
+      error(codes::kMissionBinding, at, "node " + node.path + " has no port '" + port + "'",
             logic::closest_name(port, names));
       return std::nullopt;
     }
     if (p->is_key) {
-      error(at, "port '" + port + "' of " + node.path + " is the blackboard entry " + p->raw +
-                    ", not a literal: the binding cannot name a fixed atom or action through it");
+      error(codes::kMissionBinding, at,
+            "port '" + port + "' of " + node.path + " is the blackboard entry " + p->raw +
+                ", not a literal: the binding cannot name a fixed atom or action through it");
       return std::nullopt;
     }
     return p->value;
@@ -50,7 +53,8 @@ struct Applier {
   void effect(const Node& node, const EffectSpec& spec, LeafBehavior& leaf) {
     if (auto atom = policies.find_atom(spec.target)) {
       if (!spec.value.is_boolean())
-        return error(spec.location, "effect on atom '" + spec.target + "' must be true or false");
+        return error(codes::kMissionBinding, spec.location,
+                     "effect on atom '" + spec.target + "' must be true or false");
       leaf.effects.push_back({Effect::Atom, *atom, spec.value.get<bool>() ? 1 : 0});
       return;
     }
@@ -58,7 +62,7 @@ struct Applier {
     if (!var) {
       std::vector<std::string> names = policies.atom_names();
       for (const auto& v : mission.variables) names.push_back(v.name);
-      return error(spec.location,
+      return error(codes::kMissionUnknownName, spec.location,
                    "effect on '" + spec.target + "', which is neither an atom nor a variable",
                    logic::closest_name(spec.target, names));
     }
@@ -78,16 +82,18 @@ struct Applier {
           if (used != text->size()) throw std::invalid_argument(*text);
         } catch (...) {
           return error(
-              spec.location,
+              codes::kMissionUnknownName, spec.location,
               "'" + *text + "' (for " + node.path + ") is not a value of '" + var->name + "'",
               logic::closest_name(*text, var->values));
         }
       }
     } else {
-      return error(spec.location, "a variable effect sets a value name or an integer");
+      return error(codes::kMissionBinding, spec.location,
+                   "a variable effect sets a value name or an integer");
     }
     if (value < var->min || value > var->max)
-      return error(spec.location, "value out of the range of '" + var->name + "'");
+      return error(codes::kMissionBinding, spec.location,
+                   "value out of the range of '" + var->name + "'");
     auto slot = tree.find_key(var->name);
     if (slot) leaf.effects.push_back({Effect::Variable, *slot, value});
   }
@@ -103,20 +109,22 @@ struct Applier {
       if (!name) return;
       auto action = policies.find_action(*name);
       if (!action)
-        return error(spec.performs_location, "unknown action '" + *name + "'",
+        return error(codes::kMissionUnknownName, spec.performs_location,
+                     "unknown action '" + *name + "'",
                      logic::closest_name(*name, policies.action_names()));
       leaf.performs = *action;
     }
     if (!spec.reads.empty()) {
       if (spec.outcomes)
         return error(
-            spec.outcomes_location,
+            codes::kMissionBinding, spec.outcomes_location,
             "a binding that reads a fact has no outcomes: it returns SUCCESS iff the fact holds");
       auto name = resolve(node, spec.reads, spec.reads_location);
       if (!name) return;
       auto atom = policies.find_atom(*name);
       if (!atom)
-        return error(spec.reads_location, "unknown atom '" + *name + "'",
+        return error(codes::kMissionUnknownName, spec.reads_location,
+                     "unknown atom '" + *name + "'",
                      logic::closest_name(*name, policies.atom_names()));
       leaf.reads = *atom;
     }
@@ -138,14 +146,15 @@ struct Applier {
         diags.push_back({logic::Severity::Warning,
                          node.location,
                          "leaf '" + node.id + "' has no binding: it is opaque (any outcome)",
-                         {}});
+                         {},
+                         codes::kLintUnboundLeaf});
       }
     }
     for (const auto& spec : mission.bindings) {
       if (!used.count(spec.node_id))
         diags.push_back({logic::Severity::Warning, spec.location,
                          "binding '" + spec.node_id + "' matches no leaf of the tree",
-                         logic::closest_name(spec.node_id, ids)});
+                         logic::closest_name(spec.node_id, ids), codes::kLintUnmatchedBinding});
     }
   }
 };
@@ -209,7 +218,8 @@ logic::Result<LoadedMission> load_mission(const std::string& path,
                            "value '" + name +
                                "' stands at different positions in two variables; scripts could "
                                "not tell them apart",
-                           {}});
+                           {},
+                           codes::kMissionShape});
       }
       options.enums.emplace_back(v.values[i], static_cast<std::int32_t>(i));
     }
@@ -223,9 +233,9 @@ logic::Result<LoadedMission> load_mission(const std::string& path,
     const auto& [atom, dynamics] = m.environment[i];
     auto index = lm.policies.find_atom(atom);
     if (!index) {
-      diags.push_back({logic::Severity::Error, m.environment_locations[i],
-                       "unknown atom '" + atom + "'",
-                       logic::closest_name(atom, lm.policies.atom_names())});
+      diags.push_back(
+          {logic::Severity::Error, m.environment_locations[i], "unknown atom '" + atom + "'",
+           logic::closest_name(atom, lm.policies.atom_names()), codes::kMissionUnknownName});
       continue;
     }
     lm.dynamics[static_cast<std::size_t>(*index)] = dynamics;

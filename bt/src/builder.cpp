@@ -51,12 +51,13 @@ Builder::Builder(const Document& doc, const BuildOptions& options,
                  std::vector<logic::Diagnostic>& diags)
     : doc_(doc), options_(options), diags_(diags) {}
 
-void Builder::error(const logic::SourceLocation& at, std::string message, std::string suggestion) {
-  diags_.push_back({logic::Severity::Error, at, std::move(message), std::move(suggestion)});
+void Builder::error(const char* code, const logic::SourceLocation& at, std::string message,
+                    std::string suggestion) {
+  diags_.push_back({logic::Severity::Error, at, std::move(message), std::move(suggestion), code});
 }
 
-void Builder::warning(const logic::SourceLocation& at, std::string message) {
-  diags_.push_back({logic::Severity::Warning, at, std::move(message), {}});
+void Builder::warning(const char* code, const logic::SourceLocation& at, std::string message) {
+  diags_.push_back({logic::Severity::Warning, at, std::move(message), {}, code});
 }
 
 std::int32_t Builder::literal_value(const std::string& text) {
@@ -164,7 +165,8 @@ void Builder::classify(const Element& e, Node& node) {
       e.tag == "Action" || e.tag == "Condition" || e.tag == "Control" || e.tag == "Decorator";
   if (generic) {
     const std::string* id = e.attribute("ID");
-    if (!id) return error(e.location, "<" + e.tag + "> without an ID attribute");
+    if (!id)
+      return error(codes::kTreeStructure, e.location, "<" + e.tag + "> without an ID attribute");
     type = *id;
   }
   node.id = type;
@@ -178,9 +180,10 @@ void Builder::classify(const Element& e, Node& node) {
       node.leaf.outcomes = kConditionOutcomes;
     } else if (model->category == "Control" || model->category == "Decorator") {
       node.kind = NodeKind::OpaqueControl;
-      warning(e.location, "'" + type + "' is a custom " + model->category +
-                              " pdbt has no semantics for: it is treated as an opaque leaf and its "
-                              "children are never ticked");
+      warning(codes::kLintOpaqueNode, e.location,
+              "'" + type + "' is a custom " + model->category +
+                  " pdbt has no semantics for: it is treated as an opaque leaf and its "
+                  "children are never ticked");
     } else {
       node.kind = NodeKind::Action;
     }
@@ -193,7 +196,7 @@ void Builder::classify(const Element& e, Node& node) {
                            ? " (a control or decorator pdbt does not know: declare it in a "
                              "<TreeNodesModel> to load it as an opaque node)"
                            : "";
-    return error(e.location, "unknown node '" + type + "'" + hint, near);
+    return error(codes::kTreeUnknownNode, e.location, "unknown node '" + type + "'" + hint, near);
   }
   node.kind = generic && e.tag == "Condition" ? NodeKind::Condition : NodeKind::Action;
   if (node.kind == NodeKind::Condition) node.leaf.outcomes = kConditionOutcomes;
@@ -260,14 +263,14 @@ int Builder::expand_subtree(const Element& e, Scope& scope, int self, int depth)
   Node& node = tree_->nodes[static_cast<std::size_t>(self)];
   const TreeDefinition* def = doc_.find_tree(node.id);
   if (!def) {
-    warning(e.location,
+    warning(codes::kLintUndefinedSubtree, e.location,
             "SubTree '" + node.id + "' is not defined: it is treated as an opaque leaf");
     node.kind = NodeKind::Action;
     node.declared = false;
     return self;
   }
   if (std::find(subtree_stack_.begin(), subtree_stack_.end(), node.id) != subtree_stack_.end()) {
-    error(e.location, "SubTree '" + node.id + "' includes itself");
+    error(codes::kTreeRecursiveSubtree, e.location, "SubTree '" + node.id + "' includes itself");
     return self;
   }
   auto child = std::make_unique<Scope>();
@@ -285,7 +288,8 @@ int Builder::expand_subtree(const Element& e, Scope& scope, int self, int depth)
 int Builder::expand(const Element& e, Scope& scope, int parent, const std::string& parent_path,
                     const std::string& tree_id, int depth) {
   if (depth > kMaxDepth) {
-    error(e.location, "tree nested more than " + std::to_string(kMaxDepth) + " levels deep");
+    error(codes::kTreeStructure, e.location,
+          "tree nested more than " + std::to_string(kMaxDepth) + " levels deep");
     return -1;
   }
   int self = static_cast<int>(tree_->nodes.size());
@@ -299,7 +303,7 @@ int Builder::expand(const Element& e, Scope& scope, int parent, const std::strin
     if (e.tag == "SubTree" || e.tag == "SubTreePlus") {
       node.kind = NodeKind::SubTree;
       const std::string* id = e.attribute("ID");
-      if (!id) error(e.location, "<SubTree> without an ID attribute");
+      if (!id) error(codes::kTreeStructure, e.location, "<SubTree> without an ID attribute");
       node.id = id ? *id : "?";
     } else {
       const std::size_t before = diags_.size();
@@ -318,7 +322,8 @@ int Builder::expand(const Element& e, Scope& scope, int parent, const std::strin
   if (parent >= 0) children_[static_cast<std::size_t>(parent)].push_back(self);
 
   if (node.kind == NodeKind::SubTree) {
-    if (!e.children.empty()) error(e.location, "<SubTree> must not have children");
+    if (!e.children.empty())
+      error(codes::kTreeStructure, e.location, "<SubTree> must not have children");
     return expand_subtree(e, scope, self, depth);
   }
   const KindInfo& info = kind_info(node.kind);
@@ -330,8 +335,9 @@ int Builder::expand(const Element& e, Scope& scope, int parent, const std::strin
           : info.max_children < 0
               ? "at least " + std::to_string(info.min_children)
               : std::to_string(info.min_children) + " or " + std::to_string(info.max_children);
-      error(e.location, "'" + node.id + "' needs " + expected + " child" +
-                            (expected == "1" ? "" : "ren") + ", has " + std::to_string(count));
+      error(codes::kTreeStructure, e.location,
+            "'" + node.id + "' needs " + expected + " child" + (expected == "1" ? "" : "ren") +
+                ", has " + std::to_string(count));
     }
   }
   parse_params(*this, scope, tree_->nodes[static_cast<std::size_t>(self)]);
@@ -382,7 +388,7 @@ bool Builder::build(Tree& tree) {
   }
   const TreeDefinition* main = doc_.main();
   if (!main) {
-    error({doc_.file, 1, 1}, "the document has no tree to execute");
+    error(codes::kTreeNoTree, {doc_.file, 1, 1}, "the document has no tree to execute");
     return false;
   }
   subtree_stack_.push_back(main->id);

@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 
+#include "pdbt/bt/diagnostic_codes.hpp"
 #include "pdbt/bt/tree.hpp"
 
 namespace pdbt::bt::detail {
@@ -31,8 +32,10 @@ class Builder {
   bool build(Tree& tree);
 
   // Used by the parameter parsing (params.cpp).
-  void error(const logic::SourceLocation& at, std::string message, std::string suggestion = {});
-  void warning(const logic::SourceLocation& at, std::string message);
+  /// `code` is one of codes:: (pdbt/bt/diagnostic_codes.hpp).
+  void error(const char* code, const logic::SourceLocation& at, std::string message,
+             std::string suggestion = {});
+  void warning(const char* code, const logic::SourceLocation& at, std::string message);
   Binding& lookup(Scope& scope, const std::string& key);
   int slot_of(Scope& scope, const std::string& key);
   std::int32_t literal_value(const std::string& text);

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "json_locator.hpp"
+#include "pdbt/bt/diagnostic_codes.hpp"
 #include "pdbt/bt/xml.hpp"
 
 namespace pdbt::bt {
@@ -26,38 +27,42 @@ struct JsonReader {
   const detail::JsonLocator& where;
   std::vector<logic::Diagnostic>& diagnostics;
 
-  bool fail(const std::string& pointer, const std::string& message) {
-    diagnostics.push_back({logic::Severity::Error, where.value(pointer), message, {}});
+  bool fail(const char* code, const std::string& pointer, const std::string& message) {
+    diagnostics.push_back({logic::Severity::Error, where.value(pointer), message, {}, code});
     return false;
   }
   bool string_at(const json& j, const char* key, const std::string& pointer, std::string& out,
                  bool required) {
     auto it = j.find(key);
-    if (it == j.end()) return !required || fail(pointer, std::string("missing \"") + key + "\"");
+    if (it == j.end())
+      return !required ||
+             fail(codes::kTreeStructure, pointer, std::string("missing \"") + key + "\"");
     if (!it->is_string())
-      return fail(pointer + "/" + key, std::string("\"") + key + "\" must be a string");
+      return fail(codes::kTreeStructure, pointer + "/" + key,
+                  std::string("\"") + key + "\" must be a string");
     out = it->get<std::string>();
     return true;
   }
   bool element(const json& j, const std::string& pointer, const std::string& file, Element& out) {
-    if (!j.is_object()) return fail(pointer, "a node must be an object");
+    if (!j.is_object()) return fail(codes::kTreeStructure, pointer, "a node must be an object");
     if (!string_at(j, "tag", pointer, out.tag, true)) return false;
     out.location = where.value(pointer);
     out.location.file = file;
     if (auto it = j.find("attributes"); it != j.end()) {
       if (!it->is_array())
-        return fail(pointer + "/attributes",
+        return fail(codes::kTreeStructure, pointer + "/attributes",
                     "\"attributes\" must be an array of [name, value] pairs");
       for (std::size_t i = 0; i < it->size(); ++i) {
         const json& pair = (*it)[i];
         if (!pair.is_array() || pair.size() != 2 || !pair[0].is_string() || !pair[1].is_string())
-          return fail(pointer + "/attributes/" + std::to_string(i),
+          return fail(codes::kTreeStructure, pointer + "/attributes/" + std::to_string(i),
                       "an attribute must be [\"name\", \"value\"]");
         out.attributes.emplace_back(pair[0].get<std::string>(), pair[1].get<std::string>());
       }
     }
     if (auto it = j.find("children"); it != j.end()) {
-      if (!it->is_array()) return fail(pointer + "/children", "\"children\" must be an array");
+      if (!it->is_array())
+        return fail(codes::kTreeStructure, pointer + "/children", "\"children\" must be an array");
       for (std::size_t i = 0; i < it->size(); ++i) {
         Element child;
         if (!element((*it)[i], pointer + "/children/" + std::to_string(i), file, child))
@@ -68,19 +73,20 @@ struct JsonReader {
     return true;
   }
   bool model(const json& j, const std::string& pointer, NodeModel& out) {
-    if (!j.is_object()) return fail(pointer, "a model must be an object");
+    if (!j.is_object()) return fail(codes::kTreeStructure, pointer, "a model must be an object");
     if (!string_at(j, "category", pointer, out.category, true) ||
         !string_at(j, "id", pointer, out.id, true))
       return false;
     out.location = where.value(pointer);
     auto it = j.find("ports");
     if (it == j.end()) return true;
-    if (!it->is_array()) return fail(pointer + "/ports", "\"ports\" must be an array");
+    if (!it->is_array())
+      return fail(codes::kTreeStructure, pointer + "/ports", "\"ports\" must be an array");
     for (std::size_t i = 0; i < it->size(); ++i) {
       const json& p = (*it)[i];
       std::string ptr = pointer + "/ports/" + std::to_string(i), dir;
       PortModel port;
-      if (!p.is_object()) return fail(ptr, "a port must be an object");
+      if (!p.is_object()) return fail(codes::kTreeStructure, ptr, "a port must be an object");
       if (!string_at(p, "name", ptr, port.name, true) ||
           !string_at(p, "direction", ptr, dir, true) ||
           !string_at(p, "type", ptr, port.type, false) ||
@@ -97,7 +103,8 @@ struct JsonReader {
       } else if (dir == "inout_port") {
         port.direction = PortDirection::InOut;
       } else {
-        return fail(ptr + "/direction", "direction must be input_port, output_port or inout_port");
+        return fail(codes::kTreeStructure, ptr + "/direction",
+                    "direction must be input_port, output_port or inout_port");
       }
       out.ports.push_back(std::move(port));
     }
@@ -150,12 +157,13 @@ logic::Result<Document> load_json_text(std::string_view text, const std::string&
   Document doc;
   doc.file = file;
   if (!j.is_object()) {
-    r.fail("", "a tree document must be a JSON object");
+    r.fail(codes::kTreeStructure, "", "a tree document must be a JSON object");
     return result;
   }
   doc.format = j.value("format", 4);
   doc.format_declared = j.contains("format");
-  if (doc.format != 3 && doc.format != 4) r.fail("/format", "format must be 3 or 4");
+  if (doc.format != 3 && doc.format != 4)
+    r.fail(codes::kTreeFormat, "/format", "format must be 3 or 4");
   if (j.contains("main_tree") && j["main_tree"].is_string()) doc.main_tree = j["main_tree"];
   if (j.contains("includes") && j["includes"].is_array()) {
     for (const auto& inc : j["includes"]) {
@@ -163,7 +171,7 @@ logic::Result<Document> load_json_text(std::string_view text, const std::string&
     }
   }
   if (!j.contains("trees") || !j["trees"].is_array())
-    r.fail("", "missing \"trees\" array");
+    r.fail(codes::kTreeStructure, "", "missing \"trees\" array");
   else {
     for (std::size_t i = 0; i < j["trees"].size(); ++i) {
       const json& t = j["trees"][i];
@@ -172,11 +180,11 @@ logic::Result<Document> load_json_text(std::string_view text, const std::string&
       tree.origin = file;
       tree.location = where.value(ptr);
       if (!t.is_object() || !r.string_at(t, "id", ptr, tree.id, true)) {
-        if (!t.is_object()) r.fail(ptr, "a tree must be an object");
+        if (!t.is_object()) r.fail(codes::kTreeStructure, ptr, "a tree must be an object");
         continue;
       }
       if (!t.contains("root")) {
-        r.fail(ptr, "missing \"root\"");
+        r.fail(codes::kTreeStructure, ptr, "missing \"root\"");
         continue;
       }
       if (t.contains("attributes") && t["attributes"].is_array()) {
@@ -199,7 +207,7 @@ logic::Result<Document> load_json_text(std::string_view text, const std::string&
     }
   }
   if (doc.trees.empty() && !logic::has_errors(result.diagnostics))
-    r.fail("/trees", "no tree in the document");
+    r.fail(codes::kTreeNoTree, "/trees", "no tree in the document");
   if (!logic::has_errors(result.diagnostics)) result.value = std::move(doc);
   return result;
 }

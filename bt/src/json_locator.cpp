@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "pdbt/logic/diagnostic_codes.hpp"
 namespace pdbt::bt::detail {
 
 logic::SourceLocation location_at(std::string_view text, std::size_t offset,
@@ -28,7 +29,8 @@ std::optional<nlohmann::json> parse_located(std::string_view text, const std::st
     diagnostics.push_back({logic::Severity::Error,
                            location_at(text, e.byte > 0 ? e.byte - 1 : 0, file),
                            std::string("JSON: ") + e.what(),
-                           {}});
+                           {},
+                           logic::codes::kJsonSyntax});
     return std::nullopt;
   }
 }
@@ -37,7 +39,11 @@ std::optional<std::string> read_text(const std::string& path,
                                      std::vector<logic::Diagnostic>& diagnostics) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    diagnostics.push_back({logic::Severity::Error, {path, 0, 0}, "cannot read file", {}});
+    diagnostics.push_back({logic::Severity::Error,
+                           {path, 0, 0},
+                           "cannot read file",
+                           {},
+                           logic::codes::kIoCannotRead});
     return std::nullopt;
   }
   std::ostringstream ss;

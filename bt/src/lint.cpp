@@ -3,7 +3,9 @@
 
 #include <map>
 #include <set>
+#include <string_view>
 
+#include "pdbt/bt/diagnostic_codes.hpp"
 #include "pdbt/logic/suggest.hpp"
 
 namespace pdbt::bt {
@@ -34,9 +36,10 @@ class Linter {
   }
 
  private:
-  void add(const char* rule, logic::Severity severity, const logic::SourceLocation& at,
+  void add(const char* code, logic::Severity severity, const logic::SourceLocation& at,
            std::string message, std::string suggestion = {}) {
-    findings_.push_back({rule, {severity, at, std::move(message), std::move(suggestion)}});
+    logic::Diagnostic d{severity, at, std::move(message), std::move(suggestion), code};
+    findings_.push_back({lint_rule(d), std::move(d)});
   }
   const Node& node(int n) const { return tree_.nodes[static_cast<std::size_t>(n)]; }
   const Can& can(int n) const { return can_[static_cast<std::size_t>(n)]; }
@@ -144,10 +147,10 @@ class Linter {
     // The loop only ends when the child returns the other completion status.
     if (repeat ? can(child).fail || can(child).skip : can(child).succeed || can(child).skip) return;
     if (tree_.format < 4) {
-      add("endless-loop", logic::Severity::Error, nd.location,
+      add(codes::kLintEndlessLoop, logic::Severity::Error, nd.location,
           "'" + nd.id + "' with -1 over a child that never returns RUNNING: the tick never ends");
     } else {
-      add("endless-loop", logic::Severity::Warning, nd.location,
+      add(codes::kLintEndlessLoop, logic::Severity::Warning, nd.location,
           "'" + nd.id +
               "' with -1 over a child that can never end it: it loops forever, one cycle per tick");
     }
@@ -161,7 +164,7 @@ class Linter {
       if (can(k).run) running.push_back(node(k).path);
     }
     if (running.size() >= 2)
-      add("reactive-running", logic::Severity::Warning, nd.location,
+      add(codes::kLintReactiveRunning, logic::Severity::Warning, nd.location,
           "'" + nd.id + "' has " + std::to_string(running.size()) +
               " children that can be RUNNING (" + running[0] + ", " + running[1] +
               (running.size() > 2 ? ", ..." : "") + "): each halts the other when it starts");
@@ -179,7 +182,7 @@ class Linter {
       bool passes = c.skip || (fallback ? c.fail : c.succeed);
       if (passes) continue;
       const Node& blocker = node(kids[i]);
-      add("unreachable", logic::Severity::Warning, node(kids[i + 1]).location,
+      add(codes::kLintUnreachable, logic::Severity::Warning, node(kids[i + 1]).location,
           node(kids[i + 1]).path + (kids.size() - i > 2 ? " and the children after it" : "") +
               " can never be ticked: " + blocker.path + " never " +
               (fallback ? "fails" : "succeeds"));
@@ -194,7 +197,7 @@ class Linter {
         options_.policies
             ? options_.policies->actions[static_cast<std::size_t>(nd.leaf.performs)].name
             : std::to_string(nd.leaf.performs);
-    add("ungated-action", logic::Severity::Warning, nd.location,
+    add(codes::kLintUngatedAction, logic::Severity::Warning, nd.location,
         nd.path + " performs '" + action + "' without the policy gate (\"gated\": false)");
   }
 
@@ -265,7 +268,7 @@ class Linter {
           if (r != bare(slot)) others.push_back(r);
         for (const auto& w : written_names)
           if (w != bare(slot)) others.push_back(w);
-        add("unread-key", logic::Severity::Warning, node(use.writers[0]).location,
+        add(codes::kLintUnreadKey, logic::Severity::Warning, node(use.writers[0]).location,
             "blackboard entry '{" + bare(slot) + "}' is written but never read",
             logic::closest_name(bare(slot), others));
       } else if (use.writers.empty() && !use.readers.empty() &&
@@ -273,7 +276,7 @@ class Linter {
         std::vector<std::string> others;
         for (const auto& w : written_names)
           if (w != bare(slot)) others.push_back(w);
-        add("unwritten-key", logic::Severity::Warning, node(use.readers[0]).location,
+        add(codes::kLintUnwrittenKey, logic::Severity::Warning, node(use.readers[0]).location,
             "blackboard entry '{" + bare(slot) + "}' is read but never written in the tree",
             logic::closest_name(bare(slot), others));
       }
@@ -288,6 +291,13 @@ class Linter {
 };
 
 }  // namespace
+
+std::string lint_rule(const logic::Diagnostic& diagnostic) {
+  constexpr std::string_view kLintArea = "lint/";
+  std::string_view code = diagnostic.code;
+  if (!code.starts_with(kLintArea)) return "load";
+  return std::string(code.substr(kLintArea.size()));
+}
 
 std::vector<LintFinding> lint_tree(const Document& document, const Tree& tree,
                                    const LintOptions& options) {

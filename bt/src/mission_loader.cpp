@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "json_locator.hpp"
+#include "pdbt/bt/diagnostic_codes.hpp"
 #include "pdbt/bt/mission.hpp"
 #include "pdbt/logic/suggest.hpp"
 
@@ -36,14 +37,18 @@ struct Reader {
   const detail::JsonLocator& where;
   std::vector<logic::Diagnostic>& diags;
 
-  void error_at(const logic::SourceLocation& at, std::string message, std::string suggestion = {}) {
-    diags.push_back({logic::Severity::Error, at, std::move(message), std::move(suggestion)});
+  void error_at(const char* code, const logic::SourceLocation& at, std::string message,
+                std::string suggestion = {}) {
+    diags.push_back({logic::Severity::Error, at, std::move(message), std::move(suggestion), code});
   }
-  void error(const std::string& pointer, std::string message, std::string suggestion = {}) {
-    error_at(where.value(pointer), std::move(message), std::move(suggestion));
+  void error(const char* code, const std::string& pointer, std::string message,
+             std::string suggestion = {}) {
+    error_at(code, where.value(pointer), std::move(message), std::move(suggestion));
   }
+  // A key the mission format does not have (the message names it, the suggestion a near key).
   void key_error(const std::string& pointer, std::string message, std::string suggestion = {}) {
-    error_at(where.key(pointer), std::move(message), std::move(suggestion));
+    error_at(codes::kMissionUnknownKey, where.key(pointer), std::move(message),
+             std::move(suggestion));
   }
   // A string's first character (inside the quotes), for formulas parsed later.
   logic::SourceLocation inside(const std::string& pointer) {
@@ -53,7 +58,7 @@ struct Reader {
   }
   bool string(const json& j, const std::string& pointer, std::string& out) {
     if (!j.is_string()) {
-      error(pointer, "expected a string");
+      error(codes::kMissionShape, pointer, "expected a string");
       return false;
     }
     out = j.get<std::string>();
@@ -61,7 +66,7 @@ struct Reader {
   }
   bool integer(const json& j, const std::string& pointer, int& out, int min) {
     if (!j.is_number_integer() || j.get<long long>() < min || j.get<long long>() > 1000000000) {
-      error(pointer, "expected an integer >= " + std::to_string(min));
+      error(codes::kMissionShape, pointer, "expected an integer >= " + std::to_string(min));
       return false;
     }
     out = j.get<int>();
@@ -80,7 +85,7 @@ void read_binding(Reader& r, const std::string& id, const json& j, const std::st
   BindingSpec b;
   b.node_id = id;
   b.location = r.where.key(ptr);
-  if (!j.is_object()) return r.error(ptr, "a binding must be an object");
+  if (!j.is_object()) return r.error(codes::kMissionShape, ptr, "a binding must be an object");
   for (const auto& [key, value] : j.items()) {
     std::string kp = ptr + "/" + detail::pointer_escape(key);
     if (key == "performs") {
@@ -91,13 +96,14 @@ void read_binding(Reader& r, const std::string& id, const json& j, const std::st
       b.reads_location = r.inside(kp);
     } else if (key == "gated") {
       if (!value.is_boolean())
-        r.error(kp, "\"gated\" must be true or false");
+        r.error(codes::kMissionShape, kp, "\"gated\" must be true or false");
       else
         b.gated = value.get<bool>();
     } else if (key == "outcomes") {
       b.outcomes_location = r.where.value(kp);
       if (!value.is_array() || value.empty()) {
-        r.error(kp, "\"outcomes\" must be a non-empty array of SUCCESS, FAILURE, RUNNING");
+        r.error(codes::kMissionShape, kp,
+                "\"outcomes\" must be a non-empty array of SUCCESS, FAILURE, RUNNING");
         continue;
       }
       StatusMask mask = 0;
@@ -106,7 +112,7 @@ void read_binding(Reader& r, const std::string& id, const json& j, const std::st
         if (!r.string(value[i], ip, text)) continue;
         auto s = parse_status(text);
         if (!s || (*s != Status::Success && *s != Status::Failure && *s != Status::Running)) {
-          r.error(ip, "unknown outcome '" + text + "'",
+          r.error(codes::kMissionUnknownName, ip, "unknown outcome '" + text + "'",
                   logic::closest_name(text, {"SUCCESS", "FAILURE", "RUNNING"}));
           continue;
         }
@@ -115,13 +121,15 @@ void read_binding(Reader& r, const std::string& id, const json& j, const std::st
       b.outcomes = mask;
     } else if (key == "effects") {
       if (!value.is_object()) {
-        r.error(kp, "\"effects\" must be an object: { \"atom\": true, \"variable\": \"value\" }");
+        r.error(codes::kMissionShape, kp,
+                "\"effects\" must be an object: { \"atom\": true, \"variable\": \"value\" }");
         continue;
       }
       for (const auto& [target, v] : value.items()) {
         std::string ep = kp + "/" + detail::pointer_escape(target);
         if (!v.is_boolean() && !v.is_string() && !v.is_number_integer()) {
-          r.error(ep, "an effect sets an atom to true/false or a variable to a value");
+          r.error(codes::kMissionShape, ep,
+                  "an effect sets an atom to true/false or a variable to a value");
           continue;
         }
         b.effects.push_back({target, v, r.where.value(ep)});
@@ -140,11 +148,13 @@ void read_variable(Reader& r, const std::string& name, const json& j, const std:
   v.name = name;
   v.location = r.where.key(ptr);
   if (!j.is_object())
-    return r.error(ptr, "a variable is { \"values\": [...] } or { \"range\": [lo, hi] }");
+    return r.error(codes::kMissionShape, ptr,
+                   "a variable is { \"values\": [...] } or { \"range\": [lo, hi] }");
   if (j.contains("values")) {
     const json& vals = j["values"];
     if (!vals.is_array() || vals.empty())
-      return r.error(ptr + "/values", "\"values\" must be a non-empty array of names");
+      return r.error(codes::kMissionShape, ptr + "/values",
+                     "\"values\" must be a non-empty array of names");
     for (std::size_t i = 0; i < vals.size(); ++i) {
       std::string s;
       if (r.string(vals[i], ptr + "/values/" + std::to_string(i), s)) v.values.push_back(s);
@@ -155,11 +165,12 @@ void read_variable(Reader& r, const std::string& name, const json& j, const std:
     const json& range = j["range"];
     if (!range.is_array() || range.size() != 2 || !range[0].is_number_integer() ||
         !range[1].is_number_integer() || range[0].get<long long>() > range[1].get<long long>())
-      return r.error(ptr + "/range", "\"range\" must be [lo, hi] with integers lo <= hi");
+      return r.error(codes::kMissionShape, ptr + "/range",
+                     "\"range\" must be [lo, hi] with integers lo <= hi");
     v.min = range[0].get<std::int32_t>();
     v.max = range[1].get<std::int32_t>();
   } else {
-    return r.error(ptr, "a variable needs \"values\" or \"range\"");
+    return r.error(codes::kMissionShape, ptr, "a variable needs \"values\" or \"range\"");
   }
   v.initial = v.min;
   if (j.contains("initial")) {
@@ -168,14 +179,16 @@ void read_variable(Reader& r, const std::string& name, const json& j, const std:
     if (init.is_string() && !v.values.empty()) {
       auto it = std::find(v.values.begin(), v.values.end(), init.get<std::string>());
       if (it == v.values.end())
-        return r.error(ip, "unknown value '" + init.get<std::string>() + "'",
+        return r.error(codes::kMissionUnknownName, ip,
+                       "unknown value '" + init.get<std::string>() + "'",
                        logic::closest_name(init.get<std::string>(), v.values));
       v.initial = static_cast<std::int32_t>(it - v.values.begin());
     } else if (init.is_number_integer() && init.get<long long>() >= v.min &&
                init.get<long long>() <= v.max) {
       v.initial = init.get<std::int32_t>();
     } else {
-      return r.error(ip, "the initial value must be one of the variable's values");
+      return r.error(codes::kMissionShape, ip,
+                     "the initial value must be one of the variable's values");
     }
   }
   m.variables.push_back(std::move(v));
@@ -185,10 +198,10 @@ void read_property(Reader& r, const json& j, const std::string& ptr, Mission& m)
   PropertySource p;
   p.location = r.where.value(ptr);
   if (!j.is_object())
-    return r.error(ptr,
+    return r.error(codes::kMissionShape, ptr,
                    "a property is an object with \"name\" and one of always / reachable / respond");
   if (!j.contains("name") || !r.string(j["name"], ptr + "/name", p.name)) {
-    if (!j.contains("name")) r.error(ptr, "a property needs a \"name\"");
+    if (!j.contains("name")) r.error(codes::kMissionShape, ptr, "a property needs a \"name\"");
     return;
   }
   int forms = 0;
@@ -203,15 +216,16 @@ void read_property(Reader& r, const json& j, const std::string& ptr, Mission& m)
                                                 : PropertyForm::Respond;
   }
   if (forms != 1)
-    return r.error(ptr, "a property needs exactly one of \"always\", \"reachable\", \"respond\"");
+    return r.error(codes::kMissionShape, ptr,
+                   "a property needs exactly one of \"always\", \"reachable\", \"respond\"");
   if (p.form == PropertyForm::Respond) {
     if (!j.contains("with") || !r.string(j["with"], ptr + "/with", p.response)) {
-      if (!j.contains("with")) r.error(ptr, "\"respond\" needs \"with\"");
+      if (!j.contains("with")) r.error(codes::kMissionShape, ptr, "\"respond\" needs \"with\"");
       return;
     }
     p.response_location = r.inside(ptr + "/with");
     if (!j.contains("within") || !r.integer(j["within"], ptr + "/within", p.within, 0)) {
-      if (!j.contains("within")) r.error(ptr, "\"respond\" needs \"within\"");
+      if (!j.contains("within")) r.error(codes::kMissionShape, ptr, "\"respond\" needs \"within\"");
       return;
     }
   }
@@ -227,13 +241,14 @@ void read_property(Reader& r, const json& j, const std::string& ptr, Mission& m)
 
 void read_builtins(Reader& r, const json& j, const std::string& ptr, Mission& m) {
   if (!j.is_object())
-    return r.error(ptr, "\"builtin_properties\" maps built-in names to true/false");
+    return r.error(codes::kMissionShape, ptr,
+                   "\"builtin_properties\" maps built-in names to true/false");
   static const std::vector<std::string> names = {"prohibition-respected", "obligation-discharged",
                                                  "no-reachable-conflict", "tick-terminates"};
   for (const auto& [key, value] : j.items()) {
     std::string kp = ptr + "/" + detail::pointer_escape(key);
     if (!value.is_boolean()) {
-      r.error(kp, "expected true or false");
+      r.error(codes::kMissionShape, kp, "expected true or false");
       continue;
     }
     bool on = value.get<bool>();
@@ -273,19 +288,20 @@ void read_top(Reader& r, const json& j, Mission& m) {
         m.builtins.obligation_deadline = m.obligation_deadline;
     } else if (key == "repeat") {
       if (!value.is_boolean())
-        r.error(kp, "\"repeat\" must be true or false");
+        r.error(codes::kMissionShape, kp, "\"repeat\" must be true or false");
       else
         m.repeat = value.get<bool>();
     } else if (key == "bindings") {
       if (!value.is_object()) {
-        r.error(kp, "\"bindings\" maps node IDs to bindings");
+        r.error(codes::kMissionShape, kp, "\"bindings\" maps node IDs to bindings");
         continue;
       }
       for (const auto& [id, b] : value.items())
         read_binding(r, id, b, kp + "/" + detail::pointer_escape(id), m);
     } else if (key == "environment") {
       if (!value.is_object()) {
-        r.error(kp, "\"environment\" maps atoms to free/sticky/fixed/operator/never");
+        r.error(codes::kMissionShape, kp,
+                "\"environment\" maps atoms to free/sticky/fixed/operator/never");
         continue;
       }
       for (const auto& [atom, d] : value.items()) {
@@ -293,7 +309,8 @@ void read_top(Reader& r, const json& j, Mission& m) {
         if (!r.string(d, ap, text)) continue;
         auto it = std::find(kDynamics.begin(), kDynamics.end(), text);
         if (it == kDynamics.end()) {
-          r.error(ap, "unknown dynamics '" + text + "'", logic::closest_name(text, kDynamics));
+          r.error(codes::kMissionUnknownName, ap, "unknown dynamics '" + text + "'",
+                  logic::closest_name(text, kDynamics));
           continue;
         }
         m.environment.emplace_back(atom, static_cast<Dynamics>(it - kDynamics.begin()));
@@ -301,14 +318,15 @@ void read_top(Reader& r, const json& j, Mission& m) {
       }
     } else if (key == "variables") {
       if (!value.is_object()) {
-        r.error(kp, "\"variables\" maps names to { values | range, initial }");
+        r.error(codes::kMissionShape, kp,
+                "\"variables\" maps names to { values | range, initial }");
         continue;
       }
       for (const auto& [name, v] : value.items())
         read_variable(r, name, v, kp + "/" + detail::pointer_escape(name), m);
     } else if (key == "properties") {
       if (!value.is_array()) {
-        r.error(kp, "\"properties\" must be an array");
+        r.error(codes::kMissionShape, kp, "\"properties\" must be an array");
         continue;
       }
       for (std::size_t i = 0; i < value.size(); ++i)
@@ -321,8 +339,8 @@ void read_top(Reader& r, const json& j, Mission& m) {
       // "simulation" and "verification" are reserved for the sections of those layers.
       // Other layers may add sections; an unknown key is only a warning.
       r.diags.push_back({logic::Severity::Warning, r.where.key(kp),
-                         "unknown mission field '" + key + "'",
-                         logic::closest_name(key, kTopKeys)});
+                         "unknown mission field '" + key + "'", logic::closest_name(key, kTopKeys),
+                         codes::kMissionUnknownKey});
     }
   }
 }
@@ -365,11 +383,11 @@ logic::Result<Mission> load_mission_text(std::string_view text, const std::strin
   detail::JsonLocator where(text, file);
   Reader r{where, result.diagnostics};
   if (!m.raw.is_object()) {
-    r.error("", "a mission is a JSON object");
+    r.error(codes::kMissionShape, "", "a mission is a JSON object");
     return result;
   }
   read_top(r, m.raw, m);
-  if (m.tree.empty()) r.error("", "the mission needs a \"tree\"");
+  if (m.tree.empty()) r.error(codes::kMissionShape, "", "the mission needs a \"tree\"");
   if (!logic::has_errors(result.diagnostics)) result.value = std::move(m);
   return result;
 }

@@ -20,8 +20,9 @@ struct ParamReader {
   // A parameter pdbt must know statically: a literal, or a key remapped to a literal.
   bool literal(const Port* p, std::string& out) {
     if (p->is_key) {
-      b.error(node.location, "'" + node.id + "' port " + p->name + "=\"" + p->raw +
-                                 "\" reads the blackboard; pdbt needs a literal value here");
+      b.error(codes::kTreePort, node.location,
+              "'" + node.id + "' port " + p->name + "=\"" + p->raw +
+                  "\" reads the blackboard; pdbt needs a literal value here");
       return false;
     }
     out = p->value;
@@ -33,7 +34,8 @@ struct ParamReader {
       if (fallback) {
         node.params[static_cast<std::size_t>(index)] = *fallback;
       } else {
-        b.error(node.location, "'" + node.id + "' needs the port " + *names.begin());
+        b.error(codes::kTreePort, node.location,
+                "'" + node.id + "' needs the port " + *names.begin());
       }
       return;
     }
@@ -45,13 +47,15 @@ struct ParamReader {
       if (used != text.size()) throw std::invalid_argument(text);
       node.params[static_cast<std::size_t>(index)] = static_cast<std::int32_t>(v);
     } catch (...) {
-      b.error(node.location,
+      b.error(codes::kTreePort, node.location,
               "'" + node.id + "' port " + p->name + " must be an integer, not '" + text + "'");
     }
   }
   void ticks(const char* name, int index, bool seconds = false) {
     const Port* p = find({name});
-    if (!p) return b.error(node.location, std::string("'") + node.id + "' needs the port " + name);
+    if (!p)
+      return b.error(codes::kTreePort, node.location,
+                     std::string("'") + node.id + "' needs the port " + name);
     std::string text;
     if (!literal(p, text)) return;
     try {
@@ -61,7 +65,7 @@ struct ParamReader {
       node.params[static_cast<std::size_t>(index)] =
           static_cast<std::int32_t>(std::ceil(ms / period - 1e-9));
     } catch (...) {
-      b.error(node.location,
+      b.error(codes::kTreePort, node.location,
               "'" + node.id + "' port " + p->name + " must be a duration, not '" + text + "'");
     }
   }
@@ -77,7 +81,8 @@ struct ParamReader {
     } else if (text == "false" || text == "0") {
       node.params[static_cast<std::size_t>(index)] = 0;
     } else {
-      b.error(node.location, "'" + node.id + "' port " + name + " must be true or false");
+      b.error(codes::kTreePort, node.location,
+              "'" + node.id + "' port " + name + " must be true or false");
     }
   }
   void status(const char* name, int index, Status fallback) {
@@ -88,13 +93,16 @@ struct ParamReader {
     if (!literal(p, text)) return;
     auto s = parse_status(text);
     if (!s || *s == Status::Idle)
-      return b.error(node.location, "'" + node.id + "' port " + name +
-                                        " must be SUCCESS, FAILURE, RUNNING or SKIPPED");
+      return b.error(
+          codes::kTreePort, node.location,
+          "'" + node.id + "' port " + name + " must be SUCCESS, FAILURE, RUNNING or SKIPPED");
     node.params[static_cast<std::size_t>(index)] = static_cast<std::int32_t>(*s);
   }
   void script(const char* name, int index) {
     const Port* p = find({name});
-    if (!p) return b.error(node.location, std::string("'") + node.id + "' needs the port " + name);
+    if (!p)
+      return b.error(codes::kTreePort, node.location,
+                     std::string("'") + node.id + "' needs the port " + name);
     std::string text;
     if (!literal(p, text)) return;
     node.params[static_cast<std::size_t>(index)] = b.compile(scope, text, node.location);
@@ -105,7 +113,8 @@ struct ParamReader {
     const Port* a = find({"value_A"});
     const Port* v = find({"value_B"});
     if (!a || !v)
-      return b.error(node.location, "'" + node.id + "' needs the ports value_A and value_B");
+      return b.error(codes::kTreePort, node.location,
+                     "'" + node.id + "' needs the ports value_A and value_B");
     status("return_on_mismatch", 2, Status::Failure);
     node.params[0] = a->is_key ? a->slot : b.literal_value(a->value);
     node.params[1] = v->is_key ? v->slot : b.literal_value(v->value);
@@ -115,7 +124,8 @@ struct ParamReader {
     const Port* key = find({"output_key"});
     const Port* value = find({"value"});
     if (!key || !value)
-      return b.error(node.location, "'SetBlackboard' needs the ports output_key and value");
+      return b.error(codes::kTreePort, node.location,
+                     "'SetBlackboard' needs the ports output_key and value");
     // output_key names the entry, either directly or as {key}.
     node.params[0] = key->is_key ? key->slot : b.slot_of(scope, key->value);
     if (value->is_key) {

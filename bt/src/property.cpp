@@ -3,6 +3,7 @@
 
 #include <set>
 
+#include "pdbt/bt/diagnostic_codes.hpp"
 namespace pdbt::bt {
 
 namespace {
@@ -325,7 +326,8 @@ logic::Result<PropertySet> compile_properties(const std::vector<PropertySource>&
   PropertySet set;
   std::set<std::string> names;
   auto error = [&](const logic::SourceLocation& at, std::string message) {
-    result.diagnostics.push_back({logic::Severity::Error, at, std::move(message), {}});
+    result.diagnostics.push_back(
+        {logic::Severity::Error, at, std::move(message), {}, codes::kPropertyInvalid});
   };
   for (const auto& source : sources) {
     if (source.name.empty()) {

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <string>
 
+#include "pdbt/bt/diagnostic_codes.hpp"
 #include "pdbt/bt/property.hpp"
 #include "pdbt/logic/suggest.hpp"
 #include "property_lexer.hpp"
@@ -44,8 +45,8 @@ class FormulaParser {
 
   bool error(const PToken& at, std::string message, std::string suggestion = {}) {
     if (!failed_) {
-      diagnostics_.push_back(
-          {logic::Severity::Error, at.location, std::move(message), std::move(suggestion)});
+      diagnostics_.push_back({logic::Severity::Error, at.location, std::move(message),
+                              std::move(suggestion), codes::kPropertySyntax});
     }
     failed_ = true;
     return false;
@@ -316,7 +317,8 @@ logic::Result<Formula> parse_formula(std::string_view text, const PropertyScope&
       result.diagnostics.push_back({logic::Severity::Error,
                                     token.location,
                                     "unexpected character '" + token.text + "' in a formula",
-                                    {}});
+                                    {},
+                                    codes::kPropertySyntax});
       return result;
     }
   }

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "json_locator.hpp"
+#include "pdbt/bt/diagnostic_codes.hpp"
 #include "pdbt/logic/suggest.hpp"
 
 namespace pdbt::bt {
@@ -37,12 +38,13 @@ struct ScriptReader {
   const LoadedMission& m;
 
   void error(const std::string& p, std::string message, std::string suggestion = {}) {
-    diags.push_back(
-        {logic::Severity::Error, where.value(p), std::move(message), std::move(suggestion)});
+    diags.push_back({logic::Severity::Error, where.value(p), std::move(message),
+                     std::move(suggestion), codes::kScriptShape});
   }
+  // A key that names nothing the script can set (an atom, a leaf, a field).
   void key_error(const std::string& p, std::string message, std::string suggestion = {}) {
-    diags.push_back(
-        {logic::Severity::Error, where.key(p), std::move(message), std::move(suggestion)});
+    diags.push_back({logic::Severity::Error, where.key(p), std::move(message),
+                     std::move(suggestion), codes::kScriptUnknownName});
   }
 
   void facts(const json& j, const std::string& p, RunScript::Change& c) {

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <limits>
 
+#include "pdbt/bt/diagnostic_codes.hpp"
 namespace pdbt::bt {
 namespace {
 
@@ -41,7 +42,8 @@ class Compiler {
     if (first) emit(ScriptOpCode::Const, 0);
     if (ok_ && script_.max_stack > 48) fail("expression nested too deeply");
     if (!ok_) {
-      result.diagnostics.push_back({logic::Severity::Error, start_, error_, {}});
+      result.diagnostics.push_back(
+          {logic::Severity::Error, start_, error_, {}, codes::kTreeScript});
       return result;
     }
     result.value = std::move(script_);

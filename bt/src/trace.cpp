@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "json_locator.hpp"
+#include "pdbt/bt/diagnostic_codes.hpp"
 
 namespace pdbt::bt {
 namespace {
@@ -56,15 +57,15 @@ json tick_json(const TraceTick& t) {
 struct Reader {
   const detail::JsonLocator& where;
   std::vector<logic::Diagnostic>& diags;
-  bool fail(const std::string& pointer, const std::string& message) {
-    diags.push_back({logic::Severity::Error, where.value(pointer), message, {}});
+  bool fail(const char* code, const std::string& pointer, const std::string& message) {
+    diags.push_back({logic::Severity::Error, where.value(pointer), message, {}, code});
     return false;
   }
   bool strings(const json& j, const std::string& p, std::vector<std::string>& out) {
     if (j.is_null()) return true;
-    if (!j.is_array()) return fail(p, "expected an array of strings");
+    if (!j.is_array()) return fail(codes::kTraceShape, p, "expected an array of strings");
     for (const auto& s : j) {
-      if (!s.is_string()) return fail(p, "expected an array of strings");
+      if (!s.is_string()) return fail(codes::kTraceShape, p, "expected an array of strings");
       out.push_back(s);
     }
     return true;
@@ -72,29 +73,30 @@ struct Reader {
   bool pairs(const json& j, const std::string& p,
              std::vector<std::pair<std::string, std::string>>& out) {
     if (j.is_null()) return true;
-    if (!j.is_object()) return fail(p, "expected an object of strings");
+    if (!j.is_object()) return fail(codes::kTraceShape, p, "expected an object of strings");
     for (const auto& [k, v] : j.items())
       out.emplace_back(k, v.is_string() ? v.get<std::string>() : v.dump());
     return true;
   }
   bool actions(const json& j, const std::string& p, std::vector<TraceAction>& out) {
     if (j.is_null()) return true;
-    if (!j.is_array()) return fail(p, "expected an array");
+    if (!j.is_array()) return fail(codes::kTraceShape, p, "expected an array");
     for (std::size_t i = 0; i < j.size(); ++i) {
       const json& a = j[i];
       if (!a.is_object() || !a.value("action", json()).is_string())
-        return fail(p + "/" + std::to_string(i), "an action entry needs \"action\"");
+        return fail(codes::kTraceShape, p + "/" + std::to_string(i),
+                    "an action entry needs \"action\"");
       out.push_back({a["action"], a.value("id", -1), a.value("path", ""), a.value("status", "")});
     }
     return true;
   }
   bool tick(const json& j, const std::string& p, TraceTick& t) {
     if (!j.is_object() || !j.contains("tick") || !j["tick"].is_number_integer())
-      return fail(p, "a tick needs an integer \"tick\"");
+      return fail(codes::kTraceShape, p, "a tick needs an integer \"tick\"");
     t.tick = j["tick"];
     if (j.contains("time") && j["time"].is_number()) t.time = j["time"].get<double>();
     auto status = parse_status(j.value("root", "IDLE"));
-    if (!status) return fail(p + "/root", "unknown status");
+    if (!status) return fail(codes::kTraceShape, p + "/root", "unknown status");
     t.root = *status;
     if (!strings(j.value("facts", json()), p + "/facts", t.facts) ||
         !strings(j.value("orders", json()), p + "/orders", t.orders) ||
@@ -113,7 +115,7 @@ struct Reader {
       const json& n = nodes[i];
       auto s = n.is_object() ? parse_status(n.value("status", "")) : std::nullopt;
       if (!s)
-        return fail(p + "/nodes/" + std::to_string(i),
+        return fail(codes::kTraceShape, p + "/nodes/" + std::to_string(i),
                     "a node entry needs \"id\" and a \"status\"");
       t.nodes.push_back({n.value("id", -1), n.value("path", ""), *s});
     }
@@ -154,11 +156,11 @@ logic::Result<Trace> read_trace(std::string_view text, const std::string& file) 
   detail::JsonLocator where(text, file);
   Reader r{where, result.diagnostics};
   if (!j.is_object() || j.value("format", "") != "pdbt-trace") {
-    r.fail("", "not a pdbt trace (expected \"format\": \"pdbt-trace\")");
+    r.fail(codes::kTraceFormat, "", "not a pdbt trace (expected \"format\": \"pdbt-trace\")");
     return result;
   }
   if (j.value("version", 0) != 1) {
-    r.fail("/version", "unsupported trace version");
+    r.fail(codes::kTraceFormat, "/version", "unsupported trace version");
     return result;
   }
   Trace t;

@@ -6,7 +6,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "pdbt/bt/diagnostic_codes.hpp"
 #include "pdbt/bt/xml.hpp"
+#include "pdbt/logic/diagnostic_codes.hpp"
 
 namespace pdbt::bt {
 namespace {
@@ -41,12 +43,10 @@ struct Reader {
   SourceLocation locate(const tinyxml2::XMLElement* e) const {
     return locate(e->GetLineNum(), e->Name());
   }
-  void error(SourceLocation loc, std::string message, std::string suggestion = {}) {
+  void error(const char* code, SourceLocation loc, std::string message,
+             std::string suggestion = {}) {
     diagnostics.push_back(
-        {Severity::Error, std::move(loc), std::move(message), std::move(suggestion)});
-  }
-  void warning(SourceLocation loc, std::string message) {
-    diagnostics.push_back({Severity::Warning, std::move(loc), std::move(message), {}});
+        {Severity::Error, std::move(loc), std::move(message), std::move(suggestion), code});
   }
 
   Element read_element(const tinyxml2::XMLElement* e) const {
@@ -76,17 +76,19 @@ struct Reader {
       if (++count == 1) tree.root = read_element(c);
     }
     if (count != 1) {
-      error(tree.location,
+      error(codes::kTreeStructure, tree.location,
             "<BehaviorTree> must have exactly one child, found " + std::to_string(count));
       return;
     }
     if (tree.id.empty()) {
       // BT.CPP v4 accepts one anonymous tree; give it the name BT.CPP uses.
       tree.id = "MainTree";
-      if (!doc.trees.empty()) error(tree.location, "several <BehaviorTree> without an ID");
+      if (!doc.trees.empty())
+        error(codes::kTreeStructure, tree.location, "several <BehaviorTree> without an ID");
     }
     if (doc.find_tree(tree.id)) {
-      error(tree.location, "BehaviorTree '" + tree.id + "' is defined twice");
+      error(codes::kTreeDuplicate, tree.location,
+            "BehaviorTree '" + tree.id + "' is defined twice");
       return;
     }
     doc.trees.push_back(std::move(tree));
@@ -99,7 +101,8 @@ struct Reader {
       model.location = locate(m);
       if (const char* id = m->Attribute("ID")) model.id = id;
       if (model.id.empty()) {
-        error(model.location, "<" + model.category + "> in TreeNodesModel without an ID");
+        error(codes::kTreeStructure, model.location,
+              "<" + model.category + "> in TreeNodesModel without an ID");
         continue;
       }
       for (auto* p = m->FirstChildElement(); p; p = p->NextSiblingElement()) {
@@ -114,7 +117,8 @@ struct Reader {
         } else if (tag == "MetadataFields") {
           continue;  // Groot2 metadata, not a port
         } else {
-          error(locate(p), "unknown port kind <" + std::string(tag) + ">", "input_port");
+          error(codes::kTreeStructure, locate(p), "unknown port kind <" + std::string(tag) + ">",
+                "input_port");
           continue;
         }
         if (const char* n = p->Attribute("name")) port.name = n;
@@ -125,7 +129,7 @@ struct Reader {
         }
         if (const char* text_value = p->GetText()) port.description = text_value;
         if (port.name.empty()) {
-          error(locate(p), "port without a name");
+          error(codes::kTreeStructure, locate(p), "port without a name");
           continue;
         }
         model.ports.push_back(std::move(port));
@@ -153,22 +157,35 @@ std::optional<std::string> read_file(const std::string& path) {
 void load_into(std::string_view text, const std::string& file, const XmlLoadOptions& options,
                int depth, Document& doc, std::vector<Diagnostic>& diagnostics, bool top);
 
+// tinyxml2 prefixes its error text with the error name and line ("Error=XML_ERROR_... Line
+// number=3: reason"); the reason is the part a user reads.
+std::string tinyxml_reason(const char* error_text) {
+  if (!error_text) return "malformed XML";
+  std::string_view raw = error_text;
+  auto colon = raw.find(": ");
+  if (colon != std::string_view::npos && raw.starts_with("Error=")) raw.remove_prefix(colon + 2);
+  return std::string(raw);
+}
+
 void load_include(Reader& r, const tinyxml2::XMLElement* inc, int depth, Document& doc) {
   auto loc = r.locate(inc);
   const char* path = inc->Attribute("path");
-  if (!path) return r.error(loc, "<include> without a path attribute");
+  if (!path) return r.error(codes::kTreeInclude, loc, "<include> without a path attribute");
   if (inc->Attribute("ros_pkg"))
-    return r.error(loc, "<include ros_pkg=...> needs ROS; give a relative path");
+    return r.error(codes::kTreeInclude, loc,
+                   "<include ros_pkg=...> needs ROS; give a relative path");
   if (doc.file == r.file) doc.includes.emplace_back(path);
   fs::path base = r.file.empty() ? fs::current_path() : fs::path(r.file).parent_path();
   fs::path target = base / path;
   std::string root = r.options.root_dir.empty() ? base.string() : r.options.root_dir;
   if (!inside(root, target))
-    return r.error(loc, "include '" + std::string(path) + "' leaves the mission folder " + root);
+    return r.error(codes::kTreeInclude, loc,
+                   "include '" + std::string(path) + "' leaves the mission folder " + root);
   if (depth >= r.options.max_include_depth)
-    return r.error(loc, "includes nested too deeply (a cycle?)");
+    return r.error(codes::kTreeInclude, loc, "includes nested too deeply (a cycle?)");
   auto content = read_file(target.string());
-  if (!content) return r.error(loc, "cannot read included file '" + target.string() + "'");
+  if (!content)
+    return r.error(codes::kTreeInclude, loc, "cannot read included file '" + target.string() + "'");
   XmlLoadOptions sub = r.options;
   sub.root_dir = root;
   load_into(*content, target.lexically_normal().string(), sub, depth + 1, doc, r.diagnostics,
@@ -180,18 +197,15 @@ void load_into(std::string_view text, const std::string& file, const XmlLoadOpti
   Reader r{text, file, options, diagnostics};
   tinyxml2::XMLDocument xml;
   if (xml.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
-    std::string message = xml.ErrorStr() ? xml.ErrorStr() : "malformed XML";
-    // tinyxml2 prefixes its messages with the error name and line; keep the human part.
-    auto pos = message.find(": ");
-    if (pos != std::string::npos && message.rfind("Error=", 0) == 0)
-      message = message.substr(pos + 2);
-    return r.error({file, xml.ErrorLineNum(), 1}, "XML: " + message);
+    return r.error(codes::kXmlSyntax, {file, xml.ErrorLineNum(), 1},
+                   "XML: " + tinyxml_reason(xml.ErrorStr()));
   }
   const auto* root = xml.RootElement();
-  if (!root) return r.error({file, 1, 1}, "empty XML document");
+  if (!root) return r.error(codes::kTreeNoTree, {file, 1, 1}, "empty XML document");
   if (std::string_view(root->Name()) != "root") {
-    return r.error(r.locate(root), "expected <root> as the top element of a BT.CPP file, found <" +
-                                       std::string(root->Name()) + ">");
+    return r.error(codes::kXmlRootElement, r.locate(root),
+                   "expected <root> as the top element of a BT.CPP file, found <" +
+                       std::string(root->Name()) + ">");
   }
   if (top) {
     if (const char* f = root->Attribute("BTCPP_format")) {
@@ -200,7 +214,8 @@ void load_into(std::string_view text, const std::string& file, const XmlLoadOpti
         doc.format = v[0] - '0';
         doc.format_declared = true;
       } else {
-        r.error(r.locate(root), "BTCPP_format must be 3 or 4, not '" + std::string(v) + "'");
+        r.error(codes::kTreeFormat, r.locate(root),
+                "BTCPP_format must be 3 or 4, not '" + std::string(v) + "'");
       }
     }
     if (const char* m = root->Attribute("main_tree_to_execute")) doc.main_tree = m;
@@ -214,7 +229,8 @@ void load_into(std::string_view text, const std::string& file, const XmlLoadOpti
     } else if (tag == "include") {
       load_include(r, e, depth, doc);
     } else {
-      r.error(r.locate(e), "unexpected <" + std::string(tag) + "> under <root>", "BehaviorTree");
+      r.error(codes::kTreeStructure, r.locate(e),
+              "unexpected <" + std::string(tag) + "> under <root>", "BehaviorTree");
     }
   }
 }
@@ -257,7 +273,8 @@ logic::Result<Document> load_xml_text(std::string_view text, const std::string& 
         {Severity::Error,
          {file, 1, 1},
          "main_tree_to_execute names '" + doc.main_tree + "', which is not defined",
-         {}});
+         {},
+         codes::kTreeNoTree});
   }
   if (doc.trees.empty() && !logic::has_errors(result.diagnostics)) {
     result.diagnostics.push_back(
@@ -265,7 +282,8 @@ logic::Result<Document> load_xml_text(std::string_view text, const std::string& 
          {file, 1, 1},
          doc.models.empty() ? "no <BehaviorTree> in the file"
                             : "no <BehaviorTree> in the file (it only declares node models)",
-         {}});
+         {},
+         codes::kTreeNoTree});
   }
   if (!logic::has_errors(result.diagnostics)) result.value = std::move(doc);
   return result;
@@ -275,7 +293,8 @@ logic::Result<std::vector<NodeModel>> load_models_file(const std::string& path) 
   logic::Result<std::vector<NodeModel>> result;
   auto content = read_file(path);
   if (!content) {
-    result.diagnostics.push_back({Severity::Error, {path, 0, 0}, "cannot read file", {}});
+    result.diagnostics.push_back(
+        {Severity::Error, {path, 0, 0}, "cannot read file", {}, logic::codes::kIoCannotRead});
     return result;
   }
   Document doc;
@@ -289,7 +308,8 @@ logic::Result<Document> load_xml_file(const std::string& path, const XmlLoadOpti
   auto content = read_file(path);
   if (!content) {
     logic::Result<Document> result;
-    result.diagnostics.push_back({Severity::Error, {path, 0, 0}, "cannot read file", {}});
+    result.diagnostics.push_back(
+        {Severity::Error, {path, 0, 0}, "cannot read file", {}, logic::codes::kIoCannotRead});
     return result;
   }
   return load_xml_text(*content, path, options);

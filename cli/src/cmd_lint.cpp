@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <string_view>
 
 #include "command.hpp"
 #include "pdbt/bt/json_form.hpp"
@@ -21,24 +22,12 @@ struct LintArgs {
   std::string format = "text";
 };
 
-// Loader diagnostics become findings; the rule says which check produced them.
-std::string rule_of(const logic::Diagnostic& d) {
-  if (d.message.find("SubTree '") == 0 && d.message.find("not defined") != std::string::npos)
-    return "undefined-subtree";
-  if (d.message.find("has no binding") != std::string::npos) return "unbound-leaf";
-  if (d.message.find("matches no leaf") != std::string::npos) return "unmatched-binding";
-  if (d.message.find("custom") != std::string::npos &&
-      d.message.find("opaque") != std::string::npos)
-    return "opaque-node";
-  return "load";
-}
-
-// Malformed XML/JSON or unreadable files are input errors; everything else is a finding.
+// Unreadable files, malformed XML/JSON and XML that is not a BT.CPP file are input errors
+// (exit 2); everything else is a finding under the rule bt::lint_rule gives it.
 bool is_input_error(const logic::Diagnostic& d) {
+  std::string_view code = d.code;
   return d.severity == logic::Severity::Error &&
-         (d.message.rfind("XML:", 0) == 0 || d.message.rfind("JSON:", 0) == 0 ||
-          d.message == "cannot read file" ||
-          d.message.find("expected <root>") != std::string::npos);
+         (code.starts_with("io/") || code.starts_with("xml/") || code.starts_with("json/"));
 }
 
 const char* level(logic::Severity s) {
@@ -97,7 +86,7 @@ int run(const LintArgs& args) {
         std::cerr << logic::format(d) << "\n";
         input_error = true;
       } else {
-        findings.push_back({rule_of(d), d});
+        findings.push_back({bt::lint_rule(d), d});
       }
     }
     return input_error;

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "drl_syntax.hpp"
+#include "pdbt/logic/diagnostic_codes.hpp"
 #include "pdbt/logic/drl.hpp"
 #include "pdbt/logic/policy_writer.hpp"
 #include "pdbt/logic/suggest.hpp"
@@ -65,9 +66,9 @@ class Vocabulary {
       : set_(set), file_(file), options_(options), mapping_(options.mapping), out_(out) {}
 
   SourceLocation where(const Token& t) const { return {file_, t.line, t.column}; }
-  void report(Severity severity, const Token& at, std::string message,
+  void report(const char* code, Severity severity, const Token& at, std::string message,
               std::string suggestion = "") {
-    out_.push_back({severity, where(at), std::move(message), std::move(suggestion)});
+    out_.push_back({severity, where(at), std::move(message), std::move(suggestion), code});
   }
   const Mapping& mapping() const { return mapping_; }
 
@@ -90,7 +91,7 @@ class Vocabulary {
         name[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(name[0])));
     }
     if (auto index = set_.find_action(name)) return *index;
-    report(Severity::Warning, at,
+    report(codes::kDrlAddedToOntology, Severity::Warning, at,
            "action '" + name + "' (from " + drl_class + ") is not an action of the ontology; added",
            closest_name(name, set_.action_names()));
     set_.actions.push_back({name, where(at)});
@@ -127,7 +128,7 @@ class Vocabulary {
   int class_atom(const std::string& drl_class, const Token& at) {
     std::string name = class_name(drl_class);
     if (auto first = added_classes_.find(name); first != added_classes_.end()) {
-      report(Severity::Warning, at,
+      report(codes::kDrlAddedToOntology, Severity::Warning, at,
              "class '" + name + "' is not in the ontology (imported as a class of its own at " +
                  at_text(first->second) + ")",
              first_suggestion_[name]);
@@ -138,10 +139,11 @@ class Vocabulary {
     for (const auto& c : set_.classes) names.push_back(c.name);
     std::string suggestion = closest_name(name, names);
     if (options_.unknown_class_is_error) {
-      report(Severity::Error, at, "class '" + name + "' is not in the ontology", suggestion);
+      report(codes::kDrlUnknownName, Severity::Error, at,
+             "class '" + name + "' is not in the ontology", suggestion);
       return -1;
     }
-    report(Severity::Warning, at,
+    report(codes::kDrlAddedToOntology, Severity::Warning, at,
            "class '" + name +
                "' is not in the ontology; imported as a new class of its own, unrelated to the "
                "ontology's classes",
@@ -159,14 +161,14 @@ class Vocabulary {
     auto cls = std::find_if(set_.classes.begin(), set_.classes.end(),
                             [&](const OntologyClass& c) { return c.atom == class_atom_index; });
     if (cls == set_.classes.end()) {
-      report(Severity::Error, at,
+      report(codes::kDrlUnknownName, Severity::Error, at,
              "'" + class_label + "' is not a class, so it has no field '" + field + "'");
       return -1;
     }
     std::vector<std::string> fields;
     for (int a : cls->attributes)
       fields.push_back(set_.atoms[a].name.substr(class_label.size() + 1));
-    report(Severity::Warning, at,
+    report(codes::kDrlAddedToOntology, Severity::Warning, at,
            "class '" + class_label + "' has no attribute '" + field + "' in the ontology; added",
            closest_name(field, fields));
     int index = add_atom(name, AtomKind::Attribute, at);
@@ -193,7 +195,8 @@ class Vocabulary {
 
   int named_action(const std::string& name, const Token& at) {
     if (auto index = set_.find_action(name)) return *index;
-    report(Severity::Warning, at, "action '" + name + "' is not an action of the ontology; added",
+    report(codes::kDrlAddedToOntology, Severity::Warning, at,
+           "action '" + name + "' is not an action of the ontology; added",
            closest_name(name, set_.action_names()));
     set_.actions.push_back({name, where(at)});
     return static_cast<int>(set_.actions.size()) - 1;
@@ -256,7 +259,7 @@ class RuleReader {
     const Pattern& p = c.pattern;
     if (p.binding.empty()) return;
     if (auto it = bindings_.find(p.binding); it != bindings_.end()) {
-      v_.report(Severity::Warning, p.binding_token,
+      v_.report(codes::kDrlVariable, Severity::Warning, p.binding_token,
                 "variable '" + p.binding + "' is bound twice in rule \"" + rule_.name +
                     "\" (first at " + at_text(it->second.token) + "); the first binding is used");
       return;
@@ -267,12 +270,12 @@ class RuleReader {
   const Binding* binding(const std::string& variable, const Token& use) {
     auto it = bindings_.find(variable);
     if (it == bindings_.end()) {
-      v_.report(Severity::Warning, use,
+      v_.report(codes::kDrlVariable, Severity::Warning, use,
                 "variable '" + variable + "' is never bound in rule \"" + rule_.name + "\"");
       return nullptr;
     }
     if (before(use, it->second.token)) {
-      v_.report(Severity::Warning, use,
+      v_.report(codes::kDrlVariable, Severity::Warning, use,
                 "variable '" + variable + "' is used before it is bound (at " +
                     at_text(it->second.token) +
                     "); Drools would reject this, it is read as that binding");
@@ -287,7 +290,7 @@ class RuleReader {
       switch (s.kind) {
         case Statement::Kind::Declare:
           if (auto it = declared.find(s.name); it != declared.end()) {
-            v_.report(Severity::Warning, s.name_token,
+            v_.report(codes::kDrlVariable, Severity::Warning, s.name_token,
                       "variable '" + s.name + "' is declared twice in this consequence (first at " +
                           at_text(it->second->name_token) +
                           "); Java would reject this, each insert is read as inserting the latest "
@@ -299,7 +302,7 @@ class RuleReader {
           if (auto it = declared.find(s.name); it != declared.end()) {
             insert(*it->second);
           } else {
-            v_.report(Severity::Warning, s.name_token,
+            v_.report(codes::kDrlNotUnderstood, Severity::Warning, s.name_token,
                       "not understood: insert of '" + s.name +
                           "', which is not declared in this consequence");
           }
@@ -308,7 +311,7 @@ class RuleReader {
           insert(s);
           break;
         case Statement::Kind::Other:
-          v_.report(Severity::Warning, s.start,
+          v_.report(codes::kDrlNotUnderstood, Severity::Warning, s.start,
                     "not understood: '" + s.text + "' (only decision inserts are imported)");
           break;
       }
@@ -318,7 +321,7 @@ class RuleReader {
   void insert(const Statement& s) {
     auto literal = v_.decision(s.type, s.type_token);
     if (!literal) {
-      v_.report(Severity::Warning, s.type_token,
+      v_.report(codes::kDrlNotUnderstood, Severity::Warning, s.type_token,
                 "not understood: inserts a '" + s.type + "', which is not a policy decision");
       return;
     }
@@ -328,7 +331,7 @@ class RuleReader {
       if (b && v_.is_action_class(b->class_name)) {
         int bound_action = v_.action(b->class_name, b->token);
         if (bound_action != literal->action) {
-          v_.report(Severity::Warning, argument,
+          v_.report(codes::kDrlReading, Severity::Warning, argument,
                     "'" + s.type + "' is given '" + argument.text + "', a " + b->class_name +
                         "; the decision class decides the action");
         }
@@ -356,7 +359,7 @@ class RuleReader {
       case Condition::Kind::Eval: {
         std::string name =
             "eval_L" + std::to_string(c.start.line) + "C" + std::to_string(c.start.column);
-        v_.report(Severity::Warning, c.start,
+        v_.report(codes::kDrlNotUnderstood, Severity::Warning, c.start,
                   "not understood: '" + c.text + "'; read as the free atom '" + name + "'");
         return Expr::atom(v_.free_atom(name, c.start));
       }
@@ -369,7 +372,7 @@ class RuleReader {
     if (p.class_name == m.decision_pattern) return decision_pattern(p);
     if (v_.is_subject_class(p.class_name) || v_.is_action_class(p.class_name)) {
       for (const Constraint& c : p.constraints) {
-        v_.report(Severity::Warning, c.start,
+        v_.report(codes::kDrlNotUnderstood, Severity::Warning, c.start,
                   "not understood: constraint '" + c.text + "' on " + p.class_name + "; ignored");
       }
       return Expr();  // binds the subject of a decision; no condition
@@ -380,7 +383,7 @@ class RuleReader {
     bool has_positive_attribute = false;
     for (const Constraint& c : p.constraints) {
       if (c.kind != Constraint::Kind::Boolean) {
-        v_.report(Severity::Warning, c.start,
+        v_.report(codes::kDrlNotUnderstood, Severity::Warning, c.start,
                   "not understood: constraint '" + c.text +
                       "'; ignored, so the policy fires more "
                       "often than the rule");
@@ -405,7 +408,7 @@ class RuleReader {
       if (c.kind == Constraint::Kind::Variable && field != fields[0] && field != fields[1]) {
         std::string suggestion = closest_name(field, fields);
         v_.report(
-            Severity::Warning, c.start,
+            codes::kDrlNotUnderstood, Severity::Warning, c.start,
             m.decision_pattern + " has no field '" + field + "'" +
                 (suggestion.empty() ? "; constraint ignored" : "; read as the field it resembles"),
             suggestion);
@@ -413,7 +416,7 @@ class RuleReader {
       }
       if (c.kind != Constraint::Kind::Variable || field.empty()) {
         if (c.kind != Constraint::Kind::Variable) {
-          v_.report(Severity::Warning, c.start,
+          v_.report(codes::kDrlNotUnderstood, Severity::Warning, c.start,
                     "not understood: constraint '" + c.text + "'; ignored");
         }
         continue;
@@ -423,7 +426,7 @@ class RuleReader {
         if (v_.is_action_class(b->class_name)) {
           action = v_.action(b->class_name, b->token);
         } else {
-          v_.report(Severity::Warning, c.variable_token,
+          v_.report(codes::kDrlNotUnderstood, Severity::Warning, c.variable_token,
                     "'" + c.variable + "' is a " + b->class_name + ", not an action");
         }
       }
@@ -432,13 +435,13 @@ class RuleReader {
       std::set<int> head_actions;
       for (const DeonticLiteral& l : head) head_actions.insert(l.action);
       if (head_actions.size() != 1) {
-        v_.report(Severity::Warning, p.class_token,
+        v_.report(codes::kDrlNotUnderstood, Severity::Warning, p.class_token,
                   "cannot tell which action this " + m.decision_pattern +
                       " is about; read as the free atom '" + m.operator_atom_prefix + "'");
         return Expr::atom(v_.free_atom(m.operator_atom_prefix, p.class_token));
       }
       action = *head_actions.begin();
-      v_.report(Severity::Warning, p.class_token,
+      v_.report(codes::kDrlReading, Severity::Warning, p.class_token,
                 m.decision_pattern +
                     " names no action; read as a decision on the action the rule "
                     "decides");
@@ -460,7 +463,8 @@ std::optional<int> salience_of(const Rule& rule, Vocabulary& v) {
       if (used == a.value.size()) return value;
     } catch (const std::exception&) {
     }
-    v.report(Severity::Warning, a.start, "not understood: salience '" + a.value + "'; read as 0");
+    v.report(codes::kDrlNotUnderstood, Severity::Warning, a.start,
+             "not understood: salience '" + a.value + "'; read as 0");
     return 0;
   }
   return std::nullopt;
@@ -476,16 +480,17 @@ void report_attributes(const Rule& rule, Vocabulary& v, bool salience_as_levels,
     if (a.name == "salience") {
       if (!salience_as_levels && !noted) {
         noted = true;
-        v.report(Severity::Note, a.start,
+        v.report(codes::kDrlReading, Severity::Note, a.start,
                  "salience is ignored: in Drools it orders the agenda and defeats nothing "
                  "(--salience-as-levels reads it as levels)");
       }
     } else if (a.name == "agenda-group" || a.name == "ruleflow-group" ||
                a.name == "activation-group") {
-      v.report(Severity::Warning, a.start,
+      v.report(codes::kDrlIgnored, Severity::Warning, a.start,
                "'" + a.name + "' ignored: the rule is imported as always active");
     } else if (a.name != "no-loop" && a.name != "lock-on-active" && a.name != "dialect") {
-      v.report(Severity::Warning, a.start, "rule attribute '" + a.name + "' ignored");
+      v.report(codes::kDrlIgnored, Severity::Warning, a.start,
+               "rule attribute '" + a.name + "' ignored");
     }
   }
 }
@@ -520,7 +525,7 @@ class Importer {
       RuleReader reader(rule, vocabulary_);
       reader.run();
       if (reader.head.empty()) {
-        vocabulary_.report(Severity::Warning, rule.start,
+        vocabulary_.report(codes::kDrlNotUnderstood, Severity::Warning, rule.start,
                            "rule \"" + rule.name + "\" inserts no policy decision; not imported");
         continue;
       }
@@ -551,7 +556,7 @@ class Importer {
     if (auto level = import_.set.find_level(it->second)) return *level;
     std::vector<std::string> levels;
     for (const auto& l : import_.set.levels) levels.push_back(l.name);
-    vocabulary_.report(Severity::Error, rule.name_token,
+    vocabulary_.report(codes::kDrlUnknownName, Severity::Error, rule.name_token,
                        "the mapping puts rule \"" + rule.name + "\" at level '" + it->second +
                            "', which the ontology does not declare",
                        closest_name(it->second, levels));
@@ -566,7 +571,8 @@ class Importer {
                       {file_, 0, 0},
                       "the mapping puts rule \"" + rule + "\" at level '" + level +
                           "', but no rule of that name imports a policy",
-                      ""});
+                      "",
+                      codes::kDrlMappingUnused});
     }
   }
 
@@ -575,7 +581,7 @@ class Importer {
     for (const ConditionPtr& c : rule.conditions) {
       if (const Condition* found = find_decision_pattern(*c)) {
         noted = true;
-        vocabulary_.report(Severity::Note, found->start,
+        vocabulary_.report(codes::kDrlReading, Severity::Note, found->start,
                            options_.mapping.decision_pattern +
                                " patterns are read as the operator's decision on the action, "
                                "whatever its polarity; in Drools they also match the decisions "
@@ -651,7 +657,7 @@ Result<Import> import_file_detailed(const std::string& drl_path, const PolicySet
   if (!text) {
     Result<Import> result;
     result.diagnostics.push_back(
-        {Severity::Error, {drl_path, 0, 0}, "cannot read the DRL file", ""});
+        {Severity::Error, {drl_path, 0, 0}, "cannot read the DRL file", "", codes::kIoCannotRead});
     return result;
   }
   return import_text(*text, drl_path, ontology, options);

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "drl_syntax.hpp"
+#include "pdbt/logic/diagnostic_codes.hpp"
 
 namespace pdbt::logic::drl {
 namespace {
@@ -52,7 +53,8 @@ class Lexer {
     ++pos_;
   }
   void error(std::vector<Diagnostic>& out, int line, int column, std::string message) {
-    out.push_back({Severity::Error, {file_, line, column}, std::move(message), ""});
+    out.push_back(
+        {Severity::Error, {file_, line, column}, std::move(message), "", codes::kDrlSyntax});
   }
 
   // Returns false at the end of input (or after an unterminated comment, with an error).

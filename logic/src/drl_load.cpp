@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cctype>
 
+#include "pdbt/logic/diagnostic_codes.hpp"
 #include "pdbt/logic/drl.hpp"
 #include "pdbt/logic/parser.hpp"
 
@@ -23,7 +24,8 @@ Result<PolicySet> load_policies(const std::string& path, const std::string& onto
     result.diagnostics.push_back({Severity::Error,
                                   {path, 0, 0},
                                   "a DRL file needs an ontology: add --ontology FILE.policy",
-                                  ""});
+                                  "",
+                                  codes::kDrlNeedsOntology});
     return result;
   }
   auto ontology = parse_policy_file(ontology_path);

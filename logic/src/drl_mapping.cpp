@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "drl_syntax.hpp"
+#include "pdbt/logic/diagnostic_codes.hpp"
 #include "pdbt/logic/drl.hpp"
 #include "pdbt/logic/suggest.hpp"
 
@@ -37,7 +38,8 @@ bool split_line(const std::string& line, int line_number, const std::string& fil
         out.push_back({Severity::Error,
                        {file, line_number, static_cast<int>(i) + 1},
                        "unterminated quoted name",
-                       ""});
+                       "",
+                       codes::kDrlMappingSyntax});
         return false;
       }
       words.push_back({line.substr(i + 1, close - i - 1), static_cast<int>(i) + 1});
@@ -101,7 +103,7 @@ void apply_entry(Mapping& mapping, const std::vector<Word>& w, const SourceLocat
       out.push_back({Severity::Error, where,
                      "expected O, F or P and an action (e.g. 'F move'), found '" + w[2].text + " " +
                          w[3].text + "'",
-                     ""});
+                     "", codes::kDrlMappingSyntax});
       return;
     }
     mapping.decision_classes[w[1].text] = *decision;
@@ -142,7 +144,7 @@ Result<Mapping> load_mapping_text(std::string_view text, const std::string& file
     if (!spec) {
       result.diagnostics.push_back({Severity::Error, at,
                                     "unknown mapping entry '" + words[0].text + "'",
-                                    closest_name(words[0].text, keys)});
+                                    closest_name(words[0].text, keys), codes::kDrlMappingSyntax});
       continue;
     }
     if (words.size() != spec->arguments + 1) {
@@ -150,7 +152,7 @@ Result<Mapping> load_mapping_text(std::string_view text, const std::string& file
                                     "'" + words[0].text + "' takes " +
                                         std::to_string(spec->arguments) +
                                         " argument(s): " + std::string(spec->usage),
-                                    ""});
+                                    "", codes::kDrlMappingSyntax});
       continue;
     }
     apply_entry(mapping, words, at, result.diagnostics);
@@ -164,7 +166,7 @@ Result<Mapping> load_mapping_file(const std::string& path) {
   if (!text) {
     Result<Mapping> result;
     result.diagnostics.push_back(
-        {Severity::Error, {path, 0, 0}, "cannot read the mapping file", ""});
+        {Severity::Error, {path, 0, 0}, "cannot read the mapping file", "", codes::kIoCannotRead});
     return result;
   }
   return load_mapping_text(*text, path);

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "drl_syntax.hpp"
+#include "pdbt/logic/diagnostic_codes.hpp"
 
 namespace pdbt::logic::drl {
 namespace {
@@ -64,10 +65,15 @@ class Parser {
   void fail(const Token& at, std::string message) {
     if (failed_) return;
     failed_ = true;
-    diagnostics_.push_back({Severity::Error, {file_, at.line, at.column}, std::move(message), ""});
+    diagnostics_.push_back(
+        {Severity::Error, {file_, at.line, at.column}, std::move(message), "", codes::kDrlSyntax});
   }
   void note(RuleFile& rules, const Token& at, std::string message) {
-    rules.notes.push_back({Severity::Warning, {file_, at.line, at.column}, std::move(message), ""});
+    rules.notes.push_back({Severity::Warning,
+                           {file_, at.line, at.column},
+                           std::move(message),
+                           "",
+                           codes::kDrlIgnored});
   }
   bool expect_symbol(std::string_view symbol, std::string_view context) {
     if (is_symbol(peek(), symbol)) {

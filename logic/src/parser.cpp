@@ -3,6 +3,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "pdbt/logic/diagnostic_codes.hpp"
 #include "resolve.hpp"
 #include "syntax.hpp"
 
@@ -21,7 +22,8 @@ Result<PolicySet> parse_policy_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     Result<PolicySet> result;
-    result.diagnostics.push_back({Severity::Error, {path, 0, 0}, "cannot read the file", {}});
+    result.diagnostics.push_back(
+        {Severity::Error, {path, 0, 0}, "cannot read the file", {}, codes::kIoCannotRead});
     return result;
   }
   std::ostringstream buffer;

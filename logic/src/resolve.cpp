@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 
+#include "pdbt/logic/diagnostic_codes.hpp"
 #include "pdbt/logic/suggest.hpp"
 
 namespace pdbt::logic::detail {
@@ -55,13 +56,15 @@ class Resolver {
         ds.begin(), ds.end(), [](const Diagnostic& d) { return d.severity == Severity::Error; }));
   }
 
-  void error(const SourceLocation& at, std::string message, std::string suggestion = {}) {
-    diagnostics_.push_back({Severity::Error, at, std::move(message), std::move(suggestion)});
+  void error(const char* code, const SourceLocation& at, std::string message,
+             std::string suggestion = {}) {
+    diagnostics_.push_back({Severity::Error, at, std::move(message), std::move(suggestion), code});
   }
 
   bool check_not_reserved(const RawName& name, const char* what) {
     if (!is_reserved(name.text)) return true;
-    error(name.location, "'" + name.text + "' is reserved and cannot name " + what);
+    error(codes::kPolicyReservedName, name.location,
+          "'" + name.text + "' is reserved and cannot name " + what);
     return false;
   }
 
@@ -91,7 +94,8 @@ class Resolver {
 
   void add_subclass(const RawName& super, const RawName& sub, int super_atom) {
     if (sub.text == super.text) {
-      error(sub.location, "class '" + sub.text + "' cannot be its own subclass");
+      error(codes::kPolicyHierarchyCycle, sub.location,
+            "class '" + sub.text + "' cannot be its own subclass");
       return;
     }
     int sub_atom = class_atom(sub);
@@ -112,7 +116,7 @@ class Resolver {
     if (!check_not_reserved(attribute, "an attribute")) return;
     std::string full = cls.text + "." + attribute.text;
     if (auto existing = set_.find_atom(full)) {
-      error(attribute.location,
+      error(codes::kPolicyDuplicate, attribute.location,
             "attribute '" + full + "' is already declared (" +
                 where(set_.atoms[static_cast<std::size_t>(*existing)].location) + ")");
       return;
@@ -143,7 +147,8 @@ class Resolver {
         for (const auto& d : decls) {
           if (!d.subclasses.empty() && d.name.text == name) at = d.name.location;
         }
-        error(at, "the class hierarchy has a cycle through '" + name + "'");
+        error(codes::kPolicyHierarchyCycle, at,
+              "the class hierarchy has a cycle through '" + name + "'");
         return;
       }
     }
@@ -152,9 +157,9 @@ class Resolver {
   void declare_atom(const RawName& name, AtomKind kind) {
     if (!check_not_reserved(name, "an atom")) return;
     if (auto existing = set_.find_atom(name.text)) {
-      error(name.location, "'" + name.text + "' is already declared (" +
-                               where(set_.atoms[static_cast<std::size_t>(*existing)].location) +
-                               ")");
+      error(codes::kPolicyDuplicate, name.location,
+            "'" + name.text + "' is already declared (" +
+                where(set_.atoms[static_cast<std::size_t>(*existing)].location) + ")");
       return;
     }
     set_.atoms.push_back({name.text, kind, name.location});
@@ -163,9 +168,9 @@ class Resolver {
   void declare_action(const RawName& name) {
     if (!check_not_reserved(name, "an action")) return;
     if (auto existing = set_.find_action(name.text)) {
-      error(name.location, "action '" + name.text + "' is already declared (" +
-                               where(set_.actions[static_cast<std::size_t>(*existing)].location) +
-                               ")");
+      error(codes::kPolicyDuplicate, name.location,
+            "action '" + name.text + "' is already declared (" +
+                where(set_.actions[static_cast<std::size_t>(*existing)].location) + ")");
       return;
     }
     set_.actions.push_back({name.text, name.location});
@@ -173,7 +178,7 @@ class Resolver {
 
   void declare_levels(const std::vector<std::vector<RawName>>& blocks) {
     if (blocks.size() > 1) {
-      error(blocks[1].front().location,
+      error(codes::kPolicyDuplicate, blocks[1].front().location,
             "'levels' is declared twice; declare all levels in one "
             "block, lowest first");
     }
@@ -184,7 +189,8 @@ class Resolver {
     for (const auto& level : blocks.front()) {
       if (!check_not_reserved(level, "a level")) continue;
       if (set_.find_level(level.text)) {
-        error(level.location, "level '" + level.text + "' appears twice in 'levels'");
+        error(codes::kPolicyDuplicate, level.location,
+              "level '" + level.text + "' appears twice in 'levels'");
         continue;
       }
       set_.levels.push_back({level.text, level.location});
@@ -201,7 +207,8 @@ class Resolver {
     if (auto a = set_.find_action(name.text)) return a;
     std::string message = "unknown action '" + name.text + "'";
     if (set_.find_atom(name.text)) message += " ('" + name.text + "' is an atom, not an action)";
-    error(name.location, message, closest_name(name.text, set_.action_names()));
+    error(codes::kPolicyUnknownName, name.location, message,
+          closest_name(name.text, set_.action_names()));
     return std::nullopt;
   }
 
@@ -212,7 +219,8 @@ class Resolver {
       auto a = action_ref(name);
       if (!a) continue;
       if (std::find(out.actions.begin(), out.actions.end(), *a) != out.actions.end()) {
-        error(name.location, "action '" + name.text + "' appears twice in one exclusive group");
+        error(codes::kPolicyDuplicate, name.location,
+              "action '" + name.text + "' appears twice in one exclusive group");
         continue;
       }
       out.actions.push_back(*a);
@@ -226,7 +234,7 @@ class Resolver {
     bool declared = !(set_.levels.size() == 1 && set_.levels[0].name == "default");
     std::vector<std::string> names;
     for (const auto& l : set_.levels) names.push_back(l.name);
-    error(level->location,
+    error(codes::kPolicyUnknownLevel, level->location,
           declared ? "unknown level '" + level->text + "'"
                    : "unknown level '" + level->text + "': declare it in 'levels { ... }'",
           declared ? closest_name(level->text, names) : std::string());
@@ -236,7 +244,7 @@ class Resolver {
   void add_policy(const RawPolicy& raw) {
     if (!check_not_reserved(raw.name, "a policy")) return;
     if (auto existing = set_.find_policy(raw.name.text)) {
-      error(raw.name.location,
+      error(codes::kPolicyDuplicate, raw.name.location,
             "policy '" + raw.name.text + "' is already defined (" +
                 where(set_.policies[static_cast<std::size_t>(*existing)].location) + ")");
       return;
@@ -296,8 +304,9 @@ class Resolver {
                 "' is an action; conditions speak of atoms (use it in a head: 'O " + raw.name +
                 "')";
     }
-    diagnostics.push_back(
-        {Severity::Error, raw.location, message, closest_name(raw.name, symbols.atom_names())});
+    diagnostics.push_back({Severity::Error, raw.location, message,
+                           closest_name(raw.name, symbols.atom_names()),
+                           codes::kPolicyUnknownName});
     return Expr::constant(false);
   }
 

@@ -1,6 +1,7 @@
 // Recursive-descent parser for the policy language (grammar in docs/policy-language.md).
 #include <stdexcept>
 
+#include "pdbt/logic/diagnostic_codes.hpp"
 #include "syntax.hpp"
 
 namespace pdbt::logic::detail {
@@ -60,8 +61,8 @@ class Parser {
 
   [[noreturn]] void fail(const Token& at, std::string message, std::string suggestion = {}) {
     if (at.kind == Tok::Invalid) message = "unexpected character '" + at.text + "'";
-    diagnostics_.push_back(
-        {Severity::Error, at.location, std::move(message), std::move(suggestion)});
+    diagnostics_.push_back({Severity::Error, at.location, std::move(message), std::move(suggestion),
+                            codes::kPolicySyntax});
     throw SyntaxError{};
   }
 

@@ -136,7 +136,8 @@ logic::Result<CampaignResult> read_campaign(std::string_view text, const std::st
   detail::JsonValue root(doc.root(), "", ctx);
   CampaignResult c;
   if (root.expect_object({"format", "version", "mission", "properties", "runs", "aggregate"})) {
-    if (root.string_or("format", "") != "pdbt-campaign") root.error("not a pdbt-campaign file");
+    if (root.string_or("format", "") != "pdbt-campaign")
+      root.error(codes::kCampaignFormat, "not a pdbt-campaign file");
     c.mission = root.string_or("mission", "");
     if (auto p = root.require("properties")) {
       for (const auto& e : p->elements()) c.properties.push_back(e.as_string().value_or(""));
@@ -149,7 +150,7 @@ logic::Result<CampaignResult> read_campaign(std::string_view text, const std::st
         RunSummary r;
         r.seed = static_cast<std::uint64_t>(e.number_or("seed", 0, detail::Range::non_negative()));
         auto ending = parse_ending(e.string_or("ending", ""));
-        if (!ending) e.error("unknown ending");
+        if (!ending) e.error(codes::kCampaignFormat, "unknown ending");
         r.ending = ending.value_or(Ending::Error);
         r.ticks = static_cast<int>(e.number_or("ticks", 0));
         r.time_s = e.number_or("time_s", 0);
@@ -176,7 +177,8 @@ logic::Result<CampaignResult> merge_campaigns(const std::vector<CampaignResult>&
       result.diagnostics.push_back({logic::Severity::Error,
                                     {s.mission, 0, 0},
                                     "shards of different missions cannot be merged",
-                                    ""});
+                                    "",
+                                    codes::kCampaignMerge});
       return result;
     }
     for (const auto& r : s.runs) {
@@ -184,7 +186,8 @@ logic::Result<CampaignResult> merge_campaigns(const std::vector<CampaignResult>&
         result.diagnostics.push_back({logic::Severity::Error,
                                       {s.mission, 0, 0},
                                       "seed " + std::to_string(r.seed) + " is in two shards",
-                                      ""});
+                                      "",
+                                      codes::kCampaignMerge});
         return result;
       }
     }

@@ -1,6 +1,7 @@
 #include "pdbt/sim/facts.hpp"
 
 #include "pdbt/logic/suggest.hpp"
+#include "pdbt/sim/diagnostic_codes.hpp"
 
 namespace pdbt::sim {
 
@@ -20,13 +21,14 @@ std::vector<logic::Diagnostic> FactModel::check_world(const WorldDef& world) con
       out.push_back({logic::Severity::Error, o.location,
                      "object '" + o.name + "' has class '" + o.ontology_class +
                          "', which the policy set's ontology does not declare",
-                     logic::closest_name(o.ontology_class, classes)});
+                     logic::closest_name(o.ontology_class, classes), codes::kWorldOntology});
       return;
     }
     for (const auto& [attr, value] : o.attributes) {
       if (!set_->find_atom(o.ontology_class + "." + attr)) {
         out.push_back({logic::Severity::Error, o.location,
-                       "class '" + o.ontology_class + "' has no attribute '" + attr + "'", ""});
+                       "class '" + o.ontology_class + "' has no attribute '" + attr + "'", "",
+                       codes::kWorldOntology});
       }
     }
   };

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "pdbt/logic/diagnostic_codes.hpp"
 namespace pdbt::sim::detail {
 
 std::string pointer_escape(std::string_view key) {
@@ -32,6 +33,7 @@ JsonDocument::JsonDocument(std::string text, std::string file)
     std::size_t offset = e.byte > 0 ? e.byte - 1 : 0;
     std::string what = e.what();
     auto colon = what.find(": ", what.find("column"));
+    syntax_error_.code = logic::codes::kJsonSyntax;
     syntax_error_.location = at_offset(std::min(offset, text_.size()));
     syntax_error_.message =
         "invalid JSON: " + (colon == std::string::npos ? what : what.substr(colon + 2));

@@ -2,13 +2,15 @@
 
 #include <sstream>
 
+#include "pdbt/logic/diagnostic_codes.hpp"
 #include "pdbt/logic/suggest.hpp"
 
 namespace pdbt::sim::detail {
 
-void JsonContext::error(const std::string& pointer, std::string message, std::string suggestion,
-                        bool at_key) {
+void JsonContext::error(const char* code, const std::string& pointer, std::string message,
+                        std::string suggestion, bool at_key) {
   logic::Diagnostic d;
+  d.code = code;
   d.location = document->locate(pointer, at_key);
   d.message = std::move(message);
   d.suggestion = std::move(suggestion);
@@ -37,14 +39,14 @@ static const char* type_name(const nlohmann::json& j) {
 
 bool JsonValue::expect_object(std::initializer_list<const char*> allowed) const {
   if (!json_->is_object()) {
-    error(std::string("expected an object, got ") + type_name(*json_));
+    error(logic::codes::kJsonType, std::string("expected an object, got ") + type_name(*json_));
     return false;
   }
   std::vector<std::string> names(allowed.begin(), allowed.end());
   for (const auto& [key, value] : json_->items()) {
     if (std::find(names.begin(), names.end(), key) != names.end()) continue;
-    context_->error(pointer_ + "/" + pointer_escape(key), "unknown field '" + key + "'",
-                    logic::closest_name(key, names), true);
+    context_->error(logic::codes::kJsonUnknownKey, pointer_ + "/" + pointer_escape(key),
+                    "unknown field '" + key + "'", logic::closest_name(key, names), true);
   }
   return true;
 }
@@ -52,7 +54,7 @@ bool JsonValue::expect_object(std::initializer_list<const char*> allowed) const 
 std::vector<JsonValue> JsonValue::elements() const {
   std::vector<JsonValue> out;
   if (!json_->is_array()) {
-    error(std::string("expected an array, got ") + type_name(*json_));
+    error(logic::codes::kJsonType, std::string("expected an array, got ") + type_name(*json_));
     return out;
   }
   for (std::size_t i = 0; i < json_->size(); ++i) {
@@ -72,26 +74,27 @@ std::optional<JsonValue> JsonValue::member(const char* key) const {
 
 std::optional<JsonValue> JsonValue::require(const char* key) const {
   auto m = member(key);
-  if (!m && json_->is_object()) error(std::string("missing required field '") + key + "'");
+  if (!m && json_->is_object())
+    error(logic::codes::kJsonMissingKey, std::string("missing required field '") + key + "'");
   return m;
 }
 
 std::optional<std::string> JsonValue::as_string() const {
   if (json_->is_string()) return json_->get<std::string>();
-  error(std::string("expected a string, got ") + type_name(*json_));
+  error(logic::codes::kJsonType, std::string("expected a string, got ") + type_name(*json_));
   return std::nullopt;
 }
 
 std::optional<double> JsonValue::as_number(const Range& range) const {
   if (!json_->is_number()) {
-    error(std::string("expected a number, got ") + type_name(*json_));
+    error(logic::codes::kJsonType, std::string("expected a number, got ") + type_name(*json_));
     return std::nullopt;
   }
   double v = json_->get<double>();
   if (!range.contains(v)) {
     std::ostringstream out;
     out << "value " << v << " out of range: must be " << range.describe();
-    error(out.str());
+    error(logic::codes::kJsonNumberRange, out.str());
     return std::nullopt;
   }
   return v;
@@ -99,7 +102,7 @@ std::optional<double> JsonValue::as_number(const Range& range) const {
 
 std::optional<bool> JsonValue::as_bool() const {
   if (json_->is_boolean()) return json_->get<bool>();
-  error(std::string("expected true or false, got ") + type_name(*json_));
+  error(logic::codes::kJsonType, std::string("expected true or false, got ") + type_name(*json_));
   return std::nullopt;
 }
 

@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "json_document.hpp"
+#include "pdbt/logic/diagnostic_codes.hpp"
+#include "pdbt/sim/diagnostic_codes.hpp"
 
 namespace pdbt::sim::detail {
 
@@ -15,8 +17,9 @@ struct JsonContext {
   const JsonDocument* document = nullptr;
   std::vector<logic::Diagnostic> diagnostics;
 
-  void error(const std::string& pointer, std::string message, std::string suggestion = "",
-             bool at_key = false);
+  /// `code` names the kind of problem (logic::codes, sim::codes).
+  void error(const char* code, const std::string& pointer, std::string message,
+             std::string suggestion = "", bool at_key = false);
 };
 
 /// Bounds for numbers; both inclusive unless `open` says otherwise.
@@ -41,7 +44,9 @@ class JsonValue {
   const nlohmann::json& json() const { return *json_; }
   const std::string& pointer() const { return pointer_; }
   logic::SourceLocation location() const;
-  void error(std::string message) const { context_->error(pointer_, std::move(message)); }
+  void error(const char* code, std::string message) const {
+    context_->error(code, pointer_, std::move(message));
+  }
 
   /// Errors unless this is an object whose keys are all in `allowed` (misspelt keys get a
   /// suggestion). Returns false when it is not an object.

@@ -6,6 +6,7 @@
 #include <map>
 #include <set>
 
+#include "pdbt/sim/diagnostic_codes.hpp"
 #include "pdbt/sim/facts.hpp"
 
 namespace pdbt::sim {
@@ -323,8 +324,11 @@ logic::Result<ReplayResult> replay(const SimMission& mission, const bt::Trace& t
                                    const ReplayOptions& options) {
   logic::Result<ReplayResult> out;
   for (const ReplayIssue& i : check_replay_trace(mission, trace)) {
-    out.diagnostics.push_back(
-        {logic::Severity::Error, {trace.mission, 0, 0}, i.message + " (at " + i.pointer + ")", ""});
+    out.diagnostics.push_back({logic::Severity::Error,
+                               {trace.mission, 0, 0},
+                               i.message + " (at " + i.pointer + ")",
+                               "",
+                               codes::kTraceMismatch});
   }
   if (!out.diagnostics.empty()) return out;
   const bt::LoadedMission& m = mission.loaded;

@@ -3,7 +3,9 @@
 #include <sstream>
 
 #include "json_document.hpp"
+#include "pdbt/logic/diagnostic_codes.hpp"
 #include "pdbt/logic/suggest.hpp"
+#include "pdbt/sim/diagnostic_codes.hpp"
 #include "pdbt/sim/replay.hpp"
 
 namespace pdbt::sim {
@@ -146,7 +148,11 @@ logic::Result<bt::Trace> load_replay_trace(const SimMission& mission, const std:
   logic::Result<bt::Trace> out;
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    out.diagnostics.push_back({logic::Severity::Error, {path, 0, 0}, "cannot read file", ""});
+    out.diagnostics.push_back({logic::Severity::Error,
+                               {path, 0, 0},
+                               "cannot read file",
+                               "",
+                               logic::codes::kIoCannotRead});
     return out;
   }
   std::ostringstream text;
@@ -161,7 +167,8 @@ logic::Result<bt::Trace> load_replay_trace(const SimMission& mission, const std:
   }
   detail::JsonDocument document(text.str(), path);
   for (const auto& i : issues) {
-    out.diagnostics.push_back({logic::Severity::Error, document.locate(i.pointer), i.message, ""});
+    out.diagnostics.push_back(
+        {logic::Severity::Error, document.locate(i.pointer), i.message, "", codes::kTraceMismatch});
   }
   return out;
 }

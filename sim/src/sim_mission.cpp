@@ -35,14 +35,16 @@ struct Reader {
   Orders orders(const JsonValue& v) const {
     Orders out;
     if (!v.json().is_object()) {
-      v.error("expected an object of orders, e.g. {\"operatorSaysMove\": false}");
+      v.error(codes::kSimInvalidValue,
+              "expected an object of orders, e.g. {\"operatorSaysMove\": false}");
       return out;
     }
     for (const auto& [key, value] : v.json().items()) {
       JsonValue item = *v.member(key.c_str());
       if (!policies.find_atom(key)) {
-        item.error("'" + key + "' is not an atom of the policy set" +
-                   suggestion_text(logic::closest_name(key, atom_names)));
+        item.error(codes::kSimUnknownName,
+                   "'" + key + "' is not an atom of the policy set" +
+                       suggestion_text(logic::closest_name(key, atom_names)));
         continue;
       }
       if (auto b = item.as_bool()) out[key] = *b;
@@ -54,8 +56,9 @@ struct Reader {
     auto name = v.required_string(key);
     if (!name || *name == "*") return name.value_or("");
     if (std::find(node_names.begin(), node_names.end(), *name) == node_names.end()) {
-      v.member(key)->error("no node of the tree is named '" + *name + "'" +
-                           suggestion_text(logic::closest_name(*name, node_names)));
+      v.member(key)->error(codes::kSimUnknownName,
+                           "no node of the tree is named '" + *name + "'" +
+                               suggestion_text(logic::closest_name(*name, node_names)));
     }
     return *name;
   }
@@ -78,7 +81,8 @@ AnswerRule read_answer(const Reader& r, const JsonValue& v) {
     } else if (auto st = bt::parse_status(s); st && bt::is_completed(*st)) {
       a.outcome = *st;
     } else {
-      o->error("outcome must be \"SUCCESS\", \"FAILURE\" or \"never\", got '" + s + "'");
+      o->error(codes::kSimInvalidValue,
+               "outcome must be \"SUCCESS\", \"FAILURE\" or \"never\", got '" + s + "'");
     }
   }
   if (auto o = v.member("orders")) a.orders = r.orders(*o);
@@ -92,7 +96,8 @@ OrderEvent read_event(const Reader& r, const JsonValue& v) {
   if (v.has("on_message")) {
     e.on_message = r.node(v, "on_message");
     e.after_s = v.number_or("after_s", 0.0, Range::non_negative());
-    if (v.has("at_s")) v.error("an event has either 'at_s' or 'on_message'");
+    if (v.has("at_s"))
+      v.error(codes::kSimInvalidValue, "an event has either 'at_s' or 'on_message'");
   } else {
     auto at = v.require("at_s");
     if (at) e.at_s = at->as_number(Range::non_negative()).value_or(0.0);
@@ -120,11 +125,12 @@ void read_simulation(const Reader& r, const JsonValue& v, SimSettings& out) {
   out.physics_hz = static_cast<int>(v.number_or("physics_hz", out.physics_hz, {1.0, 10000.0}));
   double ratio = out.physics_hz / out.tree_hz;
   if (std::abs(ratio - std::round(ratio)) > 1e-9 || ratio < 1) {
-    v.error("physics_hz must be a multiple of tree_hz");
+    v.error(codes::kSimInvalidValue, "physics_hz must be a multiple of tree_hz");
   }
   auto skills = v.member("skills");
   if (!skills) return;
-  if (!skills->json().is_object()) return skills->error("expected an object: node ID -> skill");
+  if (!skills->json().is_object())
+    return skills->error(codes::kSimInvalidValue, "expected an object: node ID -> skill");
   std::vector<std::string> names;
   for (SkillKind k :
        {SkillKind::None, SkillKind::Navigate, SkillKind::OpenDoor, SkillKind::PickUp,
@@ -135,14 +141,15 @@ void read_simulation(const Reader& r, const JsonValue& v, SimSettings& out) {
     JsonValue item = *skills->member(id.c_str());
     bool known_id = std::any_of(r.tree.nodes.begin(), r.tree.nodes.end(),
                                 [&](const bt::Node& n) { return n.id == id; });
-    if (!known_id) item.error("no node of the tree has ID '" + id + "'");
+    if (!known_id) item.error(codes::kSimUnknownName, "no node of the tree has ID '" + id + "'");
     auto name = item.as_string();
     if (!name) continue;
     if (auto k = parse_skill(*name)) {
       out.skills[id] = *k;
     } else {
-      item.error("unknown skill '" + *name + "'" +
-                 Reader::suggestion_text(logic::closest_name(*name, names)));
+      item.error(codes::kSimUnknownName,
+                 "unknown skill '" + *name + "'" +
+                     Reader::suggestion_text(logic::closest_name(*name, names)));
     }
   }
 }
@@ -212,7 +219,8 @@ logic::Result<std::unique_ptr<SimMission>> load_sim_mission(const std::string& p
     result.diagnostics.push_back({logic::Severity::Error,
                                   {path, 1, 1},
                                   "the mission names no \"world\" to simulate in",
-                                  ""});
+                                  "",
+                                  codes::kSimNoWorld});
     return result;
   }
   auto world = load_world_file(mission.world);

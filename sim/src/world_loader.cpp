@@ -33,7 +33,8 @@ std::optional<Vec2> read_point(const JsonValue& v) {
   auto items = v.elements();
   if (!v.json().is_array()) return std::nullopt;
   if (items.size() != 2) {
-    v.error("expected a point [x, y] in metres, got " + std::to_string(items.size()) + " values");
+    v.error(codes::kWorldGeometry,
+            "expected a point [x, y] in metres, got " + std::to_string(items.size()) + " values");
     return std::nullopt;
   }
   auto x = items[0].as_number();
@@ -62,7 +63,7 @@ WallDef read_wall(const JsonValue& v) {
   if (auto poly = v.member("polygon_m")) {
     wall.points = read_points(*poly);
     if (v.has("from_m") || v.has("to_m"))
-      v.error("a wall has either 'polygon_m' or 'from_m'/'to_m'");
+      v.error(codes::kWorldGeometry, "a wall has either 'polygon_m' or 'from_m'/'to_m'");
     return wall;
   }
   auto from = required_point(v, "from_m");
@@ -78,7 +79,8 @@ std::optional<DoorState> parse_door_state(const JsonValue& v) {
   if (*s == "open") return DoorState::Open;
   if (*s == "closed") return DoorState::Closed;
   if (*s == "locked") return DoorState::Locked;
-  v.error("unknown door state '" + *s + "' (expected open, closed or locked)");
+  v.error(codes::kWorldInvalidValue,
+          "unknown door state '" + *s + "' (expected open, closed or locked)");
   return std::nullopt;
 }
 
@@ -112,7 +114,8 @@ WaypointDef read_waypoint(const JsonValue& v) {
 std::map<std::string, bool> read_attributes(const JsonValue& v) {
   std::map<std::string, bool> out;
   if (!v.json().is_object()) {
-    v.error("expected an object of boolean attributes, e.g. {\"aboutToExplode\": true}");
+    v.error(codes::kWorldInvalidValue,
+            "expected an object of boolean attributes, e.g. {\"aboutToExplode\": true}");
     return out;
   }
   for (const auto& [key, value] : v.json().items()) {
@@ -190,14 +193,15 @@ SpawnAreaDef read_spawn(const JsonValue& v) {
   s.min = required_point(v, "min_m").value_or(Vec2{});
   s.max = required_point(v, "max_m").value_or(Vec2{});
   if (s.min.x >= s.max.x || s.min.y >= s.max.y) {
-    v.error("spawn area needs min_m < max_m in both coordinates");
+    v.error(codes::kWorldGeometry, "spawn area needs min_m < max_m in both coordinates");
   }
   if (auto o = v.require("object")) s.object = read_object(*o, true);
   s.probability = v.number_or("probability", s.probability, Range::unit());
   if (auto t = v.member("appears_between_s")) {
     auto times = read_point(*t);
     if (times && (times->x < 0 || times->y < times->x)) {
-      t->error("appears_between_s must be [from, until] with 0 <= from <= until (s)");
+      t->error(codes::kWorldInvalidValue,
+               "appears_between_s must be [from, until] with 0 <= from <= until (s)");
     } else if (times) {
       s.appears_from_s = times->x;
       s.appears_until_s = times->y;
@@ -214,7 +218,8 @@ SensorDef read_sensor(const JsonValue& v) {
   s.default_detection = v.number_or("default_detection", s.default_detection, Range::unit());
   if (auto d = v.member("detection")) {
     if (!d->json().is_object()) {
-      d->error("expected an object mapping ontology classes to probabilities");
+      d->error(codes::kWorldInvalidValue,
+               "expected an object mapping ontology classes to probabilities");
     } else {
       for (const auto& [key, value] : d->json().items()) {
         JsonValue p = *d->member(key.c_str());
@@ -266,7 +271,7 @@ logic::Result<WorldDef> load_world_text(std::string_view text, const std::string
           {"format", "name", "description", "floors", "stairs", "spawn_areas", "robot"})) {
     if (auto f = root.member("format");
         f && f->as_string() != std::optional<std::string>("pdbt-world/1")) {
-      f->error("unsupported world format (expected \"pdbt-world/1\")");
+      f->error(codes::kWorldFormat, "unsupported world format (expected \"pdbt-world/1\")");
     }
     world.name = root.string_or("name", "");
     if (root.require("floors")) world.floors = read_list(root, "floors", read_floor);
@@ -284,8 +289,11 @@ logic::Result<WorldDef> load_world_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     logic::Result<WorldDef> result;
-    result.diagnostics.push_back(
-        {logic::Severity::Error, {path, 0, 0}, "cannot read world file", ""});
+    result.diagnostics.push_back({logic::Severity::Error,
+                                  {path, 0, 0},
+                                  "cannot read world file",
+                                  "",
+                                  logic::codes::kIoCannotRead});
     return result;
   }
   std::ostringstream text;

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "pdbt/logic/suggest.hpp"
+#include "pdbt/sim/diagnostic_codes.hpp"
 #include "pdbt/sim/world_loader.hpp"
 
 namespace pdbt::sim {
@@ -25,10 +26,10 @@ std::vector<std::string> place_names(const WorldDef& world) {
 namespace pdbt::sim::detail {
 namespace {
 
-void report(std::vector<logic::Diagnostic>& out, const logic::SourceLocation& at,
+void report(std::vector<logic::Diagnostic>& out, const char* code, const logic::SourceLocation& at,
             std::string message, std::string suggestion = "",
             logic::Severity severity = logic::Severity::Error) {
-  out.push_back({severity, at, std::move(message), std::move(suggestion)});
+  out.push_back({severity, at, std::move(message), std::move(suggestion), code});
 }
 
 std::string where(const logic::SourceLocation& at) {
@@ -43,11 +44,12 @@ double length(Vec2 a, Vec2 b) {
 void check_wall(const WallDef& wall, std::vector<logic::Diagnostic>& out) {
   const auto& p = wall.points;
   if (p.size() == 2) {
-    if (length(p[0], p[1]) < 1e-3) report(out, wall.location, "wall segment has zero length");
+    if (length(p[0], p[1]) < 1e-3)
+      report(out, codes::kWorldGeometry, wall.location, "wall segment has zero length");
     return;
   }
   if (p.size() < 3 || p.size() > 8) {
-    report(out, wall.location,
+    report(out, codes::kWorldGeometry, wall.location,
            "a wall polygon needs 3 to 8 vertices, got " + std::to_string(p.size()));
     return;
   }
@@ -57,7 +59,7 @@ void check_wall(const WallDef& wall, std::vector<logic::Diagnostic>& out) {
     double cross = (b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x);
     int s = cross > 1e-9 ? 1 : (cross < -1e-9 ? -1 : 0);
     if (s == 0 || (sign != 0 && s != sign)) {
-      report(out, wall.location,
+      report(out, codes::kWorldGeometry, wall.location,
              "wall polygon is not strictly convex (split it into convex parts)");
       return;
     }
@@ -74,7 +76,8 @@ struct NameTable {
     if (name.empty()) return;  // already reported as missing
     auto [it, inserted] = first.emplace(name, at);
     if (!inserted) {
-      report(out, at, "duplicate name '" + name + "' (first defined at " + where(it->second) + ")");
+      report(out, codes::kWorldDuplicateName, at,
+             "duplicate name '" + name + "' (first defined at " + where(it->second) + ")");
     }
   }
 };
@@ -86,10 +89,10 @@ void check_floor(const FloorDef& floor, int index, const RobotDef& robot, NameTa
     names.add(d.name, d.location, out);
     double width = length(d.from, d.to);
     if (width < 1e-3) {
-      report(out, d.location, "door '" + d.name + "' has zero width");
+      report(out, codes::kWorldGeometry, d.location, "door '" + d.name + "' has zero width");
     } else if (width < 2 * robot.radius_m + 0.05) {
-      report(out, d.location, "door '" + d.name + "' is narrower than the robot", "",
-             logic::Severity::Warning);
+      report(out, codes::kWorldGeometry, d.location,
+             "door '" + d.name + "' is narrower than the robot", "", logic::Severity::Warning);
     }
   }
   for (const auto& w : floor.waypoints) {
@@ -105,7 +108,7 @@ void check_waypoint_ref(const NameTable& names, const std::string& name,
   if (name.empty() || names.waypoint_floor.count(name)) return;
   std::vector<std::string> candidates;
   for (const auto& [n, f] : names.waypoint_floor) candidates.push_back(n);
-  report(out, at, std::string(what) + " '" + name + "' is not a waypoint",
+  report(out, codes::kWorldUnknownName, at, std::string(what) + " '" + name + "' is not a waypoint",
          logic::closest_name(name, candidates));
 }
 
@@ -113,13 +116,14 @@ void check_waypoint_ref(const NameTable& names, const std::string& name,
 
 void validate_world(const WorldDef& world, std::vector<logic::Diagnostic>& out) {
   logic::SourceLocation top{world.file, 1, 1};
-  if (world.floors.empty()) report(out, top, "a world needs at least one floor");
+  if (world.floors.empty())
+    report(out, codes::kWorldGeometry, top, "a world needs at least one floor");
   NameTable names;
   std::map<std::string, logic::SourceLocation> floor_names;
   for (std::size_t i = 0; i < world.floors.size(); ++i) {
     const auto& f = world.floors[i];
     if (!floor_names.emplace(f.name, f.location).second) {
-      report(out, f.location, "duplicate floor name '" + f.name + "'");
+      report(out, codes::kWorldDuplicateName, f.location, "duplicate floor name '" + f.name + "'");
     }
     check_floor(f, static_cast<int>(i), world.robot, names, out);
   }
@@ -130,7 +134,8 @@ void validate_world(const WorldDef& world, std::vector<logic::Diagnostic>& out) 
     auto b = names.waypoint_floor.find(s.bottom), t = names.waypoint_floor.find(s.top);
     if (b != names.waypoint_floor.end() && t != names.waypoint_floor.end() &&
         b->second == t->second) {
-      report(out, s.location, "stairs '" + s.name + "' must link waypoints on different floors");
+      report(out, codes::kWorldGeometry, s.location,
+             "stairs '" + s.name + "' must link waypoints on different floors");
     }
   }
   std::vector<std::string> floor_list;
@@ -139,7 +144,8 @@ void validate_world(const WorldDef& world, std::vector<logic::Diagnostic>& out) 
     names.add(s.name, s.location, out);
     names.add(s.object.name, s.object.location, out);
     if (!s.floor.empty() && !floor_names.count(s.floor)) {
-      report(out, s.location, "spawn area '" + s.name + "' names unknown floor '" + s.floor + "'",
+      report(out, codes::kWorldUnknownName, s.location,
+             "spawn area '" + s.name + "' names unknown floor '" + s.floor + "'",
              logic::closest_name(s.floor, floor_list));
     }
   }

@@ -1,6 +1,7 @@
 // The property language and the per-tick monitor (bt/property*.hpp).
 #include <gtest/gtest.h>
 
+#include "pdbt/bt/diagnostic_codes.hpp"
 #include "pdbt/bt/property.hpp"
 #include "pdbt/bt/property_monitor.hpp"
 #include "pdbt/bt/xml.hpp"
@@ -183,6 +184,7 @@ TEST(PropertySet, RejectsDuplicateAndReservedNames) {
   auto set = compile_properties({a, b, c}, f.scope, {});
   ASSERT_FALSE(set.ok());
   EXPECT_EQ(logic::format(set.diagnostics[0]), "m.json:8:5: error: property 'x' is defined twice");
+  EXPECT_EQ(set.diagnostics[1].code, codes::kPropertyInvalid);
   EXPECT_NE(set.diagnostics[1].message.find("reserved"), std::string::npos);
 }
 

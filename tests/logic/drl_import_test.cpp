@@ -2,6 +2,7 @@
 // (docs/drools-import.md).
 #include <gtest/gtest.h>
 
+#include "pdbt/logic/diagnostic_codes.hpp"
 #include "pdbt/logic/drl.hpp"
 #include "pdbt/logic/parser.hpp"
 
@@ -391,6 +392,7 @@ TEST(DrlSyntax, ErrorsAreLocated) {
     EXPECT_FALSE(result.ok()) << c.drl;
     Diagnostic d = find(result.diagnostics, c.message);
     EXPECT_EQ(d.severity, Severity::Error) << c.drl;
+    EXPECT_EQ(d.code, codes::kDrlSyntax) << c.drl;
     EXPECT_EQ(d.location.line, c.line) << c.drl << ": " << format(d);
     EXPECT_EQ(d.location.column, c.column) << c.drl << ": " << format(d);
   }

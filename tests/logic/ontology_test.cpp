@@ -1,6 +1,7 @@
 // Ontology declarations become atoms and axioms: Sub -> Super, C.a -> C.
 #include <gtest/gtest.h>
 
+#include "pdbt/logic/diagnostic_codes.hpp"
 #include "pdbt/logic/evaluator.hpp"
 #include "pdbt/logic/parser.hpp"
 
@@ -55,6 +56,7 @@ TEST(Ontology, RepeatedEdgeAddsNoSecondAxiom) {
 TEST(Ontology, CycleIsAnError) {
   auto result = parse_policy_text("ontology { A > B; B > C; C > A; }", "o.policy");
   ASSERT_FALSE(result.ok());
+  EXPECT_EQ(result.diagnostics[0].code, codes::kPolicyHierarchyCycle);
   EXPECT_NE(result.diagnostics[0].message.find("cycle"), std::string::npos);
   EXPECT_FALSE(parse_policy_text("ontology { A > A; }", "o.policy").ok());
 }

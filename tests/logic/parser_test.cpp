@@ -1,6 +1,7 @@
 // The policy language: every construct and every error (docs/policy-language.md).
 #include <gtest/gtest.h>
 
+#include "pdbt/logic/diagnostic_codes.hpp"
 #include "pdbt/logic/parser.hpp"
 
 using namespace pdbt::logic;
@@ -143,6 +144,7 @@ TEST(PolicyParser, UnknownNameIsLocatedWithSuggestion) {
       "policy B: BoobyTrap -> F move;");
   EXPECT_EQ(d.location.line, 3);
   EXPECT_EQ(d.location.column, 11);
+  EXPECT_EQ(d.code, codes::kPolicyUnknownName);
   EXPECT_NE(d.message.find("unknown name 'BoobyTrap'"), std::string::npos);
   EXPECT_EQ(d.suggestion, "Boobytrap");
   EXPECT_EQ(format(d),
@@ -151,6 +153,7 @@ TEST(PolicyParser, UnknownNameIsLocatedWithSuggestion) {
 
 TEST(PolicyParser, UnknownActionIsLocatedWithSuggestion) {
   Diagnostic d = first_error(std::string(kBase) + "policy A: a -> O mvoe;");
+  EXPECT_EQ(d.code, codes::kPolicyUnknownName);
   EXPECT_NE(d.message.find("unknown action 'mvoe'"), std::string::npos);
   EXPECT_EQ(d.suggestion, "move");
 }
@@ -161,28 +164,25 @@ TEST(PolicyParser, ActionInConditionIsExplained) {
 }
 
 TEST(PolicyParser, ReservedDeonticOperatorsCannotBeNames) {
-  EXPECT_NE(first_error("atoms { O }").message.find("reserved"), std::string::npos);
-  EXPECT_NE(first_error("actions { P }").message.find("reserved"), std::string::npos);
-  EXPECT_NE(first_error(std::string(kBase) + "policy A: F -> O move;").message.find("deontic"),
-            std::string::npos);
+  EXPECT_EQ(first_error("atoms { O }").code, codes::kPolicyReservedName);
+  EXPECT_EQ(first_error("actions { P }").code, codes::kPolicyReservedName);
+  Diagnostic d = first_error(std::string(kBase) + "policy A: F -> O move;");
+  EXPECT_EQ(d.code, codes::kPolicySyntax);
+  EXPECT_NE(d.message.find("deontic"), std::string::npos);
 }
 
 TEST(PolicyParser, DuplicateDeclarationsAreErrors) {
-  EXPECT_NE(first_error("atoms { a, a }").message.find("already declared"), std::string::npos);
-  EXPECT_NE(first_error("actions { m, m }").message.find("already declared"), std::string::npos);
-  EXPECT_NE(first_error("ontology { C; } atoms { C }").message.find("already declared"),
-            std::string::npos);
-  EXPECT_NE(first_error(std::string(kBase) + "policy A: a -> O move; policy A: b -> O move;")
-                .message.find("already defined"),
-            std::string::npos);
-  EXPECT_NE(first_error("levels { a < a }").message.find("twice"), std::string::npos);
-  EXPECT_NE(first_error("levels { a } levels { b }").message.find("twice"), std::string::npos);
+  for (std::string text :
+       {std::string("atoms { a, a }"), std::string("actions { m, m }"),
+        std::string("ontology { C; } atoms { C }"),
+        std::string(kBase) + "policy A: a -> O move; policy A: b -> O move;",
+        std::string("levels { a < a }"), std::string("levels { a } levels { b }")})
+    EXPECT_EQ(first_error(text).code, codes::kPolicyDuplicate) << text;
 }
 
 TEST(PolicyParser, UnknownLevelIsAnError) {
-  EXPECT_NE(
-      first_error(std::string(kBase) + "policy A at top: a -> O move;").message.find("levels"),
-      std::string::npos);
+  EXPECT_EQ(first_error(std::string(kBase) + "policy A at top: a -> O move;").code,
+            codes::kPolicyUnknownLevel);
   Diagnostic d =
       first_error(std::string(kBase) + "levels { low < safety } policy A at saftey: a -> O move;");
   EXPECT_EQ(d.suggestion, "safety");
@@ -209,6 +209,7 @@ TEST(PolicyParser, SyntaxErrorsAreLocated) {
   EXPECT_NE(d.message.find("expected 'ontology'"), std::string::npos);
   d = first_error("exclusive a;");
   EXPECT_NE(d.message.find("at least two"), std::string::npos);
+  EXPECT_EQ(d.code, codes::kPolicySyntax);
 }
 
 TEST(PolicyParser, ReportsSeveralSyntaxErrorsInOneRun) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "pdbt/logic/diagnostic_codes.hpp"
 #include "pdbt/sim/world_loader.hpp"
 
 using namespace pdbt;
@@ -57,7 +58,7 @@ TEST(WorldLoader, SyntaxErrorIsLocated) {
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.diagnostics[0].location.line, 3);
   EXPECT_EQ(r.diagnostics[0].location.column, 7);
-  EXPECT_NE(r.diagnostics[0].message.find("invalid JSON"), std::string::npos);
+  EXPECT_EQ(r.diagnostics[0].code, logic::codes::kJsonSyntax);
 }
 
 TEST(WorldLoader, UnknownFieldGetsLocationAndSuggestion) {
@@ -65,6 +66,7 @@ TEST(WorldLoader, UnknownFieldGetsLocationAndSuggestion) {
   text.replace(text.find("\"radius_m\": 0.3"), 10, "\"radius_mm\"");
   auto r = sim::load_world_text(text, "w.json");
   ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.diagnostics[0].code, logic::codes::kJsonUnknownKey);
   EXPECT_EQ(r.diagnostics[0].message, "unknown field 'radius_mm'");
   EXPECT_EQ(r.diagnostics[0].suggestion, "radius_m");
   EXPECT_EQ(r.diagnostics[0].location.line, 16);

@@ -26,6 +26,10 @@ struct LintFinding {
   logic::Diagnostic diagnostic;
 };
 
+/// The rule a diagnostic reports under: NAME for a "lint/NAME" code, "load" for any other
+/// (the loader's errors), so loaders and lint_tree share one spelling of each rule.
+std::string lint_rule(const logic::Diagnostic& diagnostic);
+
 struct LintOptions {
   const logic::PolicySet* policies = nullptr;  // with a mission: gated nodes can always fail
   /// Extra node models (e.g. Nav2's nav2_tree_nodes.xml) for port directions.

@@ -22,6 +22,9 @@ struct Diagnostic {
   std::string message;
   /// A replacement the user probably meant (shown as "did you mean 'X'?"), empty if none.
   std::string suggestion;
+  /// The kind of problem, "area/kebab-case" (see diagnostic_codes.hpp and docs/diagnostics.md).
+  /// Tools classify a diagnostic by this, never by its message; format() does not print it.
+  std::string code = {};
 };
 
 /// "file:line:col: error: message (did you mean 'X'?)" — the one format every tool prints.
