@@ -6,6 +6,7 @@
 #include "json_locator.hpp"
 #include "pdbt/bt/diagnostic_codes.hpp"
 #include "pdbt/bt/xml.hpp"
+#include "pdbt/logic/input_file.hpp"
 
 namespace pdbt::bt {
 namespace {
@@ -214,7 +215,7 @@ logic::Result<Document> load_json_text(std::string_view text, const std::string&
 
 logic::Result<Document> load_json_file(const std::string& path) {
   logic::Result<Document> result;
-  auto text = detail::read_text(path, result.diagnostics);
+  auto text = logic::read_input_file(path, result.diagnostics);
   if (!text) return result;
   return load_json_text(*text, path);
 }

@@ -1,8 +1,6 @@
 #include "json_locator.hpp"
 
 #include <algorithm>
-#include <fstream>
-#include <sstream>
 
 #include "pdbt/logic/diagnostic_codes.hpp"
 namespace pdbt::bt::detail {
@@ -33,22 +31,6 @@ std::optional<nlohmann::json> parse_located(std::string_view text, const std::st
                            logic::codes::kJsonSyntax});
     return std::nullopt;
   }
-}
-
-std::optional<std::string> read_text(const std::string& path,
-                                     std::vector<logic::Diagnostic>& diagnostics) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    diagnostics.push_back({logic::Severity::Error,
-                           {path, 0, 0},
-                           "cannot read file",
-                           {},
-                           logic::codes::kIoCannotRead});
-    return std::nullopt;
-  }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 std::string pointer_escape(std::string_view token) {

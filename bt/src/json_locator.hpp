@@ -46,9 +46,6 @@ class JsonLocator {
 /// Parses JSON text; a syntax error becomes a diagnostic at its line:col and nullopt.
 std::optional<nlohmann::json> parse_located(std::string_view text, const std::string& file,
                                             std::vector<logic::Diagnostic>& diagnostics);
-/// Reads a whole file; failure becomes "cannot read file" located at the path, and nullopt.
-std::optional<std::string> read_text(const std::string& path,
-                                     std::vector<logic::Diagnostic>& diagnostics);
 
 /// "~" and "/" escaped as JSON pointers require.
 std::string pointer_escape(std::string_view token);

@@ -6,6 +6,7 @@
 #include "json_locator.hpp"
 #include "pdbt/bt/diagnostic_codes.hpp"
 #include "pdbt/bt/mission.hpp"
+#include "pdbt/logic/input_file.hpp"
 #include "pdbt/logic/suggest.hpp"
 
 namespace pdbt::bt {
@@ -394,7 +395,7 @@ logic::Result<Mission> load_mission_text(std::string_view text, const std::strin
 
 logic::Result<Mission> load_mission_file(const std::string& path) {
   logic::Result<Mission> result;
-  auto text = detail::read_text(path, result.diagnostics);
+  auto text = logic::read_input_file(path, result.diagnostics);
   if (!text) return result;
   return load_mission_text(*text, path);
 }

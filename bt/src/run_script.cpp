@@ -7,6 +7,7 @@
 
 #include "json_locator.hpp"
 #include "pdbt/bt/diagnostic_codes.hpp"
+#include "pdbt/logic/input_file.hpp"
 #include "pdbt/logic/suggest.hpp"
 
 namespace pdbt::bt {
@@ -254,7 +255,7 @@ logic::Result<std::shared_ptr<const RunScript>> load_run_script(std::string_view
 logic::Result<std::shared_ptr<const RunScript>> load_run_script_file(const std::string& path,
                                                                      const LoadedMission& mission) {
   logic::Result<std::shared_ptr<const RunScript>> result;
-  auto text = detail::read_text(path, result.diagnostics);
+  auto text = logic::read_input_file(path, result.diagnostics);
   if (!text) return result;
   return load_run_script(*text, path, mission);
 }

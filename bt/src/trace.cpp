@@ -6,6 +6,7 @@
 
 #include "json_locator.hpp"
 #include "pdbt/bt/diagnostic_codes.hpp"
+#include "pdbt/logic/input_file.hpp"
 
 namespace pdbt::bt {
 namespace {
@@ -184,7 +185,7 @@ logic::Result<Trace> read_trace(std::string_view text, const std::string& file) 
 
 logic::Result<Trace> read_trace_file(const std::string& path) {
   logic::Result<Trace> result;
-  auto text = detail::read_text(path, result.diagnostics);
+  auto text = logic::read_input_file(path, result.diagnostics);
   if (!text) return result;
   return read_trace(*text, path);
 }

@@ -3,12 +3,10 @@
 #include <tinyxml2.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "pdbt/bt/diagnostic_codes.hpp"
 #include "pdbt/bt/xml.hpp"
-#include "pdbt/logic/diagnostic_codes.hpp"
+#include "pdbt/logic/input_file.hpp"
 
 namespace pdbt::bt {
 namespace {
@@ -146,14 +144,6 @@ bool inside(const fs::path& dir, const fs::path& file) {
   return end == d.end();
 }
 
-std::optional<std::string> read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 void load_into(std::string_view text, const std::string& file, const XmlLoadOptions& options,
                int depth, Document& doc, std::vector<Diagnostic>& diagnostics, bool top);
 
@@ -183,7 +173,8 @@ void load_include(Reader& r, const tinyxml2::XMLElement* inc, int depth, Documen
                    "include '" + std::string(path) + "' leaves the mission folder " + root);
   if (depth >= r.options.max_include_depth)
     return r.error(codes::kTreeInclude, loc, "includes nested too deeply (a cycle?)");
-  auto content = read_file(target.string());
+  std::vector<Diagnostic> unread;
+  auto content = logic::read_input_file(target.string(), unread);
   if (!content)
     return r.error(codes::kTreeInclude, loc, "cannot read included file '" + target.string() + "'");
   XmlLoadOptions sub = r.options;
@@ -291,12 +282,8 @@ logic::Result<Document> load_xml_text(std::string_view text, const std::string& 
 
 logic::Result<std::vector<NodeModel>> load_models_file(const std::string& path) {
   logic::Result<std::vector<NodeModel>> result;
-  auto content = read_file(path);
-  if (!content) {
-    result.diagnostics.push_back(
-        {Severity::Error, {path, 0, 0}, "cannot read file", {}, logic::codes::kIoCannotRead});
-    return result;
-  }
+  auto content = logic::read_input_file(path, result.diagnostics);
+  if (!content) return result;
   Document doc;
   doc.file = path;
   load_into(*content, path, XmlLoadOptions{}, 0, doc, result.diagnostics, true);
@@ -305,13 +292,9 @@ logic::Result<std::vector<NodeModel>> load_models_file(const std::string& path) 
 }
 
 logic::Result<Document> load_xml_file(const std::string& path, const XmlLoadOptions& options) {
-  auto content = read_file(path);
-  if (!content) {
-    logic::Result<Document> result;
-    result.diagnostics.push_back(
-        {Severity::Error, {path, 0, 0}, "cannot read file", {}, logic::codes::kIoCannotRead});
-    return result;
-  }
+  std::vector<Diagnostic> diagnostics;
+  auto content = logic::read_input_file(path, diagnostics);
+  if (!content) return {std::nullopt, std::move(diagnostics)};
   return load_xml_text(*content, path, options);
 }
 

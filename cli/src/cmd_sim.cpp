@@ -19,6 +19,7 @@
 #include <sstream>
 
 #include "command.hpp"
+#include "pdbt/logic/input_file.hpp"
 #include "pdbt/sim/campaign.hpp"
 #include "pdbt/sim/report.hpp"
 #include "pdbt/sim/sim_mission.hpp"
@@ -177,14 +178,11 @@ int campaign(const SimArgs& args, const sim::SimMission& mission) {
 int merge(const SimArgs& args) {
   std::vector<sim::CampaignResult> shards;
   for (const auto& file : args.merge) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) {
-      std::cerr << file << ": error: cannot read file\n";
-      return kExitInput;
-    }
-    std::ostringstream text;
-    text << in.rdbuf();
-    auto shard = sim::read_campaign(text.str(), file);
+    std::vector<logic::Diagnostic> unread;
+    auto text = logic::read_input_file(file, unread);
+    print(unread);
+    if (!text) return kExitInput;
+    auto shard = sim::read_campaign(*text, file);
     print(shard.diagnostics);
     if (!shard.ok()) return kExitInput;
     shards.push_back(std::move(*shard.value));

@@ -10,6 +10,7 @@
 #include "drl_syntax.hpp"
 #include "pdbt/logic/diagnostic_codes.hpp"
 #include "pdbt/logic/drl.hpp"
+#include "pdbt/logic/input_file.hpp"
 #include "pdbt/logic/policy_writer.hpp"
 #include "pdbt/logic/suggest.hpp"
 
@@ -653,13 +654,9 @@ Result<Import> import_text(std::string_view drl, const std::string& file, const 
 
 Result<Import> import_file_detailed(const std::string& drl_path, const PolicySet& ontology,
                                     const ImportOptions& options) {
-  auto text = read_text_file(drl_path);
-  if (!text) {
-    Result<Import> result;
-    result.diagnostics.push_back(
-        {Severity::Error, {drl_path, 0, 0}, "cannot read the DRL file", "", codes::kIoCannotRead});
-    return result;
-  }
+  std::vector<Diagnostic> diagnostics;
+  auto text = read_input_file(drl_path, diagnostics);
+  if (!text) return {std::nullopt, std::move(diagnostics)};
   return import_text(*text, drl_path, ontology, options);
 }
 

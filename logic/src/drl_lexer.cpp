@@ -1,7 +1,5 @@
 // DRL tokens: identifiers, $variables, strings, numbers and Java/DRL symbols; comments skipped.
 #include <cctype>
-#include <fstream>
-#include <sstream>
 
 #include "drl_syntax.hpp"
 #include "pdbt/logic/diagnostic_codes.hpp"
@@ -152,14 +150,6 @@ class Lexer {
 
 Result<std::vector<Token>> lex_drl(std::string_view text, const std::string& file) {
   return Lexer(text, file).run();
-}
-
-std::optional<std::string> read_text_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 }  // namespace pdbt::logic::drl

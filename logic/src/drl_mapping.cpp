@@ -12,6 +12,7 @@
 #include "drl_syntax.hpp"
 #include "pdbt/logic/diagnostic_codes.hpp"
 #include "pdbt/logic/drl.hpp"
+#include "pdbt/logic/input_file.hpp"
 #include "pdbt/logic/suggest.hpp"
 
 namespace pdbt::logic::drl {
@@ -162,13 +163,9 @@ Result<Mapping> load_mapping_text(std::string_view text, const std::string& file
 }
 
 Result<Mapping> load_mapping_file(const std::string& path) {
-  auto text = read_text_file(path);
-  if (!text) {
-    Result<Mapping> result;
-    result.diagnostics.push_back(
-        {Severity::Error, {path, 0, 0}, "cannot read the mapping file", "", codes::kIoCannotRead});
-    return result;
-  }
+  std::vector<Diagnostic> diagnostics;
+  auto text = read_input_file(path, diagnostics);
+  if (!text) return {std::nullopt, std::move(diagnostics)};
   return load_mapping_text(*text, path);
 }
 

@@ -101,7 +101,6 @@ struct RuleFile {
 };
 
 /// The whole content of a file, or nothing if it cannot be read.
-std::optional<std::string> read_text_file(const std::string& path);
 
 /// Parses the DRL subset. Syntax errors are located; anything the subset does not cover inside a
 /// consequence becomes a Statement::Other, inside a pattern a Constraint::Other.

@@ -1,9 +1,6 @@
 #include "pdbt/logic/parser.hpp"
 
-#include <fstream>
-#include <sstream>
-
-#include "pdbt/logic/diagnostic_codes.hpp"
+#include "pdbt/logic/input_file.hpp"
 #include "resolve.hpp"
 #include "syntax.hpp"
 
@@ -19,16 +16,10 @@ Result<PolicySet> parse_policy_text(std::string_view text, const std::string& fi
 }
 
 Result<PolicySet> parse_policy_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    Result<PolicySet> result;
-    result.diagnostics.push_back(
-        {Severity::Error, {path, 0, 0}, "cannot read the file", {}, codes::kIoCannotRead});
-    return result;
-  }
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return parse_policy_text(buffer.str(), path);
+  std::vector<Diagnostic> diagnostics;
+  auto text = read_input_file(path, diagnostics);
+  if (!text) return {std::nullopt, std::move(diagnostics)};
+  return parse_policy_text(*text, path);
 }
 
 Result<Expr> parse_expression(std::string_view text, const PolicySet& symbols,

@@ -4,6 +4,7 @@
 
 #include "json_document.hpp"
 #include "pdbt/logic/diagnostic_codes.hpp"
+#include "pdbt/logic/input_file.hpp"
 #include "pdbt/logic/suggest.hpp"
 #include "pdbt/sim/diagnostic_codes.hpp"
 #include "pdbt/sim/replay.hpp"
@@ -146,18 +147,9 @@ std::vector<ReplayIssue> check_replay_trace(const SimMission& mission, const bt:
 
 logic::Result<bt::Trace> load_replay_trace(const SimMission& mission, const std::string& path) {
   logic::Result<bt::Trace> out;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    out.diagnostics.push_back({logic::Severity::Error,
-                               {path, 0, 0},
-                               "cannot read file",
-                               "",
-                               logic::codes::kIoCannotRead});
-    return out;
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  auto trace = bt::read_trace(text.str(), path);
+  auto text = logic::read_input_file(path, out.diagnostics);
+  if (!text) return out;
+  auto trace = bt::read_trace(*text, path);
   out.diagnostics = std::move(trace.diagnostics);
   if (!trace.ok()) return out;
   auto issues = check_replay_trace(mission, *trace.value);
@@ -165,7 +157,7 @@ logic::Result<bt::Trace> load_replay_trace(const SimMission& mission, const std:
     out.value = std::move(trace.value);
     return out;
   }
-  detail::JsonDocument document(text.str(), path);
+  detail::JsonDocument document(*text, path);
   for (const auto& i : issues) {
     out.diagnostics.push_back(
         {logic::Severity::Error, document.locate(i.pointer), i.message, "", codes::kTraceMismatch});

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "json_reader.hpp"
+#include "pdbt/logic/input_file.hpp"
 #include "pdbt/logic/suggest.hpp"
 #include "pdbt/sim/facts.hpp"
 #include "pdbt/sim/world_loader.hpp"
@@ -232,11 +233,10 @@ logic::Result<std::unique_ptr<SimMission>> load_sim_mission(const std::string& p
   auto props =
       bt::compile_properties(mission.properties, m->loaded.property_scope(), mission.builtins);
   take(result.diagnostics, props);
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  auto settings = load_sim_settings(text.str(), path, m->loaded.policies, m->loaded.tree,
-                                    mission.tick_period_ms);
+  auto text = logic::read_input_file(path, result.diagnostics);
+  if (!text) return result;
+  auto settings =
+      load_sim_settings(*text, path, m->loaded.policies, m->loaded.tree, mission.tick_period_ms);
   take(result.diagnostics, settings);
   if (logic::has_errors(result.diagnostics)) return result;
   m->properties = std::move(*props.value);

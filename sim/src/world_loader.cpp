@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "json_reader.hpp"
+#include "pdbt/logic/input_file.hpp"
 #include "pdbt/logic/suggest.hpp"
 #include "world_validate.hpp"
 
@@ -286,19 +287,10 @@ logic::Result<WorldDef> load_world_text(std::string_view text, const std::string
 }
 
 logic::Result<WorldDef> load_world_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    logic::Result<WorldDef> result;
-    result.diagnostics.push_back({logic::Severity::Error,
-                                  {path, 0, 0},
-                                  "cannot read world file",
-                                  "",
-                                  logic::codes::kIoCannotRead});
-    return result;
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return load_world_text(text.str(), path);
+  std::vector<logic::Diagnostic> diagnostics;
+  auto text = logic::read_input_file(path, diagnostics);
+  if (!text) return {std::nullopt, std::move(diagnostics)};
+  return load_world_text(*text, path);
 }
 
 }  // namespace pdbt::sim
