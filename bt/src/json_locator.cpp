@@ -1,9 +1,8 @@
 #include "json_locator.hpp"
 
 #include <algorithm>
-#include <fstream>
-#include <sstream>
 
+#include "pdbt/logic/diagnostic_codes.hpp"
 namespace pdbt::bt::detail {
 
 logic::SourceLocation location_at(std::string_view text, std::size_t offset,
@@ -28,21 +27,10 @@ std::optional<nlohmann::json> parse_located(std::string_view text, const std::st
     diagnostics.push_back({logic::Severity::Error,
                            location_at(text, e.byte > 0 ? e.byte - 1 : 0, file),
                            std::string("JSON: ") + e.what(),
-                           {}});
+                           {},
+                           logic::codes::kJsonSyntax});
     return std::nullopt;
   }
-}
-
-std::optional<std::string> read_text(const std::string& path,
-                                     std::vector<logic::Diagnostic>& diagnostics) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    diagnostics.push_back({logic::Severity::Error, {path, 0, 0}, "cannot read file", {}});
-    return std::nullopt;
-  }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 std::string pointer_escape(std::string_view token) {

@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include "json_locator.hpp"
+#include "pdbt/bt/diagnostic_codes.hpp"
+#include "pdbt/logic/input_file.hpp"
 #include "pdbt/logic/suggest.hpp"
 
 namespace pdbt::bt {
@@ -37,12 +39,13 @@ struct ScriptReader {
   const LoadedMission& m;
 
   void error(const std::string& p, std::string message, std::string suggestion = {}) {
-    diags.push_back(
-        {logic::Severity::Error, where.value(p), std::move(message), std::move(suggestion)});
+    diags.push_back({logic::Severity::Error, where.value(p), std::move(message),
+                     std::move(suggestion), codes::kScriptShape});
   }
+  // A key that names nothing the script can set (an atom, a leaf, a field).
   void key_error(const std::string& p, std::string message, std::string suggestion = {}) {
-    diags.push_back(
-        {logic::Severity::Error, where.key(p), std::move(message), std::move(suggestion)});
+    diags.push_back({logic::Severity::Error, where.key(p), std::move(message),
+                     std::move(suggestion), codes::kScriptUnknownName});
   }
 
   void facts(const json& j, const std::string& p, RunScript::Change& c) {
@@ -252,7 +255,7 @@ logic::Result<std::shared_ptr<const RunScript>> load_run_script(std::string_view
 logic::Result<std::shared_ptr<const RunScript>> load_run_script_file(const std::string& path,
                                                                      const LoadedMission& mission) {
   logic::Result<std::shared_ptr<const RunScript>> result;
-  auto text = detail::read_text(path, result.diagnostics);
+  auto text = logic::read_input_file(path, result.diagnostics);
   if (!text) return result;
   return load_run_script(*text, path, mission);
 }

@@ -1,9 +1,8 @@
 // DRL tokens: identifiers, $variables, strings, numbers and Java/DRL symbols; comments skipped.
 #include <cctype>
-#include <fstream>
-#include <sstream>
 
 #include "drl_syntax.hpp"
+#include "pdbt/logic/diagnostic_codes.hpp"
 
 namespace pdbt::logic::drl {
 namespace {
@@ -52,7 +51,8 @@ class Lexer {
     ++pos_;
   }
   void error(std::vector<Diagnostic>& out, int line, int column, std::string message) {
-    out.push_back({Severity::Error, {file_, line, column}, std::move(message), ""});
+    out.push_back(
+        {Severity::Error, {file_, line, column}, std::move(message), "", codes::kDrlSyntax});
   }
 
   // Returns false at the end of input (or after an unterminated comment, with an error).
@@ -150,14 +150,6 @@ class Lexer {
 
 Result<std::vector<Token>> lex_drl(std::string_view text, const std::string& file) {
   return Lexer(text, file).run();
-}
-
-std::optional<std::string> read_text_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 }  // namespace pdbt::logic::drl
