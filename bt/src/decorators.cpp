@@ -273,9 +273,30 @@ Step tick_decorator(Context& c, Frame& f) {
       return single_trigger(c, f);
     case NodeKind::BlackboardCheck:
       return blackboard_check(c, f);
-    default:
-      return done(c.fail(f.node, "not a decorator"));
+    case NodeKind::Sequence:
+    case NodeKind::SequenceWithMemory:
+    case NodeKind::ReactiveSequence:
+    case NodeKind::Fallback:
+    case NodeKind::ReactiveFallback:
+    case NodeKind::Parallel:
+    case NodeKind::ParallelAll:
+    case NodeKind::IfThenElse:
+    case NodeKind::WhileDoElse:
+    case NodeKind::PipelineSequence:
+    case NodeKind::RecoveryNode:
+    case NodeKind::RoundRobin:
+    case NodeKind::AlwaysSuccess:
+    case NodeKind::AlwaysFailure:
+    case NodeKind::Script:
+    case NodeKind::ScriptCondition:
+    case NodeKind::SetBlackboard:
+    case NodeKind::Sleep:
+    case NodeKind::Action:
+    case NodeKind::Condition:
+    case NodeKind::OpaqueControl:
+      break;
   }
+  return done(c.fail(f.node, "not a decorator"));
 }
 
 Status tick_sleep(Context& c, int n) {  // a leaf: no frame needed

@@ -31,9 +31,41 @@ const char* symbol(NodeKind kind) {
       return "⇉";
     case NodeKind::PipelineSequence:
       return "→|";
-    default:
-      return "";
+    case NodeKind::IfThenElse:
+    case NodeKind::WhileDoElse:
+    case NodeKind::RecoveryNode:
+    case NodeKind::RoundRobin:
+    case NodeKind::Inverter:
+    case NodeKind::ForceSuccess:
+    case NodeKind::ForceFailure:
+    case NodeKind::Repeat:
+    case NodeKind::RetryUntilSuccessful:
+    case NodeKind::KeepRunningUntilFailure:
+    case NodeKind::RunOnce:
+    case NodeKind::Delay:
+    case NodeKind::Timeout:
+    case NodeKind::Precondition:
+    case NodeKind::SubTree:
+    case NodeKind::BlackboardCheck:
+    case NodeKind::RateController:
+    case NodeKind::DistanceController:
+    case NodeKind::SpeedController:
+    case NodeKind::GoalUpdatedController:
+    case NodeKind::GoalUpdater:
+    case NodeKind::PathLongerOnApproach:
+    case NodeKind::SingleTrigger:
+    case NodeKind::AlwaysSuccess:
+    case NodeKind::AlwaysFailure:
+    case NodeKind::Script:
+    case NodeKind::ScriptCondition:
+    case NodeKind::SetBlackboard:
+    case NodeKind::Sleep:
+    case NodeKind::Action:
+    case NodeKind::Condition:
+    case NodeKind::OpaqueControl:
+      break;
   }
+  return "";
 }
 
 std::string shape(const Node& n) {

@@ -88,9 +88,11 @@ Step Context::tick_kind(Frame& f) {
     case NodeCategory::Decorator:
     case NodeCategory::SubTree:
       return nd.child_count == 0 ? tick_leaf(*this, f) : tick_decorator(*this, f);
-    default:
-      return tick_leaf(*this, f);
+    case NodeCategory::Action:
+    case NodeCategory::Condition:
+      break;
   }
+  return tick_leaf(*this, f);
 }
 
 void Context::start(int root, bool asks) {

@@ -84,9 +84,43 @@ Step tick_leaf(Context& c, Frame& f) {
       return done(Status::Success);
     case NodeKind::Sleep:
       return done(tick_sleep(c, n));
-    default:
-      return bound_leaf(c, f);
+    case NodeKind::Sequence:
+    case NodeKind::SequenceWithMemory:
+    case NodeKind::ReactiveSequence:
+    case NodeKind::Fallback:
+    case NodeKind::ReactiveFallback:
+    case NodeKind::Parallel:
+    case NodeKind::ParallelAll:
+    case NodeKind::IfThenElse:
+    case NodeKind::WhileDoElse:
+    case NodeKind::PipelineSequence:
+    case NodeKind::RecoveryNode:
+    case NodeKind::RoundRobin:
+    case NodeKind::Inverter:
+    case NodeKind::ForceSuccess:
+    case NodeKind::ForceFailure:
+    case NodeKind::Repeat:
+    case NodeKind::RetryUntilSuccessful:
+    case NodeKind::KeepRunningUntilFailure:
+    case NodeKind::RunOnce:
+    case NodeKind::Delay:
+    case NodeKind::Timeout:
+    case NodeKind::Precondition:
+    case NodeKind::SubTree:
+    case NodeKind::BlackboardCheck:
+    case NodeKind::RateController:
+    case NodeKind::DistanceController:
+    case NodeKind::SpeedController:
+    case NodeKind::GoalUpdatedController:
+    case NodeKind::GoalUpdater:
+    case NodeKind::PathLongerOnApproach:
+    case NodeKind::SingleTrigger:
+    case NodeKind::Action:
+    case NodeKind::Condition:
+    case NodeKind::OpaqueControl:
+      break;
   }
+  return bound_leaf(c, f);
 }
 
 }  // namespace pdbt::bt::detail

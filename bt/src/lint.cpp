@@ -114,17 +114,44 @@ class Linter {
         c = kids;
         c.run = c.succeed = c.fail = c.skip = true;
         break;
-      default:
-        // Controls and the other decorators: whatever the children give, and RUNNING for the
-        // ones that yield or wait.
+      case NodeKind::Repeat:
+      case NodeKind::RetryUntilSuccessful:
+      case NodeKind::SequenceWithMemory:
+        // BTCPP_format 4 loops and memory sequences yield RUNNING between cycles.
         c = kids;
-        if (nd.kind == NodeKind::Repeat || nd.kind == NodeKind::RetryUntilSuccessful ||
-            nd.kind == NodeKind::SequenceWithMemory || nd.kind == NodeKind::RecoveryNode ||
-            is_nav2_gated(nd.kind))
-          c.run |= tree_.format >= 4 || nd.kind == NodeKind::RecoveryNode || is_nav2_gated(nd.kind);
-        if (nd.kind == NodeKind::Parallel || nd.kind == NodeKind::ParallelAll)
-          c.succeed = c.fail = true;
-        if (nd.kind == NodeKind::RunOnce) c.skip = true;
+        c.run |= tree_.format >= 4;
+        break;
+      case NodeKind::RecoveryNode:
+      case NodeKind::RateController:
+      case NodeKind::DistanceController:
+      case NodeKind::SpeedController:
+      case NodeKind::GoalUpdatedController:
+      case NodeKind::PathLongerOnApproach:
+        c = kids;
+        c.run = true;
+        break;
+      case NodeKind::Parallel:
+      case NodeKind::ParallelAll:
+        c = kids;
+        c.succeed = c.fail = true;
+        break;
+      case NodeKind::RunOnce:
+        c = kids;
+        c.skip = true;
+        break;
+      case NodeKind::Sequence:
+      case NodeKind::ReactiveSequence:
+      case NodeKind::Fallback:
+      case NodeKind::ReactiveFallback:
+      case NodeKind::IfThenElse:
+      case NodeKind::WhileDoElse:
+      case NodeKind::PipelineSequence:
+      case NodeKind::RoundRobin:
+      case NodeKind::SubTree:
+      case NodeKind::GoalUpdater:
+      case NodeKind::SingleTrigger:
+        // Whatever the children give.
+        c = kids;
         break;
     }
     bool conditioned = false;
@@ -224,8 +251,7 @@ class Linter {
         if (!p.is_key) continue;
         if (nd.kind == NodeKind::SetBlackboard && p.name == "output_key") continue;
         const PortModel* model = port_model(nd, p.name);
-        bool builtin_input = nd.kind != NodeKind::Action && nd.kind != NodeKind::Condition &&
-                             nd.kind != NodeKind::OpaqueControl;
+        bool builtin_input = is_builtin(nd.kind);
         if (!model && !builtin_input) {
           unknown.insert(p.slot);
           continue;
@@ -243,9 +269,7 @@ class Linter {
       };
       for (int s : nd.pre) scripts(s);
       for (int s : nd.post) scripts(s);
-      if (nd.kind == NodeKind::Script || nd.kind == NodeKind::ScriptCondition ||
-          nd.kind == NodeKind::Precondition)
-        scripts(nd.params[0]);
+      if (has_script_param(nd.kind)) scripts(nd.params[0]);
     }
     std::vector<std::string> read_names, written_names;
     auto bare = [&](int slot) {

@@ -9,7 +9,7 @@ using C = NodeCategory;
 constexpr int kMany = -1;
 
 // Order follows NodeKind.
-const std::array kKinds = {
+constexpr std::array kKinds = {
     KindInfo{NodeKind::Sequence, "Sequence", C::Control, 1, kMany},
     KindInfo{NodeKind::SequenceWithMemory, "SequenceWithMemory", C::Control, 1, kMany},
     KindInfo{NodeKind::ReactiveSequence, "ReactiveSequence", C::Control, 1, kMany},
@@ -51,6 +51,67 @@ const std::array kKinds = {
     KindInfo{NodeKind::Condition, "Condition", C::Condition, 0, 0},
     KindInfo{NodeKind::OpaqueControl, "OpaqueControl", C::Control, 0, kMany},
 };
+
+constexpr bool kinds_in_order() {
+  for (std::size_t i = 0; i < kKinds.size(); ++i) {
+    if (kKinds[i].kind != kAllNodeKinds[i]) return false;
+  }
+  return true;
+}
+static_assert(kKinds.size() == kNodeKindCount && kinds_in_order(),
+              "kKinds needs one entry per NodeKind, in declaration order");
+
+}  // namespace
+
+bool is_builtin(NodeKind kind) {
+  switch (kind) {
+    case NodeKind::Sequence:
+    case NodeKind::SequenceWithMemory:
+    case NodeKind::ReactiveSequence:
+    case NodeKind::Fallback:
+    case NodeKind::ReactiveFallback:
+    case NodeKind::Parallel:
+    case NodeKind::ParallelAll:
+    case NodeKind::IfThenElse:
+    case NodeKind::WhileDoElse:
+    case NodeKind::PipelineSequence:
+    case NodeKind::RecoveryNode:
+    case NodeKind::RoundRobin:
+    case NodeKind::Inverter:
+    case NodeKind::ForceSuccess:
+    case NodeKind::ForceFailure:
+    case NodeKind::Repeat:
+    case NodeKind::RetryUntilSuccessful:
+    case NodeKind::KeepRunningUntilFailure:
+    case NodeKind::RunOnce:
+    case NodeKind::Delay:
+    case NodeKind::Timeout:
+    case NodeKind::Precondition:
+    case NodeKind::SubTree:
+    case NodeKind::BlackboardCheck:
+    case NodeKind::RateController:
+    case NodeKind::DistanceController:
+    case NodeKind::SpeedController:
+    case NodeKind::GoalUpdatedController:
+    case NodeKind::GoalUpdater:
+    case NodeKind::PathLongerOnApproach:
+    case NodeKind::SingleTrigger:
+    case NodeKind::AlwaysSuccess:
+    case NodeKind::AlwaysFailure:
+    case NodeKind::Script:
+    case NodeKind::ScriptCondition:
+    case NodeKind::SetBlackboard:
+    case NodeKind::Sleep:
+      return true;
+    case NodeKind::Action:
+    case NodeKind::Condition:
+    case NodeKind::OpaqueControl:
+      return false;
+  }
+  return false;
+}
+
+namespace {
 
 struct Alias {
   const char* name;
@@ -104,17 +165,41 @@ bool halt_clears_memory(NodeKind kind) {
     case NodeKind::Timeout:
     case NodeKind::Sleep:
       return true;
-    default:
-      return false;
+    case NodeKind::SequenceWithMemory:
+    case NodeKind::ReactiveSequence:
+    case NodeKind::ReactiveFallback:
+    case NodeKind::WhileDoElse:
+    case NodeKind::Inverter:
+    case NodeKind::ForceSuccess:
+    case NodeKind::ForceFailure:
+    case NodeKind::KeepRunningUntilFailure:
+    case NodeKind::RunOnce:
+    case NodeKind::Precondition:
+    case NodeKind::SubTree:
+    case NodeKind::BlackboardCheck:
+    case NodeKind::RateController:
+    case NodeKind::DistanceController:
+    case NodeKind::SpeedController:
+    case NodeKind::GoalUpdatedController:
+    case NodeKind::GoalUpdater:
+    case NodeKind::PathLongerOnApproach:
+    case NodeKind::SingleTrigger:
+    case NodeKind::AlwaysSuccess:
+    case NodeKind::AlwaysFailure:
+    case NodeKind::Script:
+    case NodeKind::ScriptCondition:
+    case NodeKind::SetBlackboard:
+    case NodeKind::Action:
+    case NodeKind::Condition:
+    case NodeKind::OpaqueControl:
+      break;
   }
+  return false;
 }
 
 std::optional<NodeKind> builtin_kind(std::string_view tag, int format) {
   for (const auto& info : kKinds) {
-    if (info.kind == NodeKind::Action || info.kind == NodeKind::Condition ||
-        info.kind == NodeKind::OpaqueControl)
-      continue;
-    if (tag == info.name) return info.kind;
+    if (is_builtin(info.kind) && tag == info.name) return info.kind;
   }
   for (const auto& alias : kAliases) {
     if (alias.only_format >= 0 && (alias.only_format == 0 || alias.only_format == format) &&
@@ -128,9 +213,7 @@ const std::vector<std::string>& builtin_names() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> out;
     for (const auto& info : kKinds) {
-      if (info.kind != NodeKind::Action && info.kind != NodeKind::Condition &&
-          info.kind != NodeKind::OpaqueControl)
-        out.emplace_back(info.name);
+      if (is_builtin(info.kind)) out.emplace_back(info.name);
     }
     out.emplace_back("SequenceStar");
     return out;
@@ -146,9 +229,92 @@ bool is_nav2_gated(NodeKind kind) {
     case NodeKind::GoalUpdatedController:
     case NodeKind::PathLongerOnApproach:
       return true;
-    default:
+    case NodeKind::Sequence:
+    case NodeKind::SequenceWithMemory:
+    case NodeKind::ReactiveSequence:
+    case NodeKind::Fallback:
+    case NodeKind::ReactiveFallback:
+    case NodeKind::Parallel:
+    case NodeKind::ParallelAll:
+    case NodeKind::IfThenElse:
+    case NodeKind::WhileDoElse:
+    case NodeKind::PipelineSequence:
+    case NodeKind::RecoveryNode:
+    case NodeKind::RoundRobin:
+    case NodeKind::Inverter:
+    case NodeKind::ForceSuccess:
+    case NodeKind::ForceFailure:
+    case NodeKind::Repeat:
+    case NodeKind::RetryUntilSuccessful:
+    case NodeKind::KeepRunningUntilFailure:
+    case NodeKind::RunOnce:
+    case NodeKind::Delay:
+    case NodeKind::Timeout:
+    case NodeKind::Precondition:
+    case NodeKind::SubTree:
+    case NodeKind::BlackboardCheck:
+    case NodeKind::GoalUpdater:
+    case NodeKind::SingleTrigger:
+    case NodeKind::AlwaysSuccess:
+    case NodeKind::AlwaysFailure:
+    case NodeKind::Script:
+    case NodeKind::ScriptCondition:
+    case NodeKind::SetBlackboard:
+    case NodeKind::Sleep:
+    case NodeKind::Action:
+    case NodeKind::Condition:
+    case NodeKind::OpaqueControl:
+      break;
+  }
+  return false;
+}
+
+bool has_script_param(NodeKind kind) {
+  switch (kind) {
+    case NodeKind::Script:
+    case NodeKind::ScriptCondition:
+    case NodeKind::Precondition:
+      return true;
+    case NodeKind::Sequence:
+    case NodeKind::SequenceWithMemory:
+    case NodeKind::ReactiveSequence:
+    case NodeKind::Fallback:
+    case NodeKind::ReactiveFallback:
+    case NodeKind::Parallel:
+    case NodeKind::ParallelAll:
+    case NodeKind::IfThenElse:
+    case NodeKind::WhileDoElse:
+    case NodeKind::PipelineSequence:
+    case NodeKind::RecoveryNode:
+    case NodeKind::RoundRobin:
+    case NodeKind::Inverter:
+    case NodeKind::ForceSuccess:
+    case NodeKind::ForceFailure:
+    case NodeKind::Repeat:
+    case NodeKind::RetryUntilSuccessful:
+    case NodeKind::KeepRunningUntilFailure:
+    case NodeKind::RunOnce:
+    case NodeKind::Delay:
+    case NodeKind::Timeout:
+    case NodeKind::SubTree:
+    case NodeKind::BlackboardCheck:
+    case NodeKind::RateController:
+    case NodeKind::DistanceController:
+    case NodeKind::SpeedController:
+    case NodeKind::GoalUpdatedController:
+    case NodeKind::GoalUpdater:
+    case NodeKind::PathLongerOnApproach:
+    case NodeKind::SingleTrigger:
+    case NodeKind::AlwaysSuccess:
+    case NodeKind::AlwaysFailure:
+    case NodeKind::SetBlackboard:
+    case NodeKind::Sleep:
+    case NodeKind::Action:
+    case NodeKind::Condition:
+    case NodeKind::OpaqueControl:
       return false;
   }
+  return false;
 }
 
 }  // namespace pdbt::bt

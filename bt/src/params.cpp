@@ -175,7 +175,32 @@ void parse_params(Builder& b, Scope& scope, Node& node) {
     case NodeKind::BlackboardCheck:
       r.blackboard_check();
       break;
-    default:
+    case NodeKind::Sequence:
+    case NodeKind::SequenceWithMemory:
+    case NodeKind::ReactiveSequence:
+    case NodeKind::Fallback:
+    case NodeKind::ReactiveFallback:
+    case NodeKind::IfThenElse:
+    case NodeKind::WhileDoElse:
+    case NodeKind::PipelineSequence:
+    case NodeKind::RoundRobin:
+    case NodeKind::Inverter:
+    case NodeKind::ForceSuccess:
+    case NodeKind::ForceFailure:
+    case NodeKind::KeepRunningUntilFailure:
+    case NodeKind::SubTree:
+    case NodeKind::RateController:
+    case NodeKind::DistanceController:
+    case NodeKind::SpeedController:
+    case NodeKind::GoalUpdatedController:
+    case NodeKind::GoalUpdater:
+    case NodeKind::PathLongerOnApproach:
+    case NodeKind::SingleTrigger:
+    case NodeKind::AlwaysSuccess:
+    case NodeKind::AlwaysFailure:
+    case NodeKind::Action:
+    case NodeKind::Condition:
+    case NodeKind::OpaqueControl:
       break;
   }
 }
@@ -216,9 +241,27 @@ int memory_words(NodeKind kind, int child_count) {
     case NodeKind::PathLongerOnApproach:
     case NodeKind::SingleTrigger:
       return 1;  // first time
-    default:
-      return 0;
+    case NodeKind::ReactiveSequence:
+    case NodeKind::ReactiveFallback:
+    case NodeKind::WhileDoElse:
+    case NodeKind::Inverter:
+    case NodeKind::ForceSuccess:
+    case NodeKind::ForceFailure:
+    case NodeKind::KeepRunningUntilFailure:
+    case NodeKind::SubTree:
+    case NodeKind::BlackboardCheck:
+    case NodeKind::GoalUpdater:
+    case NodeKind::AlwaysSuccess:
+    case NodeKind::AlwaysFailure:
+    case NodeKind::Script:
+    case NodeKind::ScriptCondition:
+    case NodeKind::SetBlackboard:
+    case NodeKind::Action:
+    case NodeKind::Condition:
+    case NodeKind::OpaqueControl:
+      break;
   }
+  return 0;
 }
 
 }  // namespace pdbt::bt::detail
@@ -268,9 +311,27 @@ std::vector<std::int64_t> memory_maxima(const Node& n) {
     case NodeKind::PathLongerOnApproach:
     case NodeKind::SingleTrigger:
       return {1};
-    default:
-      return {};
+    case NodeKind::ReactiveSequence:
+    case NodeKind::ReactiveFallback:
+    case NodeKind::WhileDoElse:
+    case NodeKind::Inverter:
+    case NodeKind::ForceSuccess:
+    case NodeKind::ForceFailure:
+    case NodeKind::KeepRunningUntilFailure:
+    case NodeKind::SubTree:
+    case NodeKind::BlackboardCheck:
+    case NodeKind::GoalUpdater:
+    case NodeKind::AlwaysSuccess:
+    case NodeKind::AlwaysFailure:
+    case NodeKind::Script:
+    case NodeKind::ScriptCondition:
+    case NodeKind::SetBlackboard:
+    case NodeKind::Action:
+    case NodeKind::Condition:
+    case NodeKind::OpaqueControl:
+      break;
   }
+  return {};
 }
 
 }  // namespace pdbt::bt

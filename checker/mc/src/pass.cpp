@@ -61,9 +61,7 @@ PassModel::PassModel(const McModel& model, std::vector<int> properties)
     if (node.leaf.reads >= 0) atoms |= bit(node.leaf.reads);
     for (int s : node.pre) atoms |= script_atoms(tree, s);
     for (int s : node.post) atoms |= script_atoms(tree, s);
-    if (node.kind == bt::NodeKind::Script || node.kind == bt::NodeKind::ScriptCondition ||
-        node.kind == bt::NodeKind::Precondition)
-      atoms |= script_atoms(tree, node.params[0]);
+    if (bt::has_script_param(node.kind)) atoms |= script_atoms(tree, node.params[0]);
     // A node may be halted without returning (no event): its on-halted script may read facts.
     halt_atoms_ |= script_atoms(tree, node.post[bt::kOnHalted]);
     if (node.leaf.performs >= 0 && node.leaf.gated) node_action_[n] = node.leaf.performs;

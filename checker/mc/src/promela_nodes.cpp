@@ -498,7 +498,27 @@ void TreeWriter::decorator(Code& c, int n) {
              num(nd.params[2] & 0xff) + "; goto x_" + x + " :: else -> skip fi;");
       return pass_through();
     }
-    default:
+    case NodeKind::Sequence:
+    case NodeKind::SequenceWithMemory:
+    case NodeKind::ReactiveSequence:
+    case NodeKind::Fallback:
+    case NodeKind::ReactiveFallback:
+    case NodeKind::Parallel:
+    case NodeKind::ParallelAll:
+    case NodeKind::IfThenElse:
+    case NodeKind::WhileDoElse:
+    case NodeKind::PipelineSequence:
+    case NodeKind::RecoveryNode:
+    case NodeKind::RoundRobin:
+    case NodeKind::AlwaysSuccess:
+    case NodeKind::AlwaysFailure:
+    case NodeKind::Script:
+    case NodeKind::ScriptCondition:
+    case NodeKind::SetBlackboard:
+    case NodeKind::Sleep:
+    case NodeKind::Action:
+    case NodeKind::Condition:
+    case NodeKind::OpaqueControl:
       return fail(c, n);  // "not a decorator"
   }
 }

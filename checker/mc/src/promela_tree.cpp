@@ -98,9 +98,7 @@ std::vector<logic::Diagnostic> TreeWriter::check() const {
     bool scripted = std::any_of(n.pre.begin(), n.pre.end(), [](int s) { return s >= 0; }) ||
                     std::any_of(n.post.begin(), n.post.end(), [](int s) { return s >= 0; });
     if (scripted) refuse(n, "pre/post-condition scripts are not translated to Promela");
-    if ((n.kind == NodeKind::Script || n.kind == NodeKind::ScriptCondition ||
-         n.kind == NodeKind::Precondition) &&
-        n.params[0] >= 0)
+    if (bt::has_script_param(n.kind) && n.params[0] >= 0)
       refuse(n, "scripts are not translated to Promela");
     if ((n.kind == NodeKind::Repeat || n.kind == NodeKind::RetryUntilSuccessful) &&
         n.params[0] < 0 && n.child_count == 1)
@@ -209,7 +207,34 @@ void TreeWriter::tick_kind(Code& c, int n) {
         return recovery(c, n);
       case NodeKind::RoundRobin:
         return round_robin(c, n);
-      default:
+      case NodeKind::Inverter:
+      case NodeKind::ForceSuccess:
+      case NodeKind::ForceFailure:
+      case NodeKind::Repeat:
+      case NodeKind::RetryUntilSuccessful:
+      case NodeKind::KeepRunningUntilFailure:
+      case NodeKind::RunOnce:
+      case NodeKind::Delay:
+      case NodeKind::Timeout:
+      case NodeKind::Precondition:
+      case NodeKind::SubTree:
+      case NodeKind::BlackboardCheck:
+      case NodeKind::RateController:
+      case NodeKind::DistanceController:
+      case NodeKind::SpeedController:
+      case NodeKind::GoalUpdatedController:
+      case NodeKind::GoalUpdater:
+      case NodeKind::PathLongerOnApproach:
+      case NodeKind::SingleTrigger:
+      case NodeKind::AlwaysSuccess:
+      case NodeKind::AlwaysFailure:
+      case NodeKind::Script:
+      case NodeKind::ScriptCondition:
+      case NodeKind::SetBlackboard:
+      case NodeKind::Sleep:
+      case NodeKind::Action:
+      case NodeKind::Condition:
+      case NodeKind::OpaqueControl:
         return fail(c, n);  // "not a control node"
     }
   }
@@ -238,9 +263,43 @@ void TreeWriter::leaf(Code& c, int n) {
       c.line(mem(n, 0) + " = 0;");
       return ret(c, n, "SUCC");
     }
-    default:
-      return bound_leaf(c, n);
+    case NodeKind::Sequence:
+    case NodeKind::SequenceWithMemory:
+    case NodeKind::ReactiveSequence:
+    case NodeKind::Fallback:
+    case NodeKind::ReactiveFallback:
+    case NodeKind::Parallel:
+    case NodeKind::ParallelAll:
+    case NodeKind::IfThenElse:
+    case NodeKind::WhileDoElse:
+    case NodeKind::PipelineSequence:
+    case NodeKind::RecoveryNode:
+    case NodeKind::RoundRobin:
+    case NodeKind::Inverter:
+    case NodeKind::ForceSuccess:
+    case NodeKind::ForceFailure:
+    case NodeKind::Repeat:
+    case NodeKind::RetryUntilSuccessful:
+    case NodeKind::KeepRunningUntilFailure:
+    case NodeKind::RunOnce:
+    case NodeKind::Delay:
+    case NodeKind::Timeout:
+    case NodeKind::Precondition:
+    case NodeKind::SubTree:
+    case NodeKind::BlackboardCheck:
+    case NodeKind::RateController:
+    case NodeKind::DistanceController:
+    case NodeKind::SpeedController:
+    case NodeKind::GoalUpdatedController:
+    case NodeKind::GoalUpdater:
+    case NodeKind::PathLongerOnApproach:
+    case NodeKind::SingleTrigger:
+    case NodeKind::Action:
+    case NodeKind::Condition:
+    case NodeKind::OpaqueControl:
+      break;
   }
+  return bound_leaf(c, n);
 }
 
 // bound_leaf: the gate (also while RUNNING), the outcome (fact, fixed or the oracle's

@@ -60,10 +60,48 @@ Expr TickEncoder::invert_or_force(int n, const Expr& g) {
       return t_.ite(done, status(Status::Success), s);
     case NodeKind::ForceFailure:
       return t_.ite(done, status(Status::Failure), s);
-    default:
-      return t_.ite(is(s, Status::Success), status(Status::Failure),
-                    t_.ite(is(s, Status::Failure), status(Status::Success), s));
+    case NodeKind::Sequence:
+    case NodeKind::SequenceWithMemory:
+    case NodeKind::ReactiveSequence:
+    case NodeKind::Fallback:
+    case NodeKind::ReactiveFallback:
+    case NodeKind::Parallel:
+    case NodeKind::ParallelAll:
+    case NodeKind::IfThenElse:
+    case NodeKind::WhileDoElse:
+    case NodeKind::PipelineSequence:
+    case NodeKind::RecoveryNode:
+    case NodeKind::RoundRobin:
+    case NodeKind::Inverter:
+    case NodeKind::Repeat:
+    case NodeKind::RetryUntilSuccessful:
+    case NodeKind::KeepRunningUntilFailure:
+    case NodeKind::RunOnce:
+    case NodeKind::Delay:
+    case NodeKind::Timeout:
+    case NodeKind::Precondition:
+    case NodeKind::SubTree:
+    case NodeKind::BlackboardCheck:
+    case NodeKind::RateController:
+    case NodeKind::DistanceController:
+    case NodeKind::SpeedController:
+    case NodeKind::GoalUpdatedController:
+    case NodeKind::GoalUpdater:
+    case NodeKind::PathLongerOnApproach:
+    case NodeKind::SingleTrigger:
+    case NodeKind::AlwaysSuccess:
+    case NodeKind::AlwaysFailure:
+    case NodeKind::Script:
+    case NodeKind::ScriptCondition:
+    case NodeKind::SetBlackboard:
+    case NodeKind::Sleep:
+    case NodeKind::Action:
+    case NodeKind::Condition:
+    case NodeKind::OpaqueControl:
+      break;
   }
+  return t_.ite(is(s, Status::Success), status(Status::Failure),  // Inverter
+                t_.ite(is(s, Status::Failure), status(Status::Success), s));
 }
 
 Expr TickEncoder::keep_running(int n, const Expr& g) {
@@ -245,10 +283,31 @@ Expr TickEncoder::tick_decorator(int n, const Expr& prev, const Expr& g) {
       return single_trigger(n, g);
     case NodeKind::BlackboardCheck:
       return blackboard_check(n, g);
-    default:
-      fail(g);
-      return status(Status::Failure);
+    case NodeKind::Sequence:
+    case NodeKind::SequenceWithMemory:
+    case NodeKind::ReactiveSequence:
+    case NodeKind::Fallback:
+    case NodeKind::ReactiveFallback:
+    case NodeKind::Parallel:
+    case NodeKind::ParallelAll:
+    case NodeKind::IfThenElse:
+    case NodeKind::WhileDoElse:
+    case NodeKind::PipelineSequence:
+    case NodeKind::RecoveryNode:
+    case NodeKind::RoundRobin:
+    case NodeKind::AlwaysSuccess:
+    case NodeKind::AlwaysFailure:
+    case NodeKind::Script:
+    case NodeKind::ScriptCondition:
+    case NodeKind::SetBlackboard:
+    case NodeKind::Sleep:
+    case NodeKind::Action:
+    case NodeKind::Condition:
+    case NodeKind::OpaqueControl:
+      break;
   }
+  fail(g);
+  return status(Status::Failure);
 }
 
 }  // namespace pdbt::mc::symbolic

@@ -149,8 +149,8 @@ std::vector<unsigned> word_widths(const bt::Tree& tree, std::string& unsupported
 // --- Encoder ---------------------------------------------------------------------------------
 
 namespace {
-// The kinds this encoder mirrors. A kind added to bt::NodeKind later is refused (the engine
-// answers `unknown`) until it is encoded here, never guessed.
+// The kinds this encoder mirrors. A kind added to bt::NodeKind fails to compile here until it is
+// either encoded (true) or refused (false: the engine answers `unknown`), never guessed.
 bool encodable(NodeKind kind) {
   switch (kind) {
     case NodeKind::Sequence:
@@ -194,9 +194,8 @@ bool encodable(NodeKind kind) {
     case NodeKind::Condition:
     case NodeKind::OpaqueControl:
       return true;
-    default:
-      return false;
   }
+  return false;
 }
 }  // namespace
 
@@ -360,9 +359,11 @@ Expr TickEncoder::tick_kind(int n, const Expr& prev, const Expr& g) {
     case bt::NodeCategory::Decorator:
     case bt::NodeCategory::SubTree:
       return node(n).child_count == 0 ? tick_leaf(n, prev, g) : tick_decorator(n, prev, g);
-    default:
-      return tick_leaf(n, prev, g);
+    case bt::NodeCategory::Action:
+    case bt::NodeCategory::Condition:
+      break;
   }
+  return tick_leaf(n, prev, g);
 }
 
 void TickEncoder::halt_node(int n, const Expr& g) {
@@ -626,9 +627,43 @@ Expr TickEncoder::tick_leaf(int n, const Expr& prev, const Expr& g) {
     }
     case NodeKind::Sleep:
       return tick_sleep(n, g);
-    default:
-      return bound_leaf(n, prev, g);
+    case NodeKind::Sequence:
+    case NodeKind::SequenceWithMemory:
+    case NodeKind::ReactiveSequence:
+    case NodeKind::Fallback:
+    case NodeKind::ReactiveFallback:
+    case NodeKind::Parallel:
+    case NodeKind::ParallelAll:
+    case NodeKind::IfThenElse:
+    case NodeKind::WhileDoElse:
+    case NodeKind::PipelineSequence:
+    case NodeKind::RecoveryNode:
+    case NodeKind::RoundRobin:
+    case NodeKind::Inverter:
+    case NodeKind::ForceSuccess:
+    case NodeKind::ForceFailure:
+    case NodeKind::Repeat:
+    case NodeKind::RetryUntilSuccessful:
+    case NodeKind::KeepRunningUntilFailure:
+    case NodeKind::RunOnce:
+    case NodeKind::Delay:
+    case NodeKind::Timeout:
+    case NodeKind::Precondition:
+    case NodeKind::SubTree:
+    case NodeKind::BlackboardCheck:
+    case NodeKind::RateController:
+    case NodeKind::DistanceController:
+    case NodeKind::SpeedController:
+    case NodeKind::GoalUpdatedController:
+    case NodeKind::GoalUpdater:
+    case NodeKind::PathLongerOnApproach:
+    case NodeKind::SingleTrigger:
+    case NodeKind::Action:
+    case NodeKind::Condition:
+    case NodeKind::OpaqueControl:
+      break;
   }
+  return bound_leaf(n, prev, g);
 }
 
 }  // namespace pdbt::mc::symbolic

@@ -3,6 +3,8 @@
 
 #include <vector>
 
+#include "pdbt/bt/node_kind.hpp"
+
 #include "pdbt/bt/xml.hpp"
 #include "pdbt/logic/parser.hpp"
 
@@ -56,9 +58,9 @@ class TreeWriter {
   TreeWriter(std::mt19937& rng, const ModelShape& s) : rng_(rng), s_(s) {}
 
   std::string node(int depth) {
-    if (depth >= s_.max_depth || (depth > 0 && chance(rng_, s_.leaf_bias))) return leaf();
-    if (chance(rng_, 35)) return decorator(depth);
-    return control(depth);
+    if (depth >= s_.max_depth || (depth > 0 && chance(rng_, s_.leaf_bias)))
+      return emit(draw(Pool::Leaf), depth);
+    return emit(draw(chance(rng_, 35) ? Pool::Decorator : Pool::Control), depth);
   }
 
  private:
@@ -107,35 +109,87 @@ class TreeWriter {
     return "<" + tag + " name=\"n" + std::to_string(counter_++) + "\"" + attrs + conditions();
   }
 
-  std::string leaf() {
-    int kind = pick(rng_, s_.scripts ? 12 : 7);
-    switch (kind) {
-      case 0:
-      case 1:
-      case 2:
-        return named("Action ID=\"Act\"", "") + "/>";
-      case 3:
-      case 4:
-        return named("Condition ID=\"Cond\"", "") + "/>";
-      case 5:
-        return named("AlwaysSuccess", "") + "/>";
-      case 6:
-        return named("AlwaysFailure", "") + "/>";
-      case 7:
-        return named("Script", " code=\"" + script_value() + "\"") + "/>";
-      case 8:
-        return named("ScriptCondition", " code=\"" + script_test() + "\"") + "/>";
-      case 9:
-        return named("SetBlackboard",
-                     " output_key=\"x\" value=\"" + std::to_string(pick(rng_, 3)) + "\"") +
-               "/>";
-      case 10:
-        if (s_.timers)
-          return named("Sleep", " msec=\"" + std::to_string(100 * pick(rng_, 3)) + "\"") + "/>";
-        return named("Action ID=\"Act\"", "") + "/>";
-      default:
-        return named("Action ID=\"Act\"", "") + "/>";
+  enum class Pool { Control, Decorator, Leaf };
+  static Pool pool_of(bt::NodeKind kind) {
+    switch (bt::kind_info(kind).category) {
+      case bt::NodeCategory::Control:
+        return Pool::Control;
+      case bt::NodeCategory::Decorator:
+      case bt::NodeCategory::SubTree:
+        return Pool::Decorator;
+      case bt::NodeCategory::Action:
+      case bt::NodeCategory::Condition:
+        break;
     }
+    return Pool::Leaf;
+  }
+
+  // How often this shape draws each kind relative to the others of its pool (0: never). Every
+  // kind is listed, so a new one fails to compile here until it is generated or excluded.
+  int weight(bt::NodeKind kind) const {
+    using K = bt::NodeKind;
+    switch (kind) {
+      case K::Sequence:
+      case K::SequenceWithMemory:
+      case K::ReactiveSequence:
+      case K::Fallback:
+      case K::ReactiveFallback:
+      case K::Parallel:
+      case K::ParallelAll:
+      case K::IfThenElse:
+      case K::WhileDoElse:
+      case K::Inverter:
+      case K::ForceSuccess:
+      case K::ForceFailure:
+      case K::Repeat:
+      case K::RetryUntilSuccessful:
+      case K::KeepRunningUntilFailure:
+      case K::RunOnce:
+      case K::AlwaysSuccess:
+      case K::AlwaysFailure:
+        return 1;
+      case K::PipelineSequence:
+      case K::RecoveryNode:
+      case K::RoundRobin:
+      case K::RateController:
+      case K::DistanceController:
+      case K::SpeedController:
+      case K::GoalUpdatedController:
+      case K::GoalUpdater:
+      case K::PathLongerOnApproach:
+      case K::SingleTrigger:
+        return s_.nav2 ? 1 : 0;
+      case K::Delay:
+      case K::Timeout:
+      case K::Sleep:
+        return s_.timers ? 1 : 0;
+      case K::Precondition:
+      case K::BlackboardCheck:
+      case K::Script:
+      case K::ScriptCondition:
+      case K::SetBlackboard:
+        return s_.scripts ? 1 : 0;
+      case K::Action:
+        return 3;
+      case K::Condition:
+        return 2;
+      case K::SubTree:        // needs a second BehaviorTree to refer to
+      case K::OpaqueControl:  // needs a TreeNodesModel that declares it
+        return 0;
+    }
+    return 0;
+  }
+
+  bt::NodeKind draw(Pool pool) {
+    int total = 0;
+    for (bt::NodeKind k : bt::kAllNodeKinds) total += pool_of(k) == pool ? weight(k) : 0;
+    int r = pick(rng_, total);
+    for (bt::NodeKind k : bt::kAllNodeKinds) {
+      if (pool_of(k) != pool) continue;
+      r -= weight(k);
+      if (r < 0) return k;
+    }
+    return bt::NodeKind::Action;  // not reached: r < total
   }
 
   std::string children(int depth, int count) {
@@ -148,100 +202,100 @@ class TreeWriter {
     return named(tag, attrs) + ">" + children(depth, count) + "</" + name + ">";
   }
 
-  std::string control(int depth) {
-    const int many = 1 + pick(rng_, s_.max_children);
-    switch (pick(rng_, s_.nav2 ? 12 : 9)) {
-      case 0:
-        return wrap("Sequence", "", depth, many);
-      case 1:
-        return wrap("SequenceWithMemory", "", depth, many);
-      case 2:
-        return wrap("ReactiveSequence", "", depth, many);
-      case 3:
-        return wrap("Fallback", "", depth, many);
-      case 4:
-        return wrap("ReactiveFallback", "", depth, many);
-      case 5: {
+  std::string leaf(const std::string& tag, const std::string& attrs) {
+    return named(tag, attrs) + "/>";
+  }
+  int many() { return 1 + pick(rng_, s_.max_children); }
+  std::string one(const std::string& tag, const std::string& attrs, int depth) {
+    return wrap(tag, attrs, depth, 1);
+  }
+
+  // The XML of a node of `kind` with random ports and, below `depth`, random children.
+  std::string emit(bt::NodeKind kind, int depth) {
+    using K = bt::NodeKind;
+    switch (kind) {
+      case K::Sequence:
+      case K::SequenceWithMemory:
+      case K::ReactiveSequence:
+      case K::Fallback:
+      case K::ReactiveFallback:
+      case K::PipelineSequence:
+      case K::RoundRobin:
+        return wrap(bt::kind_info(kind).name, "", depth, many());
+      case K::Parallel: {
         int n = 1 + pick(rng_, 3);
         std::string attrs = " success_count=\"" +
                             std::to_string(pick(rng_, n + 1) - (chance(rng_, 30) ? n + 1 : 0)) +
                             "\" failure_count=\"" + std::to_string(1 + pick(rng_, n)) + "\"";
         return wrap("Parallel", attrs, depth, n);
       }
-      case 6: {
+      case K::ParallelAll: {
         int n = 1 + pick(rng_, 3);
         return wrap("ParallelAll", " max_failures=\"" + std::to_string(1 + pick(rng_, n)) + "\"",
                     depth, n);
       }
-      case 7:
-        return wrap("IfThenElse", "", depth, 2 + pick(rng_, 2));
-      case 8:
-        return wrap("WhileDoElse", "", depth, 2 + pick(rng_, 2));
-      case 9:
-        return wrap("PipelineSequence", "", depth, many);
-      case 10:
+      case K::IfThenElse:
+      case K::WhileDoElse:
+        return wrap(bt::kind_info(kind).name, "", depth, 2 + pick(rng_, 2));
+      case K::RecoveryNode:
         return wrap("RecoveryNode", " number_of_retries=\"" + std::to_string(pick(rng_, 3)) + "\"",
                     depth, 2);
-      default:
-        return wrap("RoundRobin", "", depth, many);
+      case K::Inverter:
+      case K::ForceSuccess:
+      case K::ForceFailure:
+      case K::KeepRunningUntilFailure:
+      case K::SpeedController:
+      case K::GoalUpdatedController:
+      case K::PathLongerOnApproach:
+      case K::SingleTrigger:
+      case K::GoalUpdater:
+        return one(bt::kind_info(kind).name, "", depth);
+      case K::Repeat:
+        return one("Repeat", " num_cycles=\"" + std::to_string(cycles()) + "\"", depth);
+      case K::RetryUntilSuccessful:
+        return one("RetryUntilSuccessful", " num_attempts=\"" + std::to_string(cycles()) + "\"",
+                   depth);
+      case K::RunOnce:
+        return one("RunOnce", chance(rng_, 50) ? " then_skip=\"false\"" : "", depth);
+      case K::Delay:
+        return one("Delay", " delay_msec=\"" + std::to_string(100 * pick(rng_, 3)) + "\"", depth);
+      case K::Timeout:
+        return one("Timeout", " msec=\"" + std::to_string(100 * pick(rng_, 4)) + "\"", depth);
+      case K::Precondition:
+        return one("Precondition",
+                   " if=\"" + script_test() + "\" else=\"" +
+                       (chance(rng_, 50) ? "FAILURE" : "SKIPPED") + "\"",
+                   depth);
+      case K::BlackboardCheck:
+        return one("BlackboardCheckInt",
+                   " value_A=\"{x}\" value_B=\"" + std::to_string(pick(rng_, 2)) +
+                       "\" return_on_mismatch=\"" + (chance(rng_, 50) ? "FAILURE" : "RUNNING") +
+                       "\"",
+                   depth);
+      case K::RateController:
+        return one("RateController", " hz=\"10\"", depth);
+      case K::DistanceController:
+        return one("DistanceController", " distance=\"1.0\"", depth);
+      case K::AlwaysSuccess:
+      case K::AlwaysFailure:
+        return leaf(bt::kind_info(kind).name, "");
+      case K::Script:
+        return leaf("Script", " code=\"" + script_value() + "\"");
+      case K::ScriptCondition:
+        return leaf("ScriptCondition", " code=\"" + script_test() + "\"");
+      case K::SetBlackboard:
+        return leaf("SetBlackboard",
+                    " output_key=\"x\" value=\"" + std::to_string(pick(rng_, 3)) + "\"");
+      case K::Sleep:
+        return leaf("Sleep", " msec=\"" + std::to_string(100 * pick(rng_, 3)) + "\"");
+      case K::Condition:
+        return leaf("Condition ID=\"Cond\"", "");
+      case K::Action:
+      case K::SubTree:        // weight 0: never drawn
+      case K::OpaqueControl:  // weight 0: never drawn
+        break;
     }
-  }
-
-  std::string decorator(int depth) {
-    int kinds = s_.nav2 ? 17 : 11;
-    switch (pick(rng_, kinds)) {
-      case 0:
-        return wrap("Inverter", "", depth, 1);
-      case 1:
-        return wrap("ForceSuccess", "", depth, 1);
-      case 2:
-        return wrap("ForceFailure", "", depth, 1);
-      case 3:
-        return wrap("Repeat", " num_cycles=\"" + std::to_string(cycles()) + "\"", depth, 1);
-      case 4:
-        return wrap("RetryUntilSuccessful", " num_attempts=\"" + std::to_string(cycles()) + "\"",
-                    depth, 1);
-      case 5:
-        return wrap("KeepRunningUntilFailure", "", depth, 1);
-      case 6:
-        return wrap("RunOnce", chance(rng_, 50) ? " then_skip=\"false\"" : "", depth, 1);
-      case 7:
-        if (s_.timers)
-          return wrap("Delay", " delay_msec=\"" + std::to_string(100 * pick(rng_, 3)) + "\"", depth,
-                      1);
-        return wrap("Inverter", "", depth, 1);
-      case 8:
-        if (s_.timers)
-          return wrap("Timeout", " msec=\"" + std::to_string(100 * pick(rng_, 4)) + "\"", depth, 1);
-        return wrap("ForceSuccess", "", depth, 1);
-      case 9:
-        if (s_.scripts)
-          return wrap("Precondition",
-                      " if=\"" + script_test() + "\" else=\"" +
-                          (chance(rng_, 50) ? "FAILURE" : "SKIPPED") + "\"",
-                      depth, 1);
-        return wrap("ForceFailure", "", depth, 1);
-      case 10:
-        if (s_.scripts)
-          return wrap("BlackboardCheckInt",
-                      " value_A=\"{x}\" value_B=\"" + std::to_string(pick(rng_, 2)) +
-                          "\" return_on_mismatch=\"" + (chance(rng_, 50) ? "FAILURE" : "RUNNING") +
-                          "\"",
-                      depth, 1);
-        return wrap("Inverter", "", depth, 1);
-      case 11:
-        return wrap("RateController", " hz=\"10\"", depth, 1);
-      case 12:
-        return wrap("DistanceController", " distance=\"1.0\"", depth, 1);
-      case 13:
-        return wrap("GoalUpdatedController", "", depth, 1);
-      case 14:
-        return wrap("PathLongerOnApproach", "", depth, 1);
-      case 15:
-        return wrap("SingleTrigger", "", depth, 1);
-      default:
-        return wrap("GoalUpdater", "", depth, 1);
-    }
+    return leaf("Action ID=\"Act\"", "");
   }
 
   int cycles() { return s_.bounded ? pick(rng_, 3) : pick(rng_, 4) - 1; }

@@ -2,6 +2,8 @@
 // The catalogue of node kinds pdbt knows the exact semantics of: BT.CPP v4's built-in controls,
 // decorators and leaves, their v3 spellings, and Nav2's control nodes. docs/bt-semantics.md
 // describes every kind with a table of what it does for each child status.
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -64,6 +66,113 @@ enum class NodeKind : std::uint8_t {
   OpaqueControl,
 };
 
+/// Every kind, in declaration order: what generators and completeness tests iterate over.
+/// A switch over NodeKind lists every enumerator and has no `default:`, so adding a kind fails
+/// to compile (-Wswitch, warnings are errors) until each switch handles it.
+inline constexpr std::array kAllNodeKinds = {
+    NodeKind::Sequence,
+    NodeKind::SequenceWithMemory,
+    NodeKind::ReactiveSequence,
+    NodeKind::Fallback,
+    NodeKind::ReactiveFallback,
+    NodeKind::Parallel,
+    NodeKind::ParallelAll,
+    NodeKind::IfThenElse,
+    NodeKind::WhileDoElse,
+    NodeKind::PipelineSequence,
+    NodeKind::RecoveryNode,
+    NodeKind::RoundRobin,
+    NodeKind::Inverter,
+    NodeKind::ForceSuccess,
+    NodeKind::ForceFailure,
+    NodeKind::Repeat,
+    NodeKind::RetryUntilSuccessful,
+    NodeKind::KeepRunningUntilFailure,
+    NodeKind::RunOnce,
+    NodeKind::Delay,
+    NodeKind::Timeout,
+    NodeKind::Precondition,
+    NodeKind::SubTree,
+    NodeKind::BlackboardCheck,
+    NodeKind::RateController,
+    NodeKind::DistanceController,
+    NodeKind::SpeedController,
+    NodeKind::GoalUpdatedController,
+    NodeKind::GoalUpdater,
+    NodeKind::PathLongerOnApproach,
+    NodeKind::SingleTrigger,
+    NodeKind::AlwaysSuccess,
+    NodeKind::AlwaysFailure,
+    NodeKind::Script,
+    NodeKind::ScriptCondition,
+    NodeKind::SetBlackboard,
+    NodeKind::Sleep,
+    NodeKind::Action,
+    NodeKind::Condition,
+    NodeKind::OpaqueControl,
+};
+inline constexpr std::size_t kNodeKindCount = kAllNodeKinds.size();
+
+namespace detail {
+// True for the enumerators of NodeKind. The switch makes a new enumerator a compile error here;
+// the asserts below then make it one until kAllNodeKinds lists it in its place.
+constexpr bool is_node_kind(NodeKind kind) {
+  switch (kind) {
+    case NodeKind::Sequence:
+    case NodeKind::SequenceWithMemory:
+    case NodeKind::ReactiveSequence:
+    case NodeKind::Fallback:
+    case NodeKind::ReactiveFallback:
+    case NodeKind::Parallel:
+    case NodeKind::ParallelAll:
+    case NodeKind::IfThenElse:
+    case NodeKind::WhileDoElse:
+    case NodeKind::PipelineSequence:
+    case NodeKind::RecoveryNode:
+    case NodeKind::RoundRobin:
+    case NodeKind::Inverter:
+    case NodeKind::ForceSuccess:
+    case NodeKind::ForceFailure:
+    case NodeKind::Repeat:
+    case NodeKind::RetryUntilSuccessful:
+    case NodeKind::KeepRunningUntilFailure:
+    case NodeKind::RunOnce:
+    case NodeKind::Delay:
+    case NodeKind::Timeout:
+    case NodeKind::Precondition:
+    case NodeKind::SubTree:
+    case NodeKind::BlackboardCheck:
+    case NodeKind::RateController:
+    case NodeKind::DistanceController:
+    case NodeKind::SpeedController:
+    case NodeKind::GoalUpdatedController:
+    case NodeKind::GoalUpdater:
+    case NodeKind::PathLongerOnApproach:
+    case NodeKind::SingleTrigger:
+    case NodeKind::AlwaysSuccess:
+    case NodeKind::AlwaysFailure:
+    case NodeKind::Script:
+    case NodeKind::ScriptCondition:
+    case NodeKind::SetBlackboard:
+    case NodeKind::Sleep:
+    case NodeKind::Action:
+    case NodeKind::Condition:
+    case NodeKind::OpaqueControl:
+      return true;
+  }
+  return false;
+}
+constexpr bool all_node_kinds_in_order() {
+  for (std::size_t i = 0; i < kNodeKindCount; ++i) {
+    if (kAllNodeKinds[i] != static_cast<NodeKind>(i) || !is_node_kind(kAllNodeKinds[i]))
+      return false;
+  }
+  return !is_node_kind(static_cast<NodeKind>(kNodeKindCount));
+}
+}  // namespace detail
+static_assert(detail::all_node_kinds_in_order(),
+              "kAllNodeKinds must list every NodeKind enumerator, in declaration order");
+
 /// Facts about a kind: its BT.CPP registration name, category and allowed child counts.
 struct KindInfo {
   NodeKind kind;
@@ -78,11 +187,16 @@ const KindInfo& kind_info(NodeKind kind);
 /// (BT.CPP leaves the reset commented out), RunOnce its flag, Precondition its children-running
 /// flag. The executor, the Z3 encoding and the Promela export all follow this one list.
 bool halt_clears_memory(NodeKind kind);
+/// False for Action, Condition and OpaqueControl, the kinds of tags that name no built-in.
+bool is_builtin(NodeKind kind);
 /// The built-in kind registered under `tag` (v4 names, v3 aliases such as SequenceStar), if any.
 std::optional<NodeKind> builtin_kind(std::string_view tag, int format);
 /// Every built-in registration name, for spelling suggestions.
 const std::vector<std::string>& builtin_names();
 /// True for the Nav2 kinds, whose gate input is chosen per tick.
 bool is_nav2_gated(NodeKind kind);
+/// True for the kinds whose params[0] is a script index (-1: none): Script's and
+/// ScriptCondition's code, Precondition's `if`.
+bool has_script_param(NodeKind kind);
 
 }  // namespace pdbt::bt
