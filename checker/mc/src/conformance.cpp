@@ -8,6 +8,7 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "pdbt/bt/dynamics.hpp"
 #include "pdbt/bt/executor.hpp"
 #include "pdbt/logic/evaluator.hpp"
 
@@ -226,10 +227,8 @@ logic::Valuation Checker::check_dynamics(const bt::TraceTick& run, const logic::
   for (std::size_t a = 0; a < atoms_; ++a) {
     bt::Dynamics d = m_.dynamics[a];
     bool first = after_.empty();
-    std::optional<bool> must;  // the value the model gives the atom, if it decides it
-    if (d == bt::Dynamics::Never) must = first ? false : static_cast<bool>(after_[a]);
-    if (d == bt::Dynamics::Fixed && !first) must = static_cast<bool>(after_[a]);
-    if (d == bt::Dynamics::Sticky && !first && after_[a]) must = true;
+    // The value the model gives the atom, if it decides it.
+    std::optional<bool> must = bt::forced_value(d, first, !first && after_[a]);
     if (!must || *must == static_cast<bool>(facts[a])) continue;
     model[a] = *must;
     const std::string& name = m_.policies.atoms[a].name;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <unordered_set>
 
+#include "pdbt/bt/dynamics.hpp"
 #include "valuation_signature.hpp"
 
 namespace pdbt::mc {
@@ -62,7 +63,7 @@ McModel::McModel(const McSpec& spec)
   l.persistent_begin = l.tree_words;
   for (std::size_t a = 0; a < spec.dynamics.size(); ++a) {
     Dynamics d = spec.dynamics[a];
-    if (d == Dynamics::Sticky || d == Dynamics::Fixed || d == Dynamics::Never) {
+    if (bt::keeps_value(d)) {
       l.persistent_atoms.push_back(static_cast<int>(a));
       persistent_mask_ |= bit(static_cast<int>(a));
     }
@@ -242,24 +243,11 @@ McModel::Environment McModel::environment(bool first, std::uint64_t persistent) 
   for (std::size_t a = 0; a < spec_.dynamics.size(); ++a) {
     const int i = static_cast<int>(a);
     const bool stored = (persistent >> i) & 1;
-    switch (spec_.dynamics[a]) {
-      case Dynamics::Free:
-      case Dynamics::Operator:
-        env.open |= bit(i);
-        break;
-      case Dynamics::Sticky:
-        (first || !stored ? env.open : env.base) |= bit(i);
-        break;
-      case Dynamics::Fixed:
-        if (first)
-          env.open |= bit(i);
-        else if (stored)
-          env.base |= bit(i);
-        break;
-      case Dynamics::Never:
-        if (!first && stored) env.base |= bit(i);
-        break;
-    }
+    const std::optional<bool> forced = bt::forced_value(spec_.dynamics[a], first, stored);
+    if (!forced)
+      env.open |= bit(i);
+    else if (*forced)
+      env.base |= bit(i);
   }
   return env;
 }

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include "pdbt/bt/dynamics.hpp"
 #include "promela_writer.hpp"
 
 namespace pdbt::mc {
@@ -147,7 +148,7 @@ Scan scan(const McSpec& spec) {
 }
 
 bool persistent(Dynamics d) {
-  return d == Dynamics::Sticky || d == Dynamics::Fixed || d == Dynamics::Never;
+  return bt::keeps_value(d);
 }
 
 // The environment's choice of the tick's facts (mc_model.cpp for_each_transition), then the

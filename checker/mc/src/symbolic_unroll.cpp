@@ -153,7 +153,8 @@ void Unrolling::extend() {
       case Dynamics::Never:
         solver_.add(t_.ite(first, t_.neg(f), f == stored));
         break;
-      default:
+      case Dynamics::Free:  // not persistent: skipped above
+      case Dynamics::Operator:
         break;
     }
   }
