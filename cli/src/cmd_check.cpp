@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "command.hpp"
+#include "pdbt/logic/diagnostic_codes.hpp"
 #include "pdbt/logic/drl.hpp"
 #include "pdbt/logic/parser.hpp"
 #include "pdbt/policy/checker.hpp"
@@ -36,7 +37,8 @@ logic::Result<logic::PolicySet> load(const CheckArgs& args) {
   logic::Result<logic::PolicySet> failed;
   auto error = [&](std::string message) {
     failed.diagnostics.push_back(
-        {logic::Severity::Error, {args.file, 0, 0}, std::move(message), {}});
+        {logic::Severity::Error, {args.file, 0, 0}, std::move(message), {},
+         logic::codes::kDrlNeedsOntology});
     return failed;
   };
   if (args.ontology.empty()) return error("checking Drools rules needs --ontology FILE.policy");

@@ -6,6 +6,7 @@
 #include <unordered_set>
 
 #include "pdbt/bt/dynamics.hpp"
+#include "pdbt/mc/diagnostic_codes.hpp"
 #include "valuation_signature.hpp"
 
 namespace pdbt::mc {
@@ -86,11 +87,13 @@ McModel::McModel(const McSpec& spec)
 
 logic::Result<std::shared_ptr<McModel>> McModel::create(const McSpec& spec) {
   logic::Result<std::shared_ptr<McModel>> result;
-  auto error = [&](std::string message) {
-    result.diagnostics.push_back({logic::Severity::Error, {}, std::move(message), {}});
+  auto error = [&](std::string message, const char* code = codes::kModelTooLarge) {
+    result.diagnostics.push_back({logic::Severity::Error, {}, std::move(message), {}, code});
     return result;
   };
-  if (!spec.tree || !spec.policies || !spec.properties) return error("incomplete model spec");
+  if (!spec.tree || !spec.policies || !spec.properties) {
+    return error("incomplete model spec", codes::kModelIncomplete);
+  }
   if (spec.policies->atoms.size() > 64) {
     return error("the model checker handles at most 64 atoms; the policies declare " +
                  std::to_string(spec.policies->atoms.size()));
@@ -98,7 +101,7 @@ logic::Result<std::shared_ptr<McModel>> McModel::create(const McSpec& spec) {
   if (spec.policies->actions.size() > 21)
     return error("the model checker handles at most 21 actions");
   if (spec.dynamics.size() != spec.policies->atoms.size()) {
-    return error("the environment must give every atom a dynamics");
+    return error("the environment must give every atom a dynamics", codes::kModelIncomplete);
   }
   result.value = std::shared_ptr<McModel>(new McModel(spec));
   return result;

@@ -284,7 +284,8 @@ logic::Result<PromelaModel> to_promela(const McSpec& spec, const std::string& ti
   logic::Result<PromelaModel> result;
   if (!spec.tree || !spec.policies || !spec.properties ||
       spec.dynamics.size() != spec.policies->atoms.size()) {
-    result.diagnostics.push_back({logic::Severity::Error, {}, "incomplete model spec", {}});
+    result.diagnostics.push_back(
+        {logic::Severity::Error, {}, "incomplete model spec", {}, codes::kModelIncomplete});
     return result;
   }
   const logic::PolicySet& set = *spec.policies;
@@ -297,7 +298,8 @@ logic::Result<PromelaModel> to_promela(const McSpec& spec, const std::string& ti
   result.diagnostics = writer.check();
   if (logic::has_errors(result.diagnostics)) return result;
   if (tree.nodes.empty()) {
-    result.diagnostics.push_back({logic::Severity::Error, {}, "promela export: empty tree", {}});
+    result.diagnostics.push_back(
+        {logic::Severity::Error, {}, "promela export: empty tree", {}, codes::kPromelaUnsupported});
     return result;
   }
 

@@ -92,7 +92,8 @@ std::vector<logic::Diagnostic> TreeWriter::check() const {
   std::vector<logic::Diagnostic> out;
   auto refuse = [&](const bt::Node& n, const std::string& why) {
     out.push_back(
-        {logic::Severity::Error, n.location, "promela export: node '" + n.path + "': " + why, {}});
+        {logic::Severity::Error, n.location, "promela export: node '" + n.path + "': " + why, {},
+         codes::kPromelaUnsupported});
   };
   for (const bt::Node& n : tree_.nodes) {
     bool scripted = std::any_of(n.pre.begin(), n.pre.end(), [](int s) { return s >= 0; }) ||

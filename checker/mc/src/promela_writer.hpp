@@ -14,6 +14,7 @@
 
 #include "pdbt/bt/tree.hpp"
 #include "pdbt/logic/diagnostic.hpp"
+#include "pdbt/mc/diagnostic_codes.hpp"
 
 namespace pdbt::mc::promela {
 

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "mc_fixture.hpp"
+#include "pdbt/bt/dynamics.hpp"
 #include "pdbt/bt/property_monitor.hpp"
 #include "pdbt/logic/evaluator.hpp"
 
@@ -37,20 +38,8 @@ struct Reference {
       bool allowed = true;
       for (std::size_t a = 0; a < n; ++a) {
         facts[a] = (v >> a) & 1;
-        switch (dynamics[a]) {
-          case Dynamics::Free:
-          case Dynamics::Operator:
-            break;
-          case Dynamics::Sticky:
-            allowed &= tick == 1 || !previous[a] || facts[a];
-            break;
-          case Dynamics::Fixed:
-            allowed &= tick == 1 || facts[a] == previous[a];
-            break;
-          case Dynamics::Never:
-            allowed &= tick == 1 ? !facts[a] : facts[a] == previous[a];
-            break;
-        }
+        // The one definition of the dynamics (bt/dynamics.hpp).
+        allowed = allowed && bt::allows(dynamics[a], tick == 1, previous[a], facts[a]);
       }
       if (!allowed || !evaluator.is_situation(facts)) continue;
       logic::Evaluation evaluation = evaluator.evaluate(facts);

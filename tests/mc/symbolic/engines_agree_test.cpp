@@ -7,6 +7,7 @@
 
 #include <map>
 
+#include "pdbt/bt/dynamics.hpp"
 #include "pdbt/bt/property_monitor.hpp"
 #include "pdbt/mc/explicit.hpp"
 #include "pdbt/mc/symbolic.hpp"
@@ -109,20 +110,8 @@ Reference brute_force(const RandomMission& m, std::size_t max_states) {
         bool allowed = true;
         for (std::size_t a = 0; a < facts.size(); ++a) {
           facts[a] = (v >> a) & 1;
-          bool first = n.tick == 0, stored = n.stored[a];
-          switch (spec.dynamics[a]) {
-            case mc::Dynamics::Sticky:
-              allowed = allowed && (first || !stored || facts[a]);
-              break;
-            case mc::Dynamics::Fixed:
-              allowed = allowed && (first || facts[a] == stored);
-              break;
-            case mc::Dynamics::Never:
-              allowed = allowed && (first ? !facts[a] : facts[a] == stored);
-              break;
-            default:
-              break;
-          }
+          // The one definition of the dynamics (bt/dynamics.hpp): the Z3 unrolling is held to it.
+          allowed = allowed && bt::allows(spec.dynamics[a], n.tick == 0, n.stored[a], facts[a]);
         }
         if (!allowed || !evaluator.is_situation(facts)) continue;
         logic::Evaluation eval = evaluator.evaluate(facts);

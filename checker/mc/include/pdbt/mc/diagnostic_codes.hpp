@@ -1,0 +1,14 @@
+#pragma once
+// The codes of the diagnostics model checking produces (Diagnostic::code), "area/kebab-case".
+// docs/diagnostics.md lists every code; a test keeps the two in step.
+
+namespace pdbt::mc::codes {
+
+// The abstract model (model.hpp).
+inline constexpr char kModelTooLarge[] = "mc/model-too-large";
+inline constexpr char kModelIncomplete[] = "mc/model-incomplete";
+
+// The Promela export (promela.hpp).
+inline constexpr char kPromelaUnsupported[] = "mc/promela-unsupported";
+
+}  // namespace pdbt::mc::codes
