@@ -62,6 +62,7 @@ std::optional<std::set<policy::ChangeKind>> parse_fail_on(const std::string& tex
 }
 
 int exit_code(const policy::DiffResult& result, const std::set<policy::ChangeKind>& fail_on) {
+  if (result.timed_out) return kExitUnknown;  // a timeout is never a verdict
   if (fail_on.empty()) {
     if (result.status == policy::DiffStatus::Different) return kExitFindings;
     return result.status == policy::DiffStatus::Unknown ? kExitUnknown : kExitOk;

@@ -94,7 +94,16 @@ CheckResult check(const logic::PolicySet& set, const CheckOptions& options, Solv
     if (options.findings) report_no_situation(set, run.result);
   } else if (background == Answer::Sat) {
     detail::find_conflicts(run);
-    if (options.findings && !run.result.internal_error) detail::find_findings(run);
+    bool stopped = !run.result.unfinished.empty();
+    if (options.findings && !run.result.internal_error) {
+      if (stopped) {
+        run.unfinished("findings: not started");
+      } else {
+        detail::find_findings(run);
+      }
+    }
+  } else if (run.out_of_time()) {
+    run.unfinished("the background (axioms and constraints): not decided");
   }
   CheckResult result = std::move(run.result);
   sort_report(set, result);

@@ -122,6 +122,7 @@ std::vector<Found> enumerate_pairs(Run& run, Compatibility& compat, const GroupP
     }
     for (auto a : live_a) {
       for (auto b : live_b) {
+        if (run.out_of_time()) return;  // one model may fire millions of pairs
         if (!seen.insert({a, b}).second) continue;
         Found f{swapped ? b : a, swapped ? a : b, {}, example};
         compat.focus({f.a.policy, f.b.policy});
@@ -131,12 +132,13 @@ std::vector<Found> enumerate_pairs(Run& run, Compatibility& compat, const GroupP
     }
   };
   for (auto a : as) {
+    if (run.out_of_time()) return found;
     if (!compat.focus({a.policy})) continue;  // a fires in no situation
     std::vector<LiteralRef> candidates;
     for (auto b : bs) {
       if (compat.may_fire(b.policy)) candidates.push_back(b);
     }
-    while (!candidates.empty()) {
+    while (!candidates.empty() && !run.out_of_time()) {
       compat.focus({a.policy});
       PolicyScope scope = cone(compat);
       auto holds = [&](LiteralRef r) {
@@ -152,6 +154,7 @@ std::vector<Found> enumerate_pairs(Run& run, Compatibility& compat, const GroupP
       if (answer != Answer::Sat) break;
       std::size_t before = seen.size();
       harvest();
+      if (run.out_of_time()) return found;
       if (seen.size() == before) {
         run.fail("solver model shows no new clash of " +
                  run.set.policies[static_cast<std::size_t>(a.policy)].name);
@@ -235,10 +238,19 @@ void find_conflicts(Run& run) {
   // Override witnesses depend only on the two policies firing: share them (with the model they
   // came from) between the literal pairs of one policy pair.
   std::map<std::pair<int, int>, std::pair<Implicant, std::vector<bool>>> override_witness;
-  for (const auto& g : pairs) {
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const GroupPair& g = pairs[k];
     const bool same = g.level_a == g.level_b;
-    for (const Found& f : enumerate_pairs(run, compat, g)) {
-      if (run.result.internal_error) return;
+    auto stopped = [&] {
+      if (!run.out_of_time()) return false;
+      run.unfinished("conflicts: " + std::to_string(k) + " of " + std::to_string(pairs.size()) +
+                     " pairs of clashing literal groups searched");
+      return true;
+    };
+    std::vector<Found> found = enumerate_pairs(run, compat, g);
+    if (stopped()) return;  // pair k was not searched to the end
+    for (const Found& f : found) {
+      if (run.result.internal_error || stopped()) return;
       Conflict c = make_conflict(run, f, same);
       Implicant implicant;
       auto key = std::pair{c.first_policy, c.second_policy};

@@ -143,11 +143,19 @@ class DiffRun {
     if (background == Answer::Unsat) {
       result_.no_situation = true;
     } else if (background == Answer::Unknown) {
-      incomplete("timeout");
+      timeout("the background not decided");
     } else {
-      for (const UnionAction& action : union_actions(old_.set, new_.set)) {
+      const std::vector<UnionAction> actions = union_actions(old_.set, new_.set);
+      for (std::size_t k = 0; k < actions.size(); ++k) {
+        const UnionAction& action = actions[k];
         if (!result_.complete || result_.internal_error) break;
+        if (solver_.expired()) {
+          timeout(std::to_string(k) + " of " + std::to_string(actions.size()) +
+                  " actions compared");
+          break;
+        }
         if (same_status_function(old_.set, action.old_index, new_.set, action.new_index)) continue;
+        compared_ = k;
         enumerate(action);
       }
     }
@@ -162,9 +170,18 @@ class DiffRun {
     result_.incomplete_reason = reason;
   }
 
+  // The budget ran out: while comparing action compared_ when `where` is empty.
+  void timeout(const std::string& where = "") {
+    result_.timed_out = true;
+    incomplete("timeout: " +
+               (where.empty() ? std::to_string(compared_) + " actions compared" : where));
+  }
+
   void finish() {
     result_.queries = solver_.queries();
-    if (!result_.differences.empty()) {
+    if (result_.timed_out) {
+      result_.status = DiffStatus::Unknown;
+    } else if (!result_.differences.empty()) {
       result_.status = DiffStatus::Different;
     } else {
       result_.status = result_.complete ? DiffStatus::Equivalent : DiffStatus::Unknown;
@@ -205,6 +222,7 @@ class DiffRun {
       Side& theirs = old_side ? new_ : old_;
       for (int e : old_side ? edits->old_policies : edits->new_policies) {
         if (!result_.complete || result_.internal_error) return;
+        if (solver_.expired()) return timeout();
         if (!focus_on(mine, theirs, e)) continue;  // e fires in no situation of both sides
         search_where(action, search, mine.encoding.fires(e), old_.status_terms(true),
                      new_.status_terms(true));
@@ -249,8 +267,9 @@ class DiffRun {
       if (where) goal.push_back(*where);
       goal.push_back(solver_.any_of(differs));
       goal.insert(goal.end(), search.found.begin(), search.found.end());
+      if (solver_.expired()) return timeout();
       Answer answer = solver_.check(solver_.all_of(goal));
-      if (answer == Answer::Unknown) return incomplete("timeout");
+      if (answer == Answer::Unknown) return timeout();
       if (answer == Answer::Unsat) return;
       int s = which(solver_, old_is), t = which(solver_, new_is);
       if (s < 0 || t < 0 || s == t) {
@@ -261,7 +280,7 @@ class DiffRun {
       Term property = solver_.all_of(
           {search.old_is[static_cast<std::size_t>(s)], search.new_is[static_cast<std::size_t>(t)]});
       Implicant implicant = solver_.minimise(property, forced_start(example));
-      if (implicant.answer == Answer::Unknown) return incomplete("timeout");
+      if (implicant.answer == Answer::Unknown) return timeout();
       if (implicant.answer == Answer::Sat) {
         return fail("the forced literals of a difference on '" + action.name + "' do not imply it");
       }
@@ -368,6 +387,7 @@ class DiffRun {
   Side old_, new_;
   ImplicationGraph implications_;
   DiffResult result_;
+  std::size_t compared_ = 0;  // actions fully compared before the current one
 };
 
 }  // namespace

@@ -1,6 +1,9 @@
 // Vacuous, shadowed and redundant policies. A vacuous policy is reported as vacuous only (it is
 // trivially shadowed and redundant too); shadowed and redundant may both apply.
+#include <optional>
+
 #include "findings_evidence.hpp"
+#include "policy_key.hpp"
 
 namespace pdbt::policy::detail {
 
@@ -57,49 +60,88 @@ void add(Run& run, Finding::Kind kind, int p, std::string message) {
   run.result.findings.push_back({kind, p, std::move(message)});
 }
 
-}  // namespace
+// What the findings pass decided about one policy, to be copied to the policies like it.
+struct Outcome {
+  bool decided = false;  // the vacuity question was answered
+  bool vacuous = false, shadowed = false, redundant = false;
+};
 
-void find_findings(Run& run) {
-  Compatibility compat(run.set);
-  Evidence evidence(run);
-  construct_evidence(run, compat, evidence);
-  const std::size_t n = run.set.policies.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    int p = static_cast<int>(i);
-    const std::string& name = name_of(run, p);
-    if (!evidence.fires[i]) {
-      Answer answer = run.solver.check(run.encoding.fires(p));
-      run.note(answer);
-      if (answer == Answer::Sat) evidence.examine_model(run);
-      if (answer == Answer::Unknown) continue;  // no claim either way
-      if (answer == Answer::Unsat) {
-        add(run, Finding::Kind::Vacuous, p,
-            name +
-                " never fires: its condition is false in every situation the axioms and "
-                "constraints allow");
-        continue;
-      }
-      if (!evidence.fires[i]) {
-        run.fail("internal error: the solver's model does not fire " + name);
-        return;
-      }
-    }
-    if (!evidence.not_shadowed[i] && is_shadowed(run, compat, p)) {
-      add(run, Finding::Kind::Shadowed, p,
-          name +
-              " is always overridden: wherever it fires, a higher-level policy defeats each of its "
-              "literals");
-    }
-    if (!evidence.not_redundant[i]) {
-      if (is_redundant(run, compat, p)) {
-        add(run, Finding::Kind::Redundant, p,
-            name +
-                " is redundant: removing it changes no action's effective status in any situation");
-      } else if (!run.unknown) {
-        evidence.examine_model(run);
-      }
-    }
+void report(Run& run, int p, const Outcome& o) {
+  const std::string& name = name_of(run, p);
+  if (o.vacuous) {
+    add(run, Finding::Kind::Vacuous, p,
+        name +
+            " never fires: its condition is false in every situation the axioms and "
+            "constraints allow");
+    return;
+  }
+  if (o.shadowed) {
+    add(run, Finding::Kind::Shadowed, p,
+        name +
+            " is always overridden: wherever it fires, a higher-level policy defeats each of its "
+            "literals");
+  }
+  if (o.redundant) {
+    add(run, Finding::Kind::Redundant, p,
+        name + " is redundant: removing it changes no action's effective status in any situation");
   }
 }
 
+// The findings of a policy with no earlier policy like it. `twins`: another policy like it
+// exists, so it is redundant unless vacuous (removing it leaves its twin to do the same).
+std::optional<Outcome> decide(Run& run, Compatibility& compat, Evidence& evidence, int p,
+                              bool twins) {
+  const auto i = static_cast<std::size_t>(p);
+  Outcome o;
+  if (!evidence.fires[i]) {
+    Answer answer = run.solver.check(run.encoding.fires(p));
+    run.note(answer);
+    if (answer == Answer::Sat) evidence.examine_model(run);
+    if (answer == Answer::Unknown) return o;  // no claim either way
+    if (answer == Answer::Unsat) {
+      o.decided = o.vacuous = true;
+      return o;
+    }
+    if (!evidence.fires[i]) {
+      run.fail("internal error: the solver's model does not fire " + name_of(run, p));
+      return std::nullopt;
+    }
+  }
+  o.decided = true;
+  o.shadowed = !evidence.not_shadowed[i] && is_shadowed(run, compat, p);
+  if (twins) {
+    o.redundant = true;
+  } else if (!evidence.not_redundant[i]) {
+    o.redundant = is_redundant(run, compat, p);
+    if (!o.redundant && !run.unknown) evidence.examine_model(run);
+  }
+  return o;
+}
+
+}  // namespace
+
+void find_findings(Run& run) {
+  const std::size_t n = run.set.policies.size();
+  const std::vector<int> first = first_of_kind(run.set);
+  std::vector<int> kin(n, 0);  // policies like each first one
+  for (int f : first) ++kin[static_cast<std::size_t>(f)];
+  Compatibility compat(run.set);
+  Evidence evidence(run);
+  construct_evidence(run, compat, evidence, first);
+  std::vector<Outcome> outcomes(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (run.out_of_time()) {
+      run.unfinished("findings: " + std::to_string(i) + " of " + std::to_string(n) +
+                     " policies examined");
+      return;
+    }
+    const auto f = static_cast<std::size_t>(first[i]);
+    if (f == i) {
+      auto o = decide(run, compat, evidence, static_cast<int>(i), kin[i] > 1);
+      if (!o) return;
+      outcomes[i] = *o;
+    }
+    if (outcomes[f].decided) report(run, static_cast<int>(i), outcomes[f]);
+  }
+}
 }  // namespace pdbt::policy::detail

@@ -114,7 +114,8 @@ class Sketch {
 
 }  // namespace
 
-void construct_evidence(const Run& run, Compatibility& compat, Evidence& evidence) {
+void construct_evidence(const Run& run, Compatibility& compat, Evidence& evidence,
+                        const std::vector<int>& first) {
   const auto& policies = run.set.policies;
   std::vector<std::vector<int>> on_action(run.set.actions.size());
   for (std::size_t q = 0; q < policies.size(); ++q) {
@@ -132,7 +133,9 @@ void construct_evidence(const Run& run, Compatibility& compat, Evidence& evidenc
   };
   for (std::size_t i = 0; i < policies.size(); ++i) {
     const int p = static_cast<int>(i);
-    if (evidence.settled(p) || !compat.conjunctive(p) || !compat.focus({p})) continue;
+    if (run.solver.expired()) break;
+    if (first[i] != p || evidence.settled(p) || !compat.conjunctive(p) || !compat.focus({p}))
+      continue;
     for (Lit l : compat.closure()) sketch.set(l);
     // The policies that can fire here and matter for the statuses p affects.
     ++epoch;

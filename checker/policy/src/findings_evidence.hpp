@@ -51,8 +51,11 @@ struct Evidence {
 /// For each policy whose condition is a conjunction of literals: the background's model with
 /// the policy's literals (and what they imply) set and the other policies on the actions it
 /// affects switched off where one of their literals can be flipped; when that is a situation,
-/// examines it. Exact: it only records what a checked situation shows.
-void construct_evidence(const Run& run, Compatibility& compat, Evidence& evidence);
+/// examines it. Exact: it only records what a checked situation shows. Only policies that are
+/// their own `first` (first_of_kind, policy_key.hpp) get a situation built; it stops early when
+/// the time budget is spent.
+void construct_evidence(const Run& run, Compatibility& compat, Evidence& evidence,
+                        const std::vector<int>& first);
 
 template <class Atom, class MayFire>
 void Evidence::examine(const Run& run, const Atom& atom, const std::vector<int>& policies,

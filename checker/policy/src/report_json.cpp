@@ -51,6 +51,7 @@ ordered_json sarif_rule(const char* id, const char* text) {
 std::string to_json(const logic::PolicySet& set, const CheckResult& result) {
   ordered_json j;
   j["status"] = to_string(result.status);
+  if (!result.unfinished.empty()) j["unfinished"] = result.unfinished;
   j["conflicts"] = ordered_json::array();
   for (const auto& c : result.conflicts) j["conflicts"].push_back(conflict_json(set, c));
   j["findings"] = ordered_json::array();

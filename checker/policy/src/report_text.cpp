@@ -60,6 +60,7 @@ std::string to_text(const logic::PolicySet& set, const CheckResult& result) {
   if (result.status == Status::Unknown)
     out << ": the solver ran out of time, the answer is incomplete";
   out << "\n";
+  for (const auto& what : result.unfinished) out << set.file << ": not finished: " << what << "\n";
   return out.str();
 }
 

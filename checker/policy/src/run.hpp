@@ -25,6 +25,14 @@ struct Run {
   /// A query answered Unknown: the verdict can no longer be trusted to be complete.
   bool unknown = false;
   void note(Answer a) { unknown = unknown || a == Answer::Unknown; }
+  /// The time budget is spent: the run must stop (and its answer is Unknown).
+  bool out_of_time() {
+    if (!solver.expired()) return false;
+    unknown = true;
+    return true;
+  }
+  /// Records a phase the budget stopped, in words ("findings: 3 of 9 policies examined").
+  void unfinished(std::string what) { result.unfinished.push_back(std::move(what)); }
   void fail(std::string message) {
     if (!result.internal_error) result.internal_error = std::move(message);
   }

@@ -482,5 +482,8 @@ std::uint64_t Solver::queries() const {
 bool Solver::ran_out_of_time() const {
   return impl_->out_of_time;
 }
+bool Solver::expired() const {
+  return impl_->deadline && Clock::now() >= *impl_->deadline;
+}
 
 }  // namespace pdbt::policy

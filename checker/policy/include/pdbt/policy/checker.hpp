@@ -60,7 +60,9 @@ struct Finding {
 const char* to_string(Finding::Kind kind);  // "vacuous", "shadowed", "redundant"
 
 struct CheckOptions {
-  /// Total solver time in milliseconds; 0 = unlimited. Running out makes the status Unknown.
+  /// Wall time of the whole check in milliseconds (every phase: background, conflicts,
+  /// findings, Z3 and the work between queries); 0 = unlimited. Running out makes the status
+  /// Unknown and lists the unfinished phases in CheckResult::unfinished.
   std::int64_t timeout_ms = 0;
   bool findings = true;  // also compute vacuous / shadowed / redundant
 };
@@ -81,6 +83,10 @@ struct CheckResult {
   std::optional<std::string> internal_error;
   /// True when the axioms and constraints admit no situation at all (every policy is vacuous).
   bool no_situation = false;
+  /// Set when CheckOptions::timeout_ms ran out: what was not finished, one phase each, e.g.
+  /// "findings: 120 of 5000 policies examined". What was found before is reported; the status
+  /// is Unknown.
+  std::vector<std::string> unfinished;
   CheckStats stats;
 
   std::size_t unresolved_count() const;

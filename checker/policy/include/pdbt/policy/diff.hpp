@@ -78,21 +78,26 @@ struct OneSided {
 };
 
 struct DiffOptions {
-  /// Total solver time in milliseconds; 0 = unlimited. Running out makes the result incomplete.
+  /// Wall time of the whole diff in milliseconds (Z3 and the work between queries); 0 =
+  /// unlimited. Running out makes the result incomplete and its status Unknown.
   std::int64_t timeout_ms = 0;
   /// Stop after this many differences (0 = no bound); reaching it makes the result incomplete.
   std::size_t max_differences = 10000;
 };
 
 struct DiffResult {
-  /// Different when at least one (re-checked) difference was found, even if the enumeration is
-  /// incomplete; Unknown when none was found and the enumeration is incomplete; else Equivalent.
+  /// Unknown when the time budget ran out (whatever was found so far: a timeout is never a
+  /// verdict); else Different when at least one (re-checked) difference was found, even if the
+  /// enumeration stopped at max_differences; Unknown when none was found and the enumeration is
+  /// incomplete; else Equivalent.
   DiffStatus status = DiffStatus::Equivalent;
   std::vector<Difference>
       differences;  // by action (union order: OLD's, then NEW-only), then order found
   OneSided only_old, only_new;
   bool complete = true;
-  std::string incomplete_reason;  // "timeout" or "stopped after N differences"
+  /// "timeout: N of M actions compared" or "stopped after N differences".
+  std::string incomplete_reason;
+  bool timed_out = false;  // DiffOptions::timeout_ms ran out (incomplete_reason says where)
   /// The axioms and constraints of both sides together admit no situation.
   bool no_situation = false;
   /// Set when the solver and the concrete evaluator disagree (a bug): no verdict is valid.

@@ -117,6 +117,9 @@ class Solver {
   // --- statistics -----------------------------------------------------------------------------
   std::uint64_t queries() const;  // calls into Z3's check
   bool ran_out_of_time() const;   // some query answered Unknown
+  /// The time budget is spent (never without one). Loops that build terms or evaluate policies
+  /// between queries ask it, so that the budget bounds the whole run, not only Z3's share.
+  bool expired() const;
 
  private:
   struct Impl;
