@@ -73,6 +73,10 @@ const CommandRegistration kMission{
           ->check(CLI::IsMember({"text", "json"}));
       app.add_option("--max-states", p.max_states,
                      "model-checking state cap (default 1e5; beyond it the verdict is unknown)");
+      app.add_option("--timeout", p.timeout_seconds,
+                     "model-checking time limit in seconds (default 600; 0: none; beyond it the "
+                     "verdict is unknown)")
+          ->check(CLI::NonNegativeNumber);
       return [args] { return run_mission(*args); };
     }};
 

@@ -1,5 +1,5 @@
 // `pdbt verify MISSION.json [--engine explicit|bmc|kind|auto] [--depth N] [--max-states N]
-//  [--max-memory MB] [--format text|json] [--trace-out FILE]` (docs/verification.md):
+//  [--max-memory MB] [--timeout S] [--format text|json] [--trace-out FILE]` (docs/verification.md):
 // checks every property of the mission on the abstract model of its policy-gated tree
 // (mission/verification.hpp). Exit 0 all hold, 1 some violated, 2 input error, 3 some unknown.
 #include <CLI/CLI.hpp>
@@ -85,6 +85,9 @@ const CommandRegistration kVerify{
                      "stop with 'unknown' after N states");
       app.add_option("--max-memory", args->options.max_memory_mb,
                      "stop with 'unknown' above MB of states");
+      app.add_option("--timeout", args->options.timeout_seconds,
+                     "stop with 'unknown' after S seconds, every engine (default: none)")
+          ->check(CLI::NonNegativeNumber);
       app.add_option("--format", args->format, "text (default) | json")
           ->check(CLI::IsMember({"text", "json"}));
       app.add_option("--trace-out", args->trace_out,

@@ -21,6 +21,7 @@ void run_model_checking(PipelineRun& run, const bt::LoadedMission& loaded,
   }
   mc::ExplicitOptions options;
   options.max_states = run.options.max_states;
+  options.deadline = mc::Deadline::after(run.options.timeout_seconds);
   mc::McResult result = mc::check_explicit(**model.value, options);
   json props = json::array();
   for (const auto& p : result.properties) {

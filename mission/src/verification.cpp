@@ -24,6 +24,7 @@ std::string static_conflict_note(const logic::PolicySet& policies, const mc::Pro
 }
 
 mc::McResult run_engine(const mc::McModel& model, const VerifyOptions& options) {
+  const mc::Deadline deadline = mc::Deadline::after(options.timeout_seconds);
   switch (options.engine) {
     case Engine::Bmc:
     case Engine::KInduction: {
@@ -31,6 +32,7 @@ mc::McResult run_engine(const mc::McModel& model, const VerifyOptions& options) 
       symbolic.engine =
           options.engine == Engine::KInduction ? mc::SymbolicEngine::Kind : mc::SymbolicEngine::Bmc;
       if (options.depth > 0) symbolic.depth = options.depth;
+      symbolic.deadline = deadline;
       return mc::verify_symbolic(model, symbolic);
     }
     case Engine::Explicit:
@@ -40,6 +42,7 @@ mc::McResult run_engine(const mc::McModel& model, const VerifyOptions& options) 
   explicit_options.max_states = options.max_states;
   explicit_options.max_memory_mb = options.max_memory_mb;
   explicit_options.max_depth = options.depth;
+  explicit_options.deadline = deadline;
   return mc::check_explicit(model, explicit_options);
 }
 

@@ -72,7 +72,9 @@ class PassSearch final : public detail::PassVisitor {
         pass_(model, std::move(properties)),
         store_(pass_.words(), pass_.store_widths()),
         options_(options),
-        guarded_(guarded) {}
+        guarded_(guarded) {
+    pass_.set_limits({options.deadline, options.max_states, options.max_memory_mb * 1024 * 1024});
+  }
 
   /// A guarded search gives up (and fills in nothing) once its respond counters multiply the
   /// state space: more than 1.5 times as many states as distinct states without the counters
@@ -111,10 +113,18 @@ class PassSearch final : public detail::PassVisitor {
         level_end = store_.size();
         if (options_.max_depth > 0 && depth_ >= options_.max_depth) break;
       }
+      if (options_.deadline.passed()) {
+        stats.stop_reason = options_.deadline.timed_out(depth_);
+        break;
+      }
       store_.get(cursor, state);
       parent_ = cursor++;
       decided_.clear();
-      pass_.expand(state, *this);
+      if (!pass_.expand(state, *this)) {
+        stats.stop_reason =
+            pass_.timed_out() ? options_.deadline.timed_out(depth_) : pass_.cap_reason();
+        break;
+      }
       if (guarded_ && 2 * store_.size() > 3 * projections_.size() + 64) {
         gave_up_ = true;
         return;

@@ -107,30 +107,64 @@ std::vector<std::int32_t> PassModel::initial_state() const {
   return words;
 }
 
+bool PassModel::within_limits(std::uint64_t enumerated, std::size_t kept) {
+  // A clock read per 1024 valuations: a few nanoseconds against the evaluator's microseconds.
+  if ((enumerated & 1023) == 0 && limits_.deadline.passed()) {
+    timed_out_ = true;
+    return false;
+  }
+  if (limits_.max_choices > 0 && kept > limits_.max_choices) {
+    cap_reason_ = "stopped after " + std::to_string(kept) +
+                  " environment choices of one state (--max-states " +
+                  std::to_string(limits_.max_choices) + ")";
+    return false;
+  }
+  // A choice, its cached situation, their vectors and hash nodes: about 256 bytes.
+  const std::uint64_t bytes = kept * (sizeof(PassChoice) + sizeof(Situation) + 160);
+  if (limits_.max_bytes > 0 && bytes > limits_.max_bytes) {
+    cap_reason_ = "stopped at " + std::to_string(bytes >> 20) +
+                  " MB of environment choices of one state (--max-memory " +
+                  std::to_string(limits_.max_bytes >> 20) + ")";
+    return false;
+  }
+  return true;
+}
+
+// An odometer over the open atoms (increasing order of their bits), keeping the first valuation
+// of each signature: what McModel::choices keeps, merged by this pass's coarser signature, so
+// the same representatives, without a list of every valuation. A stopped enumeration is not
+// cached (the search stops with it).
 const std::vector<PassChoice>& PassModel::choices(std::uint64_t base, std::uint64_t open) {
   for (const auto& [key, list] : cache_) {
     if (key.first == base && key.second == open) return list;
   }
-  // The model's representatives refine this pass's signatures (it observes the sub-formulas of
-  // every property), so the pass only merges them further.
   std::vector<PassChoice> out;
   std::unordered_set<ValuationSignature, ValuationSignatureHash> seen;
-  for (const McModel::Choice& choice : model_->choices(base, open)) {
-    const std::uint64_t v = choice.valuation;
-    const Situation& sit = *choice.situation;
-    const std::uint64_t observed = observables_.usable() ? observables_.values(choice.facts) : 0;
-    if (!seen.insert(
-                 ValuationSignature{v & observable_, sit.status_key, observed, sit.any_conflict})
+  std::uint64_t enumerated = 0;
+  std::uint64_t m = 0;
+  do {
+    if (!within_limits(++enumerated, out.size())) {
+      partial_ = std::move(out);
+      return partial_;
+    }
+    const std::uint64_t v = base | m;
+    m = (m - open) & open;  // the next subset of `open`
+    Situation local = model_->compute_situation(v);
+    if (!local.valid) continue;
+    std::vector<bool> facts = model_->facts_of(v);
+    const std::uint64_t observed = observables_.usable() ? observables_.values(facts) : 0;
+    if (!seen.insert(ValuationSignature{v & observable_, local.status_key, observed,
+                                        local.any_conflict})
              .second)
       continue;
     std::uint64_t blocked = 0;  // the gate only asks whether an action is blocked
-    for (std::size_t x = 0; x < sit.statuses.size(); ++x) {
-      const logic::ActionStatus st = sit.statuses[x];
+    for (std::size_t x = 0; x < local.statuses.size(); ++x) {
+      const logic::ActionStatus st = local.statuses[x];
       if (st == logic::ActionStatus::Forbidden || st == logic::ActionStatus::Conflict)
         blocked |= bit(static_cast<int>(x));
     }
-    out.push_back({v, &sit, choice.facts, blocked, observed});
-  }
+    out.push_back({v, &model_->situation(v), std::move(facts), blocked, observed});
+  } while (m != 0);
   cache_.emplace_back(std::make_pair(base, open), std::move(out));
   return cache_.back().second;
 }
@@ -263,7 +297,13 @@ bool PassModel::expand(const std::vector<std::int32_t>& state, PassVisitor& visi
   classes_.clear();
   pool_used_ = 0;
   next_.assign(static_cast<std::size_t>(words_), 0);
-  for (const PassChoice& choice : choices(env.base, env.open)) {
+  const std::vector<PassChoice>& list = choices(env.base, env.open);
+  if (timed_out_ || !cap_reason_.empty()) return false;
+  for (const PassChoice& choice : list) {
+    if (limits_.deadline.passed()) {  // each choice may tick the executor many times
+      timed_out_ = true;
+      return false;
+    }
     const Situation& sit = *choice.situation;
     TickClass* k = &classes_[class_of(state, choice)];
     transitions_ += k->count;

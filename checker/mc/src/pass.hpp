@@ -19,11 +19,13 @@
 //    statuses, conflict) give equal outcomes and successors and are evaluated once; successors
 //    equal in (class, oracle answers, counters) are handed out once.
 #include <cstdint>
+#include <string>
 #include <utility>
 #include <vector>
 
 #include "pdbt/mc/model.hpp"
 #include "pdbt/mc/property_observables.hpp"
+#include "pdbt/mc/result.hpp"
 
 namespace pdbt::mc::detail {
 
@@ -66,10 +68,25 @@ class PassVisitor {
   virtual bool visit(const PassTransition& t) = 0;
 };
 
+/// What stops a state's expansion before it is complete: the search's deadline, and caps on the
+/// environment choices one state may keep (2^n valuations of n free atoms the tree reads are
+/// all distinct, so no quotient keeps them few). 0: no cap.
+struct ExpansionLimits {
+  Deadline deadline;
+  std::uint64_t max_choices = 0;
+  std::uint64_t max_bytes = 0;
+};
+
 class PassModel {
  public:
   /// `properties`: indices into the model's PropertySet.
   PassModel(const McModel& model, std::vector<int> properties);
+
+  void set_limits(ExpansionLimits limits) { limits_ = std::move(limits); }
+  /// After expand() returned false without the visitor stopping it: the deadline passed
+  /// (timed_out()) or a cap was met (the reason in words); the expansion is incomplete.
+  bool timed_out() const { return timed_out_; }
+  const std::string& cap_reason() const { return cap_reason_; }
 
   const McModel& model() const { return *model_; }
   const std::vector<int>& properties() const { return properties_; }
@@ -118,7 +135,13 @@ class PassModel {
   /// Whether this expansion already handed out `next` (else remembers it).
   bool seen_locally(const std::vector<std::int32_t>& next);
 
+  /// Counts one enumerated valuation (and `kept` choices) against the limits; false to stop.
+  bool within_limits(std::uint64_t enumerated, std::size_t kept);
+
   const McModel* model_;
+  ExpansionLimits limits_;
+  bool timed_out_ = false;
+  std::string cap_reason_;
   std::vector<int> properties_;
   std::vector<int> active_;
   bt::PropertySet subset_;  // the active properties, counters renumbered to pass slots
@@ -130,6 +153,7 @@ class PassModel {
   std::vector<std::uint64_t> node_atoms_;  // per node: atoms its conditions and scripts read
   std::vector<int> node_action_;           // per node: the gated action it performs, or -1
   std::vector<std::pair<std::pair<std::uint64_t, std::uint64_t>, std::vector<PassChoice>>> cache_;
+  std::vector<PassChoice> partial_;  // a stopped enumeration's choices
   std::vector<TickClass> classes_;
   std::vector<PassSuccessor> pool_;
   std::size_t pool_used_ = 0;

@@ -74,13 +74,22 @@ class Engine {
   McResult result_;
   std::vector<bool> decided_;
   bool timed_out_ = false;
+  /// The deadline passed (between depths: a query may not have noticed).
+  bool out_of_time() {
+    if (options_.deadline.passed()) timed_out_ = true;
+    return timed_out_;
+  }
   std::map<Z3_solver, std::int64_t> timeouts_;  // per solver: the timeout last set (ms)
 };
 
 z3::check_result Engine::check(z3::solver& s, const std::vector<Expr>& assumptions) {
+  std::int64_t left = options_.deadline.remaining_ms();
   if (options_.timeout_ms > 0) {
     auto used = std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - start_);
-    std::int64_t left = options_.timeout_ms - used.count();
+    std::int64_t budget = options_.timeout_ms - used.count();
+    left = left < 0 ? budget : std::min(left, budget);
+  }
+  if (left >= 0) {
     if (left <= 0) {
       timed_out_ = true;
       return z3::unknown;
@@ -211,9 +220,13 @@ std::vector<int> Engine::houdini() {
     for (std::size_t c = 0; c < before.size(); ++c) {
       init_check.push();
       init_check.add(!before[c]);
-      if (init_check.check() == z3::unsat) kept.push_back(static_cast<int>(c));
+      z3::check_result r = check(init_check, {});
       init_check.pop();
+      if (r == z3::unknown) break;
+      if (r == z3::unsat) kept.push_back(static_cast<int>(c));
     }
+    timeouts_.erase(static_cast<Z3_solver>(init_check));  // its address may be reused
+    if (timed_out_) return {};
   }
   while (!kept.empty()) {
     std::vector<Expr> assumptions;
@@ -247,7 +260,9 @@ void Engine::finish(int depth, bool complete) {
     PropertyResult& r = result_.properties[p];
     if (timed_out_) {
       r.verdict = Verdict::Unknown;
-      r.message = "the solver ran out of time after " + std::to_string(depth) + " ticks";
+      r.message = options_.deadline.passed()
+                      ? options_.deadline.timed_out(depth)
+                      : "the solver ran out of time after " + std::to_string(depth) + " ticks";
       if (depth > 0 && !finds_witness(props[p])) r.bound = depth;
       continue;
     }
@@ -284,7 +299,7 @@ McResult Engine::run() {
   }
   int depth = 0;
   bool complete = false;
-  while (!all_decided() && depth < options_.depth && !timed_out_) {
+  while (!all_decided() && depth < options_.depth && !out_of_time()) {
     if (!base_tick(base, depth + 1)) break;
     ++depth;
     if (all_decided()) break;
@@ -294,7 +309,7 @@ McResult Engine::run() {
       complete = true;  // no run lasts longer than `depth` ticks
       break;
     }
-    if (more == z3::unknown) break;
+    if (more == z3::unknown || out_of_time()) break;
     if (kind) {
       step->commit(true);
       step->extend();

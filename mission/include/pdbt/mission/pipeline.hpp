@@ -22,6 +22,9 @@ struct PipelineOptions {
   int jobs = 2;                        // simulation threads
   std::uint64_t seed = 1;              // seed of the first run
   std::uint64_t max_states = 100'000;  // model-checking cap; beyond it the verdict is unknown
+  /// Wall time of the model-checking step in seconds (0: none); a property not decided in
+  /// time is unknown.
+  double timeout_seconds = 600;
 };
 
 struct MissionReport {

@@ -21,6 +21,9 @@ struct VerifyOptions {
   int depth = 0;                          // bound in ticks; 0: unbounded
   std::uint64_t max_states = 50'000'000;  // explicit engine: beyond it, unknown
   std::uint64_t max_memory_mb = 4096;     // explicit engine: beyond it, unknown
+  /// Wall time of the whole verification in seconds, every engine; 0: none. A property not
+  /// decided in time is unknown ("timed out after S s at depth D").
+  double timeout_seconds = 0;
 };
 
 /// Builds the mission's model and checks every property. A model that cannot be built gives its

@@ -20,6 +20,8 @@ struct ExplicitOptions {
   int max_depth = 0;                      // ticks; 0: unbounded
   /// false: one search over the product of all monitors (the reference for the passes).
   bool split_passes = true;
+  /// Shared by every pass; checked per state and inside a state's successor enumeration.
+  Deadline deadline;
 };
 
 /// Runs the search and returns a result per property (McSpec::properties order) with traces.

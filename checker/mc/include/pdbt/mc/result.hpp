@@ -1,6 +1,7 @@
 #pragma once
 // Verdicts and counterexamples of the model-checking engines (docs/verification.md, "Results").
 // Every engine (explicit, bmc, kind) reports in these terms so that the CLI prints one format.
+#include <chrono>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -9,6 +10,42 @@
 #include "pdbt/bt/executor.hpp"
 
 namespace pdbt::mc {
+
+/// A wall-clock limit shared by every pass and property of one verification (none by default).
+/// A search that meets it stops and reports `unknown` with the reason timed_out(), never a
+/// verdict.
+struct Deadline {
+  std::optional<std::chrono::steady_clock::time_point> at;
+  double seconds = 0;  // the limit as given, for messages
+
+  /// `seconds` from now; 0 or less: none.
+  static Deadline after(double seconds) {
+    Deadline d;
+    if (seconds > 0) {
+      d.at = std::chrono::steady_clock::now() +
+             std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                 std::chrono::duration<double>(seconds));
+      d.seconds = seconds;
+    }
+    return d;
+  }
+  bool passed() const { return at && std::chrono::steady_clock::now() >= *at; }
+  /// Milliseconds left (at least 1 while not passed); -1 without a deadline.
+  std::int64_t remaining_ms() const {
+    if (!at) return -1;
+    auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+                    *at - std::chrono::steady_clock::now())
+                    .count();
+    return left > 0 ? left : 0;
+  }
+  /// "timed out after S s at depth D".
+  std::string timed_out(int depth) const {
+    std::string s = std::to_string(seconds);
+    s.erase(s.find_last_not_of('0') + 1);
+    if (!s.empty() && s.back() == '.') s.pop_back();
+    return "timed out after " + s + " s at depth " + std::to_string(depth);
+  }
+};
 
 enum class Verdict : std::uint8_t { Holds, Violated, Unknown };
 const char* to_string(Verdict verdict);  // "holds", "violated", "unknown"

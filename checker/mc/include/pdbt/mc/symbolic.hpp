@@ -34,6 +34,9 @@ struct SymbolicOptions {
   SymbolicEngine engine = SymbolicEngine::Bmc;
   int depth = 20;                   // Bmc: ticks unrolled; Kind: the largest k tried
   std::int64_t timeout_ms = 60000;  // whole call; 0: none
+  /// When set, bounds the whole call too (whichever comes first): Z3's timeout is what is
+  /// left of it, and the unrolling stops between depths once it has passed.
+  Deadline deadline;
 };
 
 /// Returns a result per property (McSpec::properties order). McStats::engine is "bmc" or

@@ -1,0 +1,98 @@
+// The explicit engine's caps and deadline hold inside one state's successor enumeration: 40
+// free atoms read by the tree give 2^40 distinct environment choices per state.
+#include <gtest/gtest.h>
+
+#include <chrono>
+
+#include "mc_fixture.hpp"
+
+namespace pdbt::mc::test {
+namespace {
+
+constexpr int kAtoms = 40;
+
+std::string wide_policies() {
+  std::string text = "atoms { ";
+  for (int i = 0; i < kAtoms; ++i) text += (i ? ", a" : "a") + std::to_string(i);
+  return text + " }\nactions { move }\npolicy P: a0 -> O move;\n";
+}
+
+// A fallback over one condition per atom: the tree reads every atom.
+TestMission wide_mission() {
+  std::string body = "<Fallback>";
+  std::map<std::string, LeafSpec> leaves;
+  std::map<std::string, Dynamics> dynamics;
+  for (int i = 0; i < kAtoms; ++i) {
+    const std::string a = "a" + std::to_string(i);
+    body += "<X name=\"C" + std::to_string(i) + "\"/>";
+    LeafSpec reads;
+    reads.reads = a;
+    leaves["C" + std::to_string(i)] = reads;
+    dynamics[a] = Dynamics::Free;
+  }
+  return TestMission(wide_policies(), body + "</Fallback>", leaves, dynamics,
+                     {always("ok", "true")}, no_builtins(), true);
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+}  // namespace
+
+TEST(McLimits, TheStateCapCountsTheEnvironmentChoicesOfOneState) {
+  TestMission m = wide_mission();
+  ASSERT_TRUE(m.ok);
+  ExplicitOptions options;
+  options.max_states = 1000;
+  options.max_memory_mb = 200;
+  auto start = std::chrono::steady_clock::now();
+  McResult r = check_explicit(*m.model, options);
+  EXPECT_LT(seconds_since(start), 5.0);
+  ASSERT_EQ(r.properties.size(), 1u);
+  EXPECT_EQ(r.properties[0].verdict, Verdict::Unknown);
+  EXPECT_EQ(r.properties[0].message,
+            "stopped after 1001 environment choices of one state (--max-states 1000)");
+}
+
+TEST(McLimits, TheMemoryCapCountsTheEnvironmentChoicesOfOneState) {
+  TestMission m = wide_mission();
+  ASSERT_TRUE(m.ok);
+  ExplicitOptions options;
+  options.max_states = 0;
+  options.max_memory_mb = 1;
+  McResult r = check_explicit(*m.model, options);
+  ASSERT_EQ(r.properties.size(), 1u);
+  EXPECT_EQ(r.properties[0].verdict, Verdict::Unknown);
+  EXPECT_NE(r.properties[0].message.find("MB of environment choices of one state (--max-memory 1)"),
+            std::string::npos)
+      << r.properties[0].message;
+}
+
+TEST(McLimits, TheDeadlineStopsTheEnumerationOfOneState) {
+  TestMission m = wide_mission();
+  ASSERT_TRUE(m.ok);
+  ExplicitOptions options;
+  options.max_states = 0;
+  options.max_memory_mb = 0;
+  options.deadline = Deadline::after(0.2);
+  auto start = std::chrono::steady_clock::now();
+  McResult r = check_explicit(*m.model, options);
+  EXPECT_LT(seconds_since(start), 2.0);
+  ASSERT_EQ(r.properties.size(), 1u);
+  EXPECT_EQ(r.properties[0].verdict, Verdict::Unknown);
+  EXPECT_EQ(r.properties[0].message, "timed out after 0.2 s at depth 0");
+}
+
+TEST(McLimits, ADeadlineThatIsNotReachedChangesNoVerdict) {
+  TestMission m(wide_policies(), R"(<X name="C"/>)", {{"C", LeafSpec{"", bt::kAnyOutcome, "a1"}}},
+                {{"a1", Dynamics::Free}}, {always("ok", "true")}, no_builtins(), true);
+  ASSERT_TRUE(m.ok);
+  ExplicitOptions options;
+  options.deadline = Deadline::after(60);
+  McResult r = check_explicit(*m.model, options);
+  ASSERT_EQ(r.properties.size(), 1u);
+  EXPECT_EQ(r.properties[0].verdict, Verdict::Holds);
+  EXPECT_TRUE(r.stats.complete);
+}
+
+}  // namespace pdbt::mc::test
