@@ -1,6 +1,8 @@
 // Running `pdbt verify`'s model checking (verification.hpp).
 #include "pdbt/mission/verification.hpp"
 
+#include <algorithm>
+
 #include "pdbt/mc/explicit.hpp"
 #include "pdbt/mc/model.hpp"
 #include "pdbt/mc/symbolic.hpp"
@@ -9,11 +11,15 @@
 namespace pdbt::mission {
 namespace {
 
-// A conflict the static checker finds but no run reaches deserves a sentence.
-std::string static_conflict_note(const logic::PolicySet& policies, const mc::PropertyResult& r) {
+// A conflict the static checker finds but no run reaches deserves a sentence. The note is worth
+// at most 10 s, and never time beyond the verification's own deadline.
+std::string static_conflict_note(const logic::PolicySet& policies, const mc::PropertyResult& r,
+                                 const mc::Deadline& deadline) {
   if (r.verdict != mc::Verdict::Holds || r.bound) return "";
+  std::int64_t left = deadline.remaining_ms();
+  if (left == 0) return "";
   policy::CheckOptions options;
-  options.timeout_ms = 10000;
+  options.timeout_ms = left < 0 ? 10000 : std::min<std::int64_t>(10000, left);
   options.findings = false;
   policy::CheckResult check = policy::check(policies, options);
   std::size_t unresolved = 0;
@@ -23,8 +29,8 @@ std::string static_conflict_note(const logic::PolicySet& policies, const mc::Pro
          " unresolved conflict(s) (pdbt check), but no run of this mission reaches one";
 }
 
-mc::McResult run_engine(const mc::McModel& model, const VerifyOptions& options) {
-  const mc::Deadline deadline = mc::Deadline::after(options.timeout_seconds);
+mc::McResult run_engine(const mc::McModel& model, const VerifyOptions& options,
+                        const mc::Deadline& deadline) {
   switch (options.engine) {
     case Engine::Bmc:
     case Engine::KInduction: {
@@ -61,10 +67,11 @@ logic::Result<mc::McResult> verify_mission(const bt::LoadedMission& mission,
     }
     return out;
   }
-  mc::McResult result = run_engine(**model.value, options);
+  const mc::Deadline deadline = mc::Deadline::after(options.timeout_seconds);
+  mc::McResult result = run_engine(**model.value, options, deadline);
   for (std::size_t i = 0; i < result.properties.size(); ++i) {
     if (properties.properties[i].builtin != bt::BuiltinProperty::NoReachableConflict) continue;
-    std::string note = static_conflict_note(mission.policies, result.properties[i]);
+    std::string note = static_conflict_note(mission.policies, result.properties[i], deadline);
     if (!note.empty()) result.properties[i].message = note;
   }
   out.value = std::move(result);

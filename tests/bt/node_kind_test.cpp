@@ -32,11 +32,12 @@ std::map<std::string, int> kind_table_rows(const std::string& doc) {
   std::string line;
   bool header = true;
   while (std::getline(section, line)) {
-    if (line.rfind("| ", 0) != 0) continue;
-    if (header || line.rfind("|---", 0) == 0) {  // the column names, then the rule
-      header = line.rfind("|---", 0) != 0 && header;
+    if (line.rfind("|", 0) != 0) continue;
+    if (line.rfind("|---", 0) == 0) {  // the rule under the column names: rows follow
+      header = false;
       continue;
     }
+    if (header) continue;  // the column names
     auto cell_end = line.find(" |", 2);
     ++rows[line.substr(2, cell_end - 2)];
   }
@@ -92,6 +93,7 @@ Tree tree_of(NodeKind kind) {
 
 const char* expected_shape(NodeKind kind) {
   if (kind == NodeKind::OpaqueControl) return "shape=box, style=\"dashed\"";
+  if (kind == NodeKind::SubTree) return "shape=tab, style=\"dashed\"";  // no tree included
   switch (kind_info(kind).category) {
     case NodeCategory::Control:
       return "shape=box";
@@ -123,8 +125,11 @@ TEST(NodeKindCatalogue, LintFindsNothingInAPlainTreeOfEveryKind) {
   Document doc;
   for (NodeKind kind : kAllNodeKinds) {
     auto findings = lint_tree(doc, tree_of(kind), {});
-    for (const auto& f : findings)
+    for (const auto& f : findings) {
+      // A lone SetBlackboard writes an entry nobody reads: that finding is right.
+      if (kind == NodeKind::SetBlackboard && f.rule == "unread-key") continue;
       ADD_FAILURE() << kind_info(kind).name << ": " << f.rule << ": " << f.diagnostic.message;
+    }
   }
 }
 

@@ -14,7 +14,7 @@ constexpr int kAtoms = 40;
 std::string wide_policies() {
   std::string text = "atoms { ";
   for (int i = 0; i < kAtoms; ++i) text += (i ? ", a" : "a") + std::to_string(i);
-  return text + " }\nactions { move }\npolicy P: a0 -> O move;\n";
+  return text + " }\nactions { move }\npolicy Gate: a0 -> O move;\n";
 }
 
 // A fallback over one condition per atom: the tree reads every atom.
@@ -84,8 +84,9 @@ TEST(McLimits, TheDeadlineStopsTheEnumerationOfOneState) {
 }
 
 TEST(McLimits, ADeadlineThatIsNotReachedChangesNoVerdict) {
-  TestMission m(wide_policies(), R"(<X name="C"/>)", {{"C", LeafSpec{"", bt::kAnyOutcome, "a1"}}},
-                {{"a1", Dynamics::Free}}, {always("ok", "true")}, no_builtins(), true);
+  TestMission m(wide_policies(), R"(<X name="C"/>)",
+                {{"C", LeafSpec{"", bt::kAnyOutcome, "a1", true, {}}}}, {{"a1", Dynamics::Free}},
+                {always("ok", "true")}, no_builtins(), true);
   ASSERT_TRUE(m.ok);
   ExplicitOptions options;
   options.deadline = Deadline::after(60);
