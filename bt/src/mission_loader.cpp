@@ -1,11 +1,13 @@
 // mission.json -> Mission: shape and value checks, located by JsonLocator.
-#include <filesystem>
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
 #include "json_locator.hpp"
 #include "pdbt/bt/diagnostic_codes.hpp"
 #include "pdbt/bt/mission.hpp"
+#include "pdbt/logic/confine.hpp"
+#include "pdbt/logic/diagnostic_codes.hpp"
 #include "pdbt/logic/input_file.hpp"
 #include "pdbt/logic/suggest.hpp"
 
@@ -13,7 +15,6 @@ namespace pdbt::bt {
 namespace {
 
 using nlohmann::json;
-namespace fs = std::filesystem;
 
 const std::vector<std::string> kTopKeys = {"policies",
                                            "tree",
@@ -75,10 +76,13 @@ struct Reader {
   }
 };
 
-std::string path_of(const std::string& dir, const std::string& relative) {
-  if (relative.empty()) return {};
-  fs::path p(relative);
-  return (p.is_absolute() ? p : fs::path(dir) / p).lexically_normal().string();
+// The file a mission key names, resolved against the mission's folder and confined to it;
+// nullopt (reported at the key) when it leaves the folder.
+std::optional<std::string> named_path(Reader& r, const Mission& m, const std::string& key,
+                                      const std::string& named, const std::string& pointer) {
+  if (named.empty()) return std::string();
+  return logic::confine_path(key, named, m.file, logic::confinement_root(m.file),
+                             r.where.key(pointer), r.diags);
 }
 
 void read_binding(Reader& r, const std::string& id, const json& j, const std::string& ptr,
@@ -272,7 +276,9 @@ void read_top(Reader& r, const json& j, Mission& m) {
     if (key == "policies" || key == "tree" || key == "world") {
       std::string rel;
       if (!r.string(value, kp, rel)) continue;
-      std::string resolved = path_of(m.dir, rel);
+      auto named = named_path(r, m, key, rel, kp);
+      if (!named) continue;
+      std::string resolved = std::move(*named);
       if (key == "policies") {
         m.policies = resolved;
         m.policies_location = r.inside(kp);
@@ -377,7 +383,7 @@ logic::Result<Mission> load_mission_text(std::string_view text, const std::strin
   logic::Result<Mission> result;
   Mission m;
   m.file = file;
-  m.dir = fs::path(file).parent_path().string();
+  m.dir = logic::confinement_root(file);
   auto parsed = detail::parse_located(text, file, result.diagnostics);
   if (!parsed) return result;
   m.raw = std::move(*parsed);
@@ -388,7 +394,10 @@ logic::Result<Mission> load_mission_text(std::string_view text, const std::strin
     return result;
   }
   read_top(r, m.raw, m);
-  if (m.tree.empty()) r.error(codes::kMissionShape, "", "the mission needs a \"tree\"");
+  // A refused "tree" was reported at its key; "needs a tree" would only repeat it.
+  bool refused = std::any_of(result.diagnostics.begin(), result.diagnostics.end(),
+                             [](auto& d) { return d.code == logic::codes::kIoOutsideFolder; });
+  if (m.tree.empty() && !refused) r.error(codes::kMissionShape, "", "the mission needs a \"tree\"");
   if (!logic::has_errors(result.diagnostics)) result.value = std::move(m);
   return result;
 }

@@ -2,16 +2,14 @@
 // <BehaviorTree>, <TreeNodesModel> and <include> children; nothing else is interpreted here.
 #include <tinyxml2.h>
 
-#include <filesystem>
-
 #include "pdbt/bt/diagnostic_codes.hpp"
 #include "pdbt/bt/xml.hpp"
+#include "pdbt/logic/confine.hpp"
 #include "pdbt/logic/input_file.hpp"
 
 namespace pdbt::bt {
 namespace {
 
-namespace fs = std::filesystem;
 using logic::Diagnostic;
 using logic::Severity;
 using logic::SourceLocation;
@@ -137,13 +135,6 @@ struct Reader {
   }
 };
 
-bool inside(const fs::path& dir, const fs::path& file) {
-  auto d = fs::weakly_canonical(dir);
-  auto f = fs::weakly_canonical(file);
-  auto [end, _] = std::mismatch(d.begin(), d.end(), f.begin(), f.end());
-  return end == d.end();
-}
-
 void load_into(std::string_view text, const std::string& file, const XmlLoadOptions& options,
                int depth, Document& doc, std::vector<Diagnostic>& diagnostics, bool top);
 
@@ -165,22 +156,19 @@ void load_include(Reader& r, const tinyxml2::XMLElement* inc, int depth, Documen
     return r.error(codes::kTreeInclude, loc,
                    "<include ros_pkg=...> needs ROS; give a relative path");
   if (doc.file == r.file) doc.includes.emplace_back(path);
-  fs::path base = r.file.empty() ? fs::current_path() : fs::path(r.file).parent_path();
-  fs::path target = base / path;
-  std::string root = r.options.root_dir.empty() ? base.string() : r.options.root_dir;
-  if (!inside(root, target))
-    return r.error(codes::kTreeInclude, loc,
-                   "include '" + std::string(path) + "' leaves the mission folder " + root);
+  std::string root =
+      r.options.root_dir.empty() ? logic::confinement_root(r.file) : r.options.root_dir;
+  auto target = logic::confine_path("include", path, r.file, root, loc, r.diagnostics);
+  if (!target) return;
   if (depth >= r.options.max_include_depth)
     return r.error(codes::kTreeInclude, loc, "includes nested too deeply (a cycle?)");
   std::vector<Diagnostic> unread;
-  auto content = logic::read_input_file(target.string(), unread);
+  auto content = logic::read_input_file(*target, unread);
   if (!content)
-    return r.error(codes::kTreeInclude, loc, "cannot read included file '" + target.string() + "'");
+    return r.error(codes::kTreeInclude, loc, "cannot read included file '" + *target + "'");
   XmlLoadOptions sub = r.options;
   sub.root_dir = root;
-  load_into(*content, target.lexically_normal().string(), sub, depth + 1, doc, r.diagnostics,
-            false);
+  load_into(*content, *target, sub, depth + 1, doc, r.diagnostics, false);
 }
 
 void load_into(std::string_view text, const std::string& file, const XmlLoadOptions& options,

@@ -9,6 +9,8 @@ namespace pdbt::logic::codes {
 inline constexpr char kIoCannotRead[] = "io/cannot-read";
 inline constexpr char kIoNotAFile[] = "io/not-a-file";
 inline constexpr char kIoTooLarge[] = "io/too-large";
+// A file named by an input lies outside the input's folder (confine.hpp).
+inline constexpr char kIoOutsideFolder[] = "io/outside-folder";
 
 // JSON documents (json_document.hpp).
 inline constexpr char kJsonSyntax[] = "json/syntax";
