@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "command.hpp"
+#include "path_options.hpp"
 #include "pdbt/bt/json_form.hpp"
 #include "pdbt/bt/lint.hpp"
 #include "pdbt/bt/mission.hpp"
@@ -145,6 +146,7 @@ const CommandRegistration registration{
       app.add_option("--format", args->format, "output format")
           ->check(CLI::IsMember({"text", "json", "sarif"}))
           ->capture_default_str();
+      add_allow_outside(app);
       return [args] { return run(*args); };
     }};
 

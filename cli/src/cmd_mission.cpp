@@ -10,6 +10,7 @@
 
 #include "command.hpp"
 #include "outcome_exit.hpp"
+#include "path_options.hpp"
 #include "pdbt/mission/pipeline.hpp"
 #include "pdbt/sim/sim_mission.hpp"
 
@@ -101,11 +102,13 @@ const CommandRegistration kMission{
       app.add_option("--jobs", p.jobs, "simulation threads (default 2)")->check(CLI::Range(1, 256));
       app.add_option("--seed", p.seed, "seed of the first simulation run (default 1)");
       app.add_option("--out", args->out,
-                     "folder for report.html and report.json (default out/mission)");
+                     "folder for report.html and report.json (default out/mission)")
+          ->check(output_folder());
       app.add_option("--format", args->format, "text (default) | json")
           ->check(CLI::IsMember({"text", "json"}));
       app.add_option("--max-states", p.max_states,
                      "model-checking state cap (default 1e5; beyond it the verdict is unknown)");
+      add_allow_outside(app);
       return [args] { return run_mission(*args); };
     }};
 

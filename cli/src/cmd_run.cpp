@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "command.hpp"
+#include "path_options.hpp"
 #include "pdbt/bt/mission.hpp"
 #include "pdbt/bt/run_script.hpp"
 #include "pdbt/bt/trace.hpp"
@@ -100,10 +101,12 @@ const CommandRegistration registration{
           ->check(CLI::IsMember({"text", "json"}))
           ->capture_default_str();
       app.add_option("--trace-out", args->trace_out,
-                     "also write the trace (docs/trace-format.md) to FILE");
+                     "also write the trace (docs/trace-format.md) to FILE")
+          ->check(output_file());
       app.add_option("--nodes", args->nodes, "which node returns to print in text")
           ->check(CLI::IsMember({"all", "leaves", "none"}))
           ->capture_default_str();
+      add_allow_outside(app);
       return [args] { return run(*args); };
     }};
 

@@ -8,6 +8,7 @@
 
 #include "command.hpp"
 #include "outcome_exit.hpp"
+#include "path_options.hpp"
 #include "pdbt/bt/mission.hpp"
 #include "pdbt/bt/property.hpp"
 #include "pdbt/mc/trace.hpp"
@@ -88,7 +89,9 @@ const CommandRegistration kVerify{
       app.add_option("--format", args->format, "text (default) | json")
           ->check(CLI::IsMember({"text", "json"}));
       app.add_option("--trace-out", args->trace_out,
-                     "write the first counterexample (docs/trace-format.md) to FILE");
+                     "write the first counterexample (docs/trace-format.md) to FILE")
+          ->check(output_file());
+      add_allow_outside(app);
       return [args] { return run_verify(*args); };
     }};
 
