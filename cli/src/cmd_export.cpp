@@ -3,14 +3,21 @@
 // `dot` format: `pdbt export dot TREE [--mission M] [-o FILE.dot] [--svg FILE.svg]`.
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cerrno>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <vector>
+
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "command.hpp"
 #include "export_registry.hpp"
+#include "path_options.hpp"
 #include "pdbt/bt/dot.hpp"
 #include "pdbt/bt/json_form.hpp"
 #include "pdbt/bt/mission.hpp"
@@ -36,6 +43,28 @@ struct DotArgs {
   std::string svg;
 };
 
+// Runs Graphviz as `dot -Tsvg -oSVG DOTFILE` from an argument vector, never through a shell, so
+// no file name can become a command. The DOT goes through a private temporary folder whose
+// absolute path cannot be read as an option.
+bool render_svg(const std::string& dot, const std::string& svg) {
+  std::string folder = (std::filesystem::temp_directory_path() / "pdbt-dot-XXXXXX").string();
+  if (!::mkdtemp(folder.data())) return false;
+  std::string input = folder + "/tree.dot";
+  std::ofstream(input) << dot;
+  std::string output = "-o" + svg;
+  std::vector<char*> argv{const_cast<char*>("dot"), const_cast<char*>("-Tsvg"), output.data(),
+                          input.data(), nullptr};
+  pid_t child = 0;
+  int status = -1;
+  if (::posix_spawnp(&child, "dot", nullptr, nullptr, argv.data(), environ) == 0) {
+    while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
+    }
+  }
+  std::error_code ignored;
+  std::filesystem::remove_all(folder, ignored);
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
 int export_dot(const DotArgs& args) {
   std::string dot;
   if (!args.mission.empty()) {
@@ -52,16 +81,9 @@ int export_dot(const DotArgs& args) {
     if (!tree.ok()) return kExitInput;
     dot = bt::to_dot(*tree.value);
   }
-  if (!args.svg.empty()) {
-    std::string tmp = args.svg + ".dot.tmp";
-    std::ofstream(tmp) << dot;
-    std::string cmd = "dot -Tsvg '" + tmp + "' -o '" + args.svg + "'";
-    int rc = std::system(cmd.c_str());
-    std::filesystem::remove(tmp);
-    if (rc != 0) {
-      std::cerr << args.svg << ": error: Graphviz `dot` failed or is not installed\n";
-      return kExitInput;
-    }
+  if (!args.svg.empty() && !render_svg(dot, args.svg)) {
+    std::cerr << args.svg << ": error: Graphviz `dot` failed or is not installed\n";
+    return kExitInput;
   }
   if (!args.output.empty()) {
     std::ofstream out(args.output);
@@ -82,8 +104,10 @@ const ExportRegistration dot_registration{
       app.add_option("TREE", args->tree, "tree file (BT.CPP XML or pdbt JSON)")->required();
       app.add_option("--mission", args->mission,
                      "mission whose bindings mark performed and gated actions");
-      app.add_option("-o,--output", args->output, "write the DOT to FILE instead of stdout");
-      app.add_option("--svg", args->svg, "also render FILE.svg with Graphviz dot");
+      app.add_option("-o,--output", args->output, "write the DOT to FILE instead of stdout")
+          ->check(output_file());
+      app.add_option("--svg", args->svg, "also render FILE.svg with Graphviz dot")
+          ->check(output_file());
       return [args] { return export_dot(*args); };
     }};
 
@@ -91,6 +115,9 @@ const CommandRegistration registration{
     "export", "Export a tree or mission (dot, and the formats other layers register)",
     [](CLI::App& app) {
       app.require_subcommand(1);
+      // Every format takes --allow-outside: a format's unknown options fall through to here.
+      app.fallthrough();
+      add_allow_outside(app);
       auto runners = std::make_shared<std::map<CLI::App*, CommandRunner>>();
       auto& formats = export_registry();
       std::sort(formats.begin(), formats.end(),
