@@ -20,6 +20,8 @@
 
 #include "command.hpp"
 #include "outcome_exit.hpp"
+#include "path_options.hpp"
+#include "pdbt/logic/file_name.hpp"
 #include "pdbt/logic/input_file.hpp"
 #include "pdbt/mission/sim_conformance.hpp"
 #include "pdbt/mission/sim_replay.hpp"
@@ -76,9 +78,13 @@ bool write_run_files(const SimArgs& args, const sim::SimMission& mission,
     return false;
   }
   if (!args.svg_out.empty()) {
-    std::filesystem::create_directories(args.svg_out);
-    for (std::size_t f = 0; f < mission.world.floors.size(); ++f) {
-      std::string path = args.svg_out + "/" + mission.world.floors[f].name + ".svg";
+    std::error_code error;
+    std::filesystem::create_directories(args.svg_out, error);
+    std::vector<std::string> floors;
+    for (const auto& floor : mission.world.floors) floors.push_back(floor.name);
+    auto names = logic::file_names_for(floors, ".svg");
+    for (std::size_t f = 0; f < names.size(); ++f) {
+      std::string path = (std::filesystem::path(args.svg_out) / names[f]).string();
       if (!write_file(path, sim::floor_svg(result, mission.world, static_cast<int>(f)))) {
         return false;
       }
@@ -232,8 +238,10 @@ const CommandRegistration registration{
       app.add_option("MISSION", args->mission, "mission file (.json) naming a world");
       app.add_option("--seed", args->seed, "seed of the run (first seed of a campaign)")
           ->capture_default_str();
-      app.add_option("--trace-out", args->trace_out, "write the run's trace (with positions)");
-      app.add_option("--svg-out", args->svg_out, "write one SVG per floor into DIR");
+      app.add_option("--trace-out", args->trace_out, "write the run's trace (with positions)")
+          ->check(output_file());
+      app.add_option("--svg-out", args->svg_out, "write one SVG per floor into DIR")
+          ->check(output_folder());
       app.add_option("--format", args->format, "output format")
           ->check(CLI::IsMember({"text", "json"}))
           ->capture_default_str();
@@ -243,7 +251,8 @@ const CommandRegistration registration{
           ->capture_default_str();
       app.add_option("--shard", args->shard, "run slice K of N of the campaign")
           ->capture_default_str();
-      app.add_option("--campaign-out", args->campaign_out, "write the campaign JSON to FILE");
+      app.add_option("--campaign-out", args->campaign_out, "write the campaign JSON to FILE")
+          ->check(output_file());
       app.add_option("--merge", args->merge, "merge campaign JSON files (shards)");
       app.add_option("--replay", args->replay,
                      "replay a counterexample trace (pdbt verify --trace-out) as a scenario");
@@ -251,6 +260,7 @@ const CommandRegistration registration{
                    "replay without forcing leaf outcomes, gates and facts to the trace's");
       app.add_flag("--check-conformance", args->check_conformance,
                    "check that every tick of the runs is a step of the abstract model");
+      add_allow_outside(app);
       return [args] { return run(*args); };
     }};
 
