@@ -2,17 +2,10 @@
 
 #include <sstream>
 
+#include "pdbt/logic/markup.hpp"
+
 namespace pdbt::bt {
 namespace {
-
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out;
-}
 
 const char* symbol(NodeKind kind) {
   switch (kind) {
@@ -89,7 +82,8 @@ std::string shape(const Node& n) {
 
 std::string to_dot(const Tree& tree, const logic::PolicySet* policies) {
   std::ostringstream out;
-  out << "digraph \"" << escape(tree.nodes.empty() ? "tree" : tree.nodes[0].tree) << "\" {\n"
+  out << "digraph \"" << logic::dot_escape(tree.nodes.empty() ? "tree" : tree.nodes[0].tree)
+      << "\" {\n"
       << "  graph [rankdir=TB, ordering=out, fontname=\"Helvetica\"];\n"
       << "  node [fontname=\"Helvetica\", fontsize=10];\n";
   for (std::size_t i = 0; i < tree.nodes.size(); ++i) {
@@ -99,25 +93,26 @@ std::string to_dot(const Tree& tree, const logic::PolicySet* policies) {
     if (n.kind == NodeKind::SubTree ||
         (!n.name.empty() && n.name != n.id && kind_info(n.kind).category != NodeCategory::Control))
       title = n.name.empty() ? n.id : n.name + "\\n(" + n.id + ")";
-    label = label.empty() ? escape(title) : label + " " + escape(title);
+    label = label.empty() ? logic::dot_escape(title) : label + " " + logic::dot_escape(title);
     std::string attrs = shape(n);
     if (n.leaf.performs >= 0) {
       std::string action = policies
                                ? policies->actions[static_cast<std::size_t>(n.leaf.performs)].name
                                : "action #" + std::to_string(n.leaf.performs);
       if (n.leaf.gated) {
-        label += "\\n[gated: " + escape(action) + "]";
+        label += "\\n[gated: " + logic::dot_escape(action) + "]";
         attrs += ", style=\"rounded,filled\", fillcolor=\"#d8ecff\"";
       } else {
-        label += "\\n[UNGATED: " + escape(action) + "]";
+        label += "\\n[UNGATED: " + logic::dot_escape(action) + "]";
         attrs += ", style=\"rounded,dashed\", color=\"#c00000\"";
       }
     } else if (n.leaf.reads >= 0 && policies) {
-      label +=
-          "\\n[reads " + escape(policies->atoms[static_cast<std::size_t>(n.leaf.reads)].name) + "]";
+      label += "\\n[reads " +
+               logic::dot_escape(policies->atoms[static_cast<std::size_t>(n.leaf.reads)].name) +
+               "]";
     }
     out << "  n" << i << " [label=\"" << label << "\", " << attrs << ", tooltip=\""
-        << escape(n.path) << "\"];\n";
+        << logic::dot_escape(n.path) << "\"];\n";
   }
   for (std::size_t i = 0; i < tree.nodes.size(); ++i) {
     for (int c : tree.children(static_cast<int>(i))) out << "  n" << i << " -> n" << c << ";\n";

@@ -1,36 +1,14 @@
 #include "pdbt/mission/html.hpp"
 
+#include "pdbt/logic/markup.hpp"
+
 #include <cmath>
 #include <cstdio>
 
 namespace pdbt::mission::html {
 
 std::string escape(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&#39;";
-        break;
-      default:
-        // Control characters are not allowed in XML 1.0; drop them rather than emit bad markup.
-        if (static_cast<unsigned char>(c) >= 0x20 || c == '\n' || c == '\t') out += c;
-    }
-  }
-  return out;
+  return logic::xml_escape(text);
 }
 
 std::string element(std::string_view tag, std::string_view text, std::string_view attrs) {

@@ -5,6 +5,7 @@
 #include <limits>
 #include <sstream>
 
+#include "pdbt/logic/markup.hpp"
 #include "pdbt/sim/report.hpp"
 
 namespace pdbt::sim {
@@ -70,7 +71,7 @@ void draw_doors(std::ostream& o, const Frame& f, const SimResult& r, const World
       o << "<line x1='" << num(f.x(d.from.x)) << "' y1='" << num(f.y(d.from.y)) << "' x2='"
         << num(f.x(d.to.x)) << "' y2='" << num(f.y(d.to.y)) << "' stroke='" << colour
         << "' stroke-width='5'" << (st == DoorState::Open ? " stroke-dasharray='4 3'" : "")
-        << "><title>" << d.name << " (" << to_string(st) << ")</title></line>\n";
+        << "><title>" << logic::xml_escape(d.name) << " (" << to_string(st) << ")</title></line>\n";
     }
   }
 }
@@ -109,15 +110,17 @@ void draw_markers(std::ostream& o, const Frame& f, const SimResult& r, const Wor
   for (const auto& wp : world.floors[static_cast<std::size_t>(floor)].waypoints) {
     o << "<circle cx='" << num(f.x(wp.at.x)) << "' cy='" << num(f.y(wp.at.y))
       << "' r='3' fill='#555'/><text x='" << num(f.x(wp.at.x) + 5) << "' y='"
-      << num(f.y(wp.at.y) - 5) << "' font-size='10' fill='#555'>" << wp.name << "</text>\n";
+      << num(f.y(wp.at.y) - 5) << "' font-size='10' fill='#555'>" << logic::xml_escape(wp.name)
+      << "</text>\n";
   }
   for (const auto& obj : r.objects) {
     if (obj.floor != floor) continue;
     o << "<circle cx='" << num(f.x(obj.def.at.x)) << "' cy='" << num(f.y(obj.def.at.y)) << "' r='"
       << num(std::max(4.0, obj.def.radius_m * kScale)) << "' fill='"
       << (obj.removed ? "none" : "#e80") << "' stroke='#e80' stroke-width='2'"
-      << (obj.def.hidden ? " stroke-dasharray='2 2'" : "") << "><title>" << obj.def.name << " ("
-      << obj.def.ontology_class << ")</title></circle>\n";
+      << (obj.def.hidden ? " stroke-dasharray='2 2'" : "") << "><title>"
+      << logic::xml_escape(obj.def.name) << " (" << logic::xml_escape(obj.def.ontology_class)
+      << ")</title></circle>\n";
   }
   for (const auto& t : r.ticks) {
     if (t.pose.floor != floor) continue;
@@ -131,8 +134,8 @@ void draw_markers(std::ostream& o, const Frame& f, const SimResult& r, const Wor
   for (const auto& p : r.summary.properties) {
     if (p.verdict != PropertyOutcome::Verdict::Violated || p.floor != floor) continue;
     o << "<text x='" << num(f.x(p.at.x) - 6) << "' y='" << num(f.y(p.at.y) + 6)
-      << "' font-size='18' fill='#d00'>&#x2716;<title>" << p.name << " at tick " << p.tick << ": "
-      << p.cause << "</title></text>\n";
+      << "' font-size='18' fill='#d00'>&#x2716;<title>" << logic::xml_escape(p.name) << " at tick "
+      << p.tick << ": " << logic::xml_escape(p.cause) << "</title></text>\n";
   }
 }
 
@@ -145,7 +148,7 @@ std::string floor_svg(const SimResult& result, const WorldDef& world, int floor)
   o << "<svg xmlns='http://www.w3.org/2000/svg' width='" << num(f.width()) << "' height='"
     << num(f.height() + 20) << "' font-family='sans-serif'>\n"
     << "<rect width='100%' height='100%' fill='white'/>\n<text x='10' y='16' font-size='13'>"
-    << world.name << " - floor " << def.name
+    << logic::xml_escape(world.name) << " - floor " << logic::xml_escape(def.name)
     << " (path: blue = motion allowed, red = motion forbidden)</text>\n<g "
        "transform='translate(0,20)'>\n";
   draw_walls(o, f, def);

@@ -1,6 +1,7 @@
 # The mission layer: the report's HTML rendering, well-formedness and a real headless browser;
 # counterexample replay and campaign conformance.
 pdbt_test(pdbt_report_tests SOURCES report_html_test.cpp report_browser_test.cpp
+          report_injection_test.cpp
           DEPS pdbt::mission tinyxml2::tinyxml2)
 pdbt_test(mission_tests SOURCES replay_conformance_test.cpp DEPS pdbt::mission)
 
