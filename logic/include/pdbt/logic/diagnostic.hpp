@@ -2,6 +2,7 @@
 // Located diagnostics. Parsers and loaders return these; only the CLI prints them.
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -27,8 +28,13 @@ struct Diagnostic {
   std::string code = {};
 };
 
-/// "file:line:col: error: message (did you mean 'X'?)" — the one format every tool prints.
+/// "file:line:col: error: message (did you mean 'X'?)" — the one format every tool prints, on
+/// one line: control characters in the file name, message and suggestion (names from inputs)
+/// are written as printable() does, so an input cannot forge or hide lines of the output.
 std::string format(const Diagnostic& diagnostic);
+
+/// `text` with control characters escaped: \n, \t, \r and \xNN for the rest (and DEL).
+std::string printable(std::string_view text);
 
 /// True when any diagnostic is an error.
 bool has_errors(const std::vector<Diagnostic>& diagnostics);
