@@ -38,3 +38,9 @@ add_test(NAME cli.DocExamplesExitAsDocumented
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/doc_examples
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/run_doc_examples.cmake
          WORKING_DIRECTORY ${PDBT_SOURCE_DIR})
+
+# Confinement of named files, no shell, safe output file names (generated inputs, no golden).
+add_test(NAME cli.ConfinementAndNoInjection
+         COMMAND ${CMAKE_COMMAND} -DPDBT=$<TARGET_FILE:pdbt> -DSRC=${PDBT_SOURCE_DIR}
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/confinement
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_confinement.cmake)
