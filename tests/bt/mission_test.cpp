@@ -107,6 +107,16 @@ TEST(Mission, UnknownBindingFieldPointsAtTheKeyWithASuggestion) {
             "m.json:3:5: error: unknown binding field 'perfoms' (did you mean 'performs'?)");
 }
 
+TEST(Mission, NamesInTextDiagnosticsCannotForgeLines) {
+  auto m = load_mission_text(
+      "{ \"tree\": \"t.xml\",\n  \"bindings\": { \"Go\": {\n"
+      "    \"x\\nm.json:1:1: error: forged\\t\\u0007\": 1 } } }",
+      "m.json");
+  ASSERT_FALSE(m.ok());
+  EXPECT_EQ(first_error(m.diagnostics),
+            "m.json:3:5: error: unknown binding field 'x\\nm.json:1:1: error: forged\\t\\x07'");
+}
+
 TEST(Mission, UnknownDynamicsAndOutcomesAreErrors) {
   auto m = load_mission_text(R"({ "tree": "t.xml", "environment": { "A": "stiky" } })", "m.json");
   ASSERT_FALSE(m.ok());
