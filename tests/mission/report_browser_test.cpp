@@ -2,10 +2,17 @@
 // rendered DOM and a screenshot is taken. Skipped, saying so, where chromium is absent.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "pdbt/mission/report_html.hpp"
 #include "sample_report.hpp"
@@ -18,6 +25,25 @@ std::string chromium() {
     if (fs::exists(candidate)) return candidate;
   }
   return {};
+}
+
+// Runs `argv` without a shell, stdout into `out`, stderr discarded; its exit status, or -1.
+int run(std::vector<std::string> argv, const fs::path& out) {
+  std::vector<char*> args;
+  for (auto& a : argv) args.push_back(a.data());
+  args.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  pid_t child = 0;
+  int status = -1;
+  if (posix_spawnp(&child, args[0], &actions, nullptr, args.data(), environ) == 0) {
+    while (waitpid(child, &status, 0) < 0 && errno == EINTR) {
+    }
+  }
+  posix_spawn_file_actions_destroy(&actions);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 std::string read(const fs::path& path) {
@@ -37,23 +63,31 @@ TEST(ReportBrowser, HeadlessChromiumRendersSectionsAndScreenshot) {
   std::ofstream(page) << pdbt::mission::render_report_html(sample_report());
   fs::remove(dir / "shot.png");
   // Flags: no sandbox as root, no background networking (the machine has no network).
-  std::string flags =
-      " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
-      " --disable-background-networking --disable-component-update --disable-sync"
-      " --user-data-dir=" +
-      (dir / "profile").string();
-  std::string dom_cmd = "timeout 60 " + browser + flags + " --dump-dom file://" + page.string() +
-                        " > " + (dir / "dom.html").string() + " 2>/dev/null";
-  ASSERT_EQ(std::system(dom_cmd.c_str()), 0) << dom_cmd;
+  std::vector<std::string> command = {"timeout",
+                                      "60",
+                                      browser,
+                                      "--headless",
+                                      "--no-sandbox",
+                                      "--disable-gpu",
+                                      "--disable-quic",
+                                      "--no-first-run",
+                                      "--disable-background-networking",
+                                      "--disable-component-update",
+                                      "--disable-sync",
+                                      "--user-data-dir=" + (dir / "profile").string()};
+  auto dom_cmd = command;
+  dom_cmd.insert(dom_cmd.end(), {"--dump-dom", "file://" + page.string()});
+  ASSERT_EQ(run(dom_cmd, dir / "dom.html"), 0);
   std::string dom = read(dir / "dom.html");
   for (const char* id :
        {"summary", "policies", "ontology", "tree", "properties", "simulation", "log"}) {
     EXPECT_NE(dom.find(std::string("id=\"") + id + "\""), std::string::npos) << id;
   }
-  std::string shot_cmd = "timeout 60 " + browser + flags +
-                         " --window-size=1280,2000 --screenshot=" + (dir / "shot.png").string() +
-                         " file://" + page.string() + " >/dev/null 2>&1";
-  ASSERT_EQ(std::system(shot_cmd.c_str()), 0) << shot_cmd;
+  auto shot_cmd = command;
+  shot_cmd.insert(shot_cmd.end(),
+                  {"--window-size=1280,2000", "--screenshot=" + (dir / "shot.png").string(),
+                   "file://" + page.string()});
+  ASSERT_EQ(run(shot_cmd, "/dev/null"), 0);
   ASSERT_TRUE(fs::exists(dir / "shot.png"));
   EXPECT_GT(fs::file_size(dir / "shot.png"), 10000u);  // a blank page would be tiny
 }
