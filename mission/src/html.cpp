@@ -1,9 +1,9 @@
 #include "pdbt/mission/html.hpp"
 
-#include "pdbt/logic/markup.hpp"
-
 #include <cmath>
 #include <cstdio>
+
+#include "pdbt/logic/markup.hpp"
 
 namespace pdbt::mission::html {
 

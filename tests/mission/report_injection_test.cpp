@@ -55,8 +55,11 @@ TEST(ReportInjection, NamesInTheFloorMapStayText) {
 TEST(ReportInjection, ReportWithEvilNamesParsesAndHasNoScript) {
   nlohmann::json report = sample_report();
   report["mission"] = kEvil;
-  report["simulation"]["floors"] = nlohmann::json::array(
-      {{{"name", kEvil}, {"svg", sim::floor_svg(evil_result(), evil_world(), 0)}}});
+  nlohmann::json floor;
+  floor["name"] = kEvil;
+  floor["svg"] = sim::floor_svg(evil_result(), evil_world(), 0);
+  report["simulation"]["floors"] = nlohmann::json::array();
+  report["simulation"]["floors"].push_back(floor);
   std::string page = mission::render_report_html(report);
   EXPECT_EQ(page.find("<script"), std::string::npos);
   tinyxml2::XMLDocument doc;
