@@ -6,7 +6,7 @@ set(PDBT_CORPUS_DIR ${PROJECT_SOURCE_DIR}/../shared/corpus)
 # pdbt_test(NAME SOURCES... DEPS ...): one gtest executable, tests discovered by name.
 function(pdbt_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
-  add_executable(${name} ${ARG_SOURCES})
+  add_executable(${name} ${ARG_SOURCES} ${PDBT_SOURCE_DIR}/tests/allow_source_tree.cpp)
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE PDBT_SOURCE_DIR="${PDBT_SOURCE_DIR}"
                                              PDBT_BINARY_DIR="${PROJECT_BINARY_DIR}"

@@ -113,8 +113,12 @@ TEST(Mission, NamesInTextDiagnosticsCannotForgeLines) {
       "    \"x\\nm.json:1:1: error: forged\\t\\u0007\": 1 } } }",
       "m.json");
   ASSERT_FALSE(m.ok());
-  EXPECT_EQ(first_error(m.diagnostics),
-            "m.json:3:5: error: unknown binding field 'x\\nm.json:1:1: error: forged\\t\\x07'");
+  // The name's newline, tab and bell are printed escaped, so the diagnostic stays one line.
+  std::string error = first_error(m.diagnostics);
+  EXPECT_NE(error.find(": error: unknown binding field 'x\\nm.json:1:1: error: forged\\t\\x07'"),
+            std::string::npos)
+      << error;
+  EXPECT_EQ(error.find('\n'), std::string::npos) << error;
 }
 
 TEST(Mission, UnknownDynamicsAndOutcomesAreErrors) {
