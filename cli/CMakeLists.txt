@@ -24,8 +24,8 @@ endfunction()
 
 pdbt_commands(pdbt_cli_policy SOURCES src/cmd_check.cpp src/cmd_diff.cpp src/cmd_import.cpp
               LAYERS pdbt::policy)
-pdbt_commands(pdbt_cli_tree SOURCES src/cmd_lint.cpp src/cmd_run.cpp src/cmd_export.cpp
-              LAYERS pdbt::bt)
-pdbt_commands(pdbt_cli_mc SOURCES src/export_promela.cpp LAYERS pdbt::mc)
-pdbt_commands(pdbt_cli_mission SOURCES src/cmd_verify.cpp src/cmd_sim.cpp src/cmd_mission.cpp
+# Every command that reads a mission file loads it through the mission layer, the one that
+# knows every layer's sections (mission_file.hpp), so they all sit in the mission group.
+pdbt_commands(pdbt_cli_mission SOURCES src/cmd_lint.cpp src/cmd_run.cpp src/cmd_export.cpp
+              src/export_promela.cpp src/cmd_verify.cpp src/cmd_sim.cpp src/cmd_mission.cpp
               src/outcome_exit.cpp LAYERS pdbt::mission)

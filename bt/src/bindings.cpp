@@ -188,8 +188,16 @@ PropertyScope LoadedMission::property_scope() const {
 logic::Result<LoadedMission> load_mission(const std::string& path,
                                           const std::string& tree_override) {
   logic::Result<LoadedMission> result;
+  auto document = logic::read_json_file(path, result.diagnostics);
+  if (!document) return result;
+  return load_mission(std::move(document), tree_override);
+}
+
+logic::Result<LoadedMission> load_mission(std::shared_ptr<const logic::JsonDocument> document,
+                                          const std::string& tree_override) {
+  logic::Result<LoadedMission> result;
   auto& diags = result.diagnostics;
-  auto mission = load_mission_file(path);
+  auto mission = load_mission_document(std::move(document));
   if (!absorb(mission, diags)) return result;
   LoadedMission lm;
   lm.mission = std::move(*mission.value);

@@ -1,12 +1,11 @@
 #include "pdbt/bt/json_form.hpp"
 
-#include <fstream>
-#include <sstream>
+#include <climits>
 
-#include "json_locator.hpp"
 #include "pdbt/bt/diagnostic_codes.hpp"
 #include "pdbt/bt/xml.hpp"
 #include "pdbt/logic/input_file.hpp"
+#include "pdbt/logic/json_document.hpp"
 
 namespace pdbt::bt {
 namespace {
@@ -24,13 +23,16 @@ json element_to_json(const Element& e) {
   return out;
 }
 
+// The recursion of element() follows the document's nesting, which JsonDocument bounds.
 struct JsonReader {
-  const detail::JsonLocator& where;
-  std::vector<logic::Diagnostic>& diagnostics;
+  logic::JsonContext& context;
 
   bool fail(const char* code, const std::string& pointer, const std::string& message) {
-    diagnostics.push_back({logic::Severity::Error, where.value(pointer), message, {}, code});
+    context.error(code, pointer, message);
     return false;
+  }
+  logic::SourceLocation where(const std::string& pointer) const {
+    return context.document->locate(pointer);
   }
   bool string_at(const json& j, const char* key, const std::string& pointer, std::string& out,
                  bool required) {
@@ -47,7 +49,7 @@ struct JsonReader {
   bool element(const json& j, const std::string& pointer, const std::string& file, Element& out) {
     if (!j.is_object()) return fail(codes::kTreeStructure, pointer, "a node must be an object");
     if (!string_at(j, "tag", pointer, out.tag, true)) return false;
-    out.location = where.value(pointer);
+    out.location = where(pointer);
     out.location.file = file;
     if (auto it = j.find("attributes"); it != j.end()) {
       if (!it->is_array())
@@ -78,7 +80,7 @@ struct JsonReader {
     if (!string_at(j, "category", pointer, out.category, true) ||
         !string_at(j, "id", pointer, out.id, true))
       return false;
-    out.location = where.value(pointer);
+    out.location = where(pointer);
     auto it = j.find("ports");
     if (it == j.end()) return true;
     if (!it->is_array())
@@ -147,24 +149,68 @@ json to_json(const Document& document) {
   return out;
 }
 
+namespace {
+
+// "format": 3 or 4; absent means 4.
+void read_format(JsonReader& r, const logic::JsonValue& root, Document& doc) {
+  doc.format_declared = root.has("format");
+  if (!doc.format_declared) return;
+  auto format = root.member("format")->as_integer(INT_MIN, INT_MAX);
+  if (!format) return;
+  doc.format = static_cast<int>(*format);
+  if (doc.format != 3 && doc.format != 4)
+    r.fail(codes::kTreeFormat, "/format", "format must be 3 or 4");
+}
+
+void read_trees(JsonReader& r, const json& trees, const std::string& file, Document& doc) {
+  for (std::size_t i = 0; i < trees.size(); ++i) {
+    const json& t = trees[i];
+    std::string ptr = "/trees/" + std::to_string(i);
+    TreeDefinition tree;
+    tree.origin = file;
+    tree.location = r.where(ptr);
+    if (!t.is_object() || !r.string_at(t, "id", ptr, tree.id, true)) {
+      if (!t.is_object()) r.fail(codes::kTreeStructure, ptr, "a tree must be an object");
+      continue;
+    }
+    if (!t.contains("root")) {
+      r.fail(codes::kTreeStructure, ptr, "missing \"root\"");
+      continue;
+    }
+    if (doc.find_tree(tree.id)) {
+      r.fail(codes::kTreeDuplicate, ptr, "tree '" + tree.id + "' is defined twice");
+      continue;
+    }
+    if (t.contains("attributes") && t["attributes"].is_array()) {
+      for (const auto& pair : t["attributes"]) {
+        if (pair.is_array() && pair.size() == 2 && pair[0].is_string() && pair[1].is_string())
+          tree.attributes.emplace_back(pair[0], pair[1]);
+      }
+    }
+    if (r.element(t["root"], ptr + "/root", file, tree.root)) doc.trees.push_back(std::move(tree));
+  }
+}
+
+}  // namespace
+
 logic::Result<Document> load_json_text(std::string_view text, const std::string& file) {
   logic::Result<Document> result;
-  json j;
-  auto parsed = detail::parse_located(text, file, result.diagnostics);
-  if (!parsed) return result;
-  j = std::move(*parsed);
-  detail::JsonLocator where(text, file);
-  JsonReader r{where, result.diagnostics};
+  logic::JsonDocument document{std::string(text), file};
+  if (!document.ok()) {
+    result.diagnostics.push_back(document.error());
+    return result;
+  }
+  logic::JsonContext context{&document, {}};
+  JsonReader r{context};
+  const json& j = document.root();
   Document doc;
   doc.file = file;
   if (!j.is_object()) {
     r.fail(codes::kTreeStructure, "", "a tree document must be a JSON object");
+    result.diagnostics = std::move(context.diagnostics);
     return result;
   }
-  doc.format = j.value("format", 4);
-  doc.format_declared = j.contains("format");
-  if (doc.format != 3 && doc.format != 4)
-    r.fail(codes::kTreeFormat, "/format", "format must be 3 or 4");
+  read_format(r, logic::JsonValue::root_of(context), doc);
   if (j.contains("main_tree") && j["main_tree"].is_string()) doc.main_tree = j["main_tree"];
   if (j.contains("includes") && j["includes"].is_array()) {
     for (const auto& inc : j["includes"]) {
@@ -173,31 +219,8 @@ logic::Result<Document> load_json_text(std::string_view text, const std::string&
   }
   if (!j.contains("trees") || !j["trees"].is_array())
     r.fail(codes::kTreeStructure, "", "missing \"trees\" array");
-  else {
-    for (std::size_t i = 0; i < j["trees"].size(); ++i) {
-      const json& t = j["trees"][i];
-      std::string ptr = "/trees/" + std::to_string(i);
-      TreeDefinition tree;
-      tree.origin = file;
-      tree.location = where.value(ptr);
-      if (!t.is_object() || !r.string_at(t, "id", ptr, tree.id, true)) {
-        if (!t.is_object()) r.fail(codes::kTreeStructure, ptr, "a tree must be an object");
-        continue;
-      }
-      if (!t.contains("root")) {
-        r.fail(codes::kTreeStructure, ptr, "missing \"root\"");
-        continue;
-      }
-      if (t.contains("attributes") && t["attributes"].is_array()) {
-        for (const auto& pair : t["attributes"]) {
-          if (pair.is_array() && pair.size() == 2 && pair[0].is_string() && pair[1].is_string())
-            tree.attributes.emplace_back(pair[0], pair[1]);
-        }
-      }
-      if (r.element(t["root"], ptr + "/root", file, tree.root))
-        doc.trees.push_back(std::move(tree));
-    }
-  }
+  else
+    read_trees(r, j["trees"], file, doc);
   if (j.contains("models") && j["models"].is_array()) {
     for (std::size_t i = 0; i < j["models"].size(); ++i) {
       NodeModel model;
@@ -207,8 +230,13 @@ logic::Result<Document> load_json_text(std::string_view text, const std::string&
       }
     }
   }
+  result.diagnostics = std::move(context.diagnostics);
   if (doc.trees.empty() && !logic::has_errors(result.diagnostics))
-    r.fail(codes::kTreeNoTree, "/trees", "no tree in the document");
+    result.diagnostics.push_back({logic::Severity::Error,
+                                  document.locate("/trees"),
+                                  "no tree in the document",
+                                  {},
+                                  codes::kTreeNoTree});
   if (!logic::has_errors(result.diagnostics)) result.value = std::move(doc);
   return result;
 }

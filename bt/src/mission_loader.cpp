@@ -1,12 +1,11 @@
-// mission.json -> Mission: shape and value checks, located by JsonLocator.
+// mission.json -> Mission: shape and value checks, located by the logic JSON document.
+#include <climits>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
-#include "json_locator.hpp"
 #include "pdbt/bt/diagnostic_codes.hpp"
 #include "pdbt/bt/mission.hpp"
 #include "pdbt/logic/input_file.hpp"
+#include "pdbt/logic/json_document.hpp"
 #include "pdbt/logic/suggest.hpp"
 
 namespace pdbt::bt {
@@ -15,6 +14,7 @@ namespace {
 using nlohmann::json;
 namespace fs = std::filesystem;
 
+// The top-level keys this layer reads; the other layers declare theirs (mission_keys()).
 const std::vector<std::string> kTopKeys = {"policies",
                                            "tree",
                                            "world",
@@ -26,17 +26,21 @@ const std::vector<std::string> kTopKeys = {"policies",
                                            "repeat",
                                            "properties",
                                            "builtin_properties",
-                                           "operator",
-                                           "description",
-                                           "simulation",
-                                           "verification"};
+                                           "description"};
 const std::vector<std::string> kBindingKeys = {"performs", "outcomes", "effects",
                                                "reads",    "gated",    "description"};
 const std::vector<std::string> kDynamics = {"free", "sticky", "fixed", "operator", "never"};
 
 struct Reader {
-  const detail::JsonLocator& where;
-  std::vector<logic::Diagnostic>& diags;
+  logic::JsonContext& context;
+  std::vector<logic::Diagnostic>& diags = context.diagnostics;
+
+  logic::SourceLocation value(const std::string& pointer) const {
+    return context.document->locate(pointer);
+  }
+  logic::SourceLocation key(const std::string& pointer) const {
+    return context.document->locate(pointer, true);
+  }
 
   void error_at(const char* code, const logic::SourceLocation& at, std::string message,
                 std::string suggestion = {}) {
@@ -44,16 +48,15 @@ struct Reader {
   }
   void error(const char* code, const std::string& pointer, std::string message,
              std::string suggestion = {}) {
-    error_at(code, where.value(pointer), std::move(message), std::move(suggestion));
+    error_at(code, value(pointer), std::move(message), std::move(suggestion));
   }
   // A key the mission format does not have (the message names it, the suggestion a near key).
   void key_error(const std::string& pointer, std::string message, std::string suggestion = {}) {
-    error_at(codes::kMissionUnknownKey, where.key(pointer), std::move(message),
-             std::move(suggestion));
+    error_at(codes::kMissionUnknownKey, key(pointer), std::move(message), std::move(suggestion));
   }
   // A string's first character (inside the quotes), for formulas parsed later.
   logic::SourceLocation inside(const std::string& pointer) {
-    auto loc = where.value(pointer);
+    auto loc = value(pointer);
     ++loc.column;
     return loc;
   }
@@ -85,10 +88,10 @@ void read_binding(Reader& r, const std::string& id, const json& j, const std::st
                   Mission& m) {
   BindingSpec b;
   b.node_id = id;
-  b.location = r.where.key(ptr);
+  b.location = r.key(ptr);
   if (!j.is_object()) return r.error(codes::kMissionShape, ptr, "a binding must be an object");
   for (const auto& [key, value] : j.items()) {
-    std::string kp = ptr + "/" + detail::pointer_escape(key);
+    std::string kp = ptr + "/" + logic::json_pointer_escape(key);
     if (key == "performs") {
       r.string(value, kp, b.performs);
       b.performs_location = r.inside(kp);
@@ -101,7 +104,7 @@ void read_binding(Reader& r, const std::string& id, const json& j, const std::st
       else
         b.gated = value.get<bool>();
     } else if (key == "outcomes") {
-      b.outcomes_location = r.where.value(kp);
+      b.outcomes_location = r.value(kp);
       if (!value.is_array() || value.empty()) {
         r.error(codes::kMissionShape, kp,
                 "\"outcomes\" must be a non-empty array of SUCCESS, FAILURE, RUNNING");
@@ -127,13 +130,13 @@ void read_binding(Reader& r, const std::string& id, const json& j, const std::st
         continue;
       }
       for (const auto& [target, v] : value.items()) {
-        std::string ep = kp + "/" + detail::pointer_escape(target);
+        std::string ep = kp + "/" + logic::json_pointer_escape(target);
         if (!v.is_boolean() && !v.is_string() && !v.is_number_integer()) {
           r.error(codes::kMissionShape, ep,
                   "an effect sets an atom to true/false or a variable to a value");
           continue;
         }
-        b.effects.push_back({target, v, r.where.value(ep)});
+        b.effects.push_back({target, v, r.value(ep)});
       }
     } else if (key != "description") {
       r.key_error(kp, "unknown binding field '" + key + "'",
@@ -147,7 +150,7 @@ void read_variable(Reader& r, const std::string& name, const json& j, const std:
                    Mission& m) {
   VariableSpec v;
   v.name = name;
-  v.location = r.where.key(ptr);
+  v.location = r.key(ptr);
   if (!j.is_object())
     return r.error(codes::kMissionShape, ptr,
                    "a variable is { \"values\": [...] } or { \"range\": [lo, hi] }");
@@ -165,11 +168,20 @@ void read_variable(Reader& r, const std::string& name, const json& j, const std:
   } else if (j.contains("range")) {
     const json& range = j["range"];
     if (!range.is_array() || range.size() != 2 || !range[0].is_number_integer() ||
-        !range[1].is_number_integer() || range[0].get<long long>() > range[1].get<long long>())
+        !range[1].is_number_integer())
       return r.error(codes::kMissionShape, ptr + "/range",
                      "\"range\" must be [lo, hi] with integers lo <= hi");
-    v.min = range[0].get<std::int32_t>();
-    v.max = range[1].get<std::int32_t>();
+    // Bounds are kept in 32 bits, so larger ones are refused rather than truncated.
+    auto lo =
+        logic::JsonValue(range[0], ptr + "/range/0", r.context).as_integer(INT32_MIN, INT32_MAX);
+    auto hi =
+        logic::JsonValue(range[1], ptr + "/range/1", r.context).as_integer(INT32_MIN, INT32_MAX);
+    if (!lo || !hi) return;
+    if (*lo > *hi)
+      return r.error(codes::kMissionShape, ptr + "/range",
+                     "\"range\" must be [lo, hi] with integers lo <= hi");
+    v.min = static_cast<std::int32_t>(*lo);
+    v.max = static_cast<std::int32_t>(*hi);
   } else {
     return r.error(codes::kMissionShape, ptr, "a variable needs \"values\" or \"range\"");
   }
@@ -184,8 +196,11 @@ void read_variable(Reader& r, const std::string& name, const json& j, const std:
                        "unknown value '" + init.get<std::string>() + "'",
                        logic::closest_name(init.get<std::string>(), v.values));
       v.initial = static_cast<std::int32_t>(it - v.values.begin());
-    } else if (init.is_number_integer() && init.get<long long>() >= v.min &&
-               init.get<long long>() <= v.max) {
+    } else if (init.is_number_integer() && !init.is_number_unsigned() &&
+               init.get<long long>() >= v.min && init.get<long long>() <= v.max) {
+      v.initial = init.get<std::int32_t>();
+    } else if (init.is_number_unsigned() && init.get<std::uint64_t>() <= INT32_MAX &&
+               init.get<std::int64_t>() >= v.min && init.get<std::int64_t>() <= v.max) {
       v.initial = init.get<std::int32_t>();
     } else {
       return r.error(codes::kMissionShape, ip,
@@ -197,7 +212,7 @@ void read_variable(Reader& r, const std::string& name, const json& j, const std:
 
 void read_property(Reader& r, const json& j, const std::string& ptr, Mission& m) {
   PropertySource p;
-  p.location = r.where.value(ptr);
+  p.location = r.value(ptr);
   if (!j.is_object())
     return r.error(codes::kMissionShape, ptr,
                    "a property is an object with \"name\" and one of always / reachable / respond");
@@ -234,8 +249,8 @@ void read_property(Reader& r, const json& j, const std::string& ptr, Mission& m)
     static const std::vector<std::string> known = {"name", "always", "reachable",  "respond",
                                                    "with", "within", "description"};
     if (std::find(known.begin(), known.end(), key) == known.end())
-      r.key_error(ptr + "/" + detail::pointer_escape(key), "unknown property field '" + key + "'",
-                  logic::closest_name(key, known));
+      r.key_error(ptr + "/" + logic::json_pointer_escape(key),
+                  "unknown property field '" + key + "'", logic::closest_name(key, known));
   }
   m.properties.push_back(std::move(p));
 }
@@ -247,7 +262,7 @@ void read_builtins(Reader& r, const json& j, const std::string& ptr, Mission& m)
   static const std::vector<std::string> names = {"prohibition-respected", "obligation-discharged",
                                                  "no-reachable-conflict", "tick-terminates"};
   for (const auto& [key, value] : j.items()) {
-    std::string kp = ptr + "/" + detail::pointer_escape(key);
+    std::string kp = ptr + "/" + logic::json_pointer_escape(key);
     if (!value.is_boolean()) {
       r.error(codes::kMissionShape, kp, "expected true or false");
       continue;
@@ -268,7 +283,7 @@ void read_builtins(Reader& r, const json& j, const std::string& ptr, Mission& m)
 
 void read_top(Reader& r, const json& j, Mission& m) {
   for (const auto& [key, value] : j.items()) {
-    std::string kp = "/" + detail::pointer_escape(key);
+    std::string kp = "/" + logic::json_pointer_escape(key);
     if (key == "policies" || key == "tree" || key == "world") {
       std::string rel;
       if (!r.string(value, kp, rel)) continue;
@@ -298,7 +313,7 @@ void read_top(Reader& r, const json& j, Mission& m) {
         continue;
       }
       for (const auto& [id, b] : value.items())
-        read_binding(r, id, b, kp + "/" + detail::pointer_escape(id), m);
+        read_binding(r, id, b, kp + "/" + logic::json_pointer_escape(id), m);
     } else if (key == "environment") {
       if (!value.is_object()) {
         r.error(codes::kMissionShape, kp,
@@ -306,7 +321,7 @@ void read_top(Reader& r, const json& j, Mission& m) {
         continue;
       }
       for (const auto& [atom, d] : value.items()) {
-        std::string ap = kp + "/" + detail::pointer_escape(atom), text;
+        std::string ap = kp + "/" + logic::json_pointer_escape(atom), text;
         if (!r.string(d, ap, text)) continue;
         auto it = std::find(kDynamics.begin(), kDynamics.end(), text);
         if (it == kDynamics.end()) {
@@ -315,7 +330,7 @@ void read_top(Reader& r, const json& j, Mission& m) {
           continue;
         }
         m.environment.emplace_back(atom, static_cast<Dynamics>(it - kDynamics.begin()));
-        m.environment_locations.push_back(r.where.key(ap));
+        m.environment_locations.push_back(r.key(ap));
       }
     } else if (key == "variables") {
       if (!value.is_object()) {
@@ -324,7 +339,7 @@ void read_top(Reader& r, const json& j, Mission& m) {
         continue;
       }
       for (const auto& [name, v] : value.items())
-        read_variable(r, name, v, kp + "/" + detail::pointer_escape(name), m);
+        read_variable(r, name, v, kp + "/" + logic::json_pointer_escape(name), m);
     } else if (key == "properties") {
       if (!value.is_array()) {
         r.error(codes::kMissionShape, kp, "\"properties\" must be an array");
@@ -334,15 +349,8 @@ void read_top(Reader& r, const json& j, Mission& m) {
         read_property(r, value[i], kp + "/" + std::to_string(i), m);
     } else if (key == "builtin_properties") {
       read_builtins(r, value, kp, m);
-    } else if (key == "operator") {
-      m.operator_script = value;
-    } else if (key != "description" && key != "simulation" && key != "verification") {
-      // "simulation" and "verification" are reserved for the sections of those layers.
-      // Other layers may add sections; an unknown key is only a warning.
-      r.diags.push_back({logic::Severity::Warning, r.where.key(kp),
-                         "unknown mission field '" + key + "'", logic::closest_name(key, kTopKeys),
-                         codes::kMissionUnknownKey});
     }
+    // Other keys are other layers' sections; the mission layer warns about those no layer owns.
   }
 }
 
@@ -373,31 +381,45 @@ Dynamics Mission::dynamics_of(const std::string& atom) const {
   return Dynamics::Free;
 }
 
-logic::Result<Mission> load_mission_text(std::string_view text, const std::string& file) {
+const std::vector<std::string>& mission_keys() {
+  return kTopKeys;
+}
+
+logic::Result<Mission> load_mission_document(std::shared_ptr<const logic::JsonDocument> document) {
   logic::Result<Mission> result;
-  Mission m;
-  m.file = file;
-  m.dir = fs::path(file).parent_path().string();
-  auto parsed = detail::parse_located(text, file, result.diagnostics);
-  if (!parsed) return result;
-  m.raw = std::move(*parsed);
-  detail::JsonLocator where(text, file);
-  Reader r{where, result.diagnostics};
-  if (!m.raw.is_object()) {
-    r.error(codes::kMissionShape, "", "a mission is a JSON object");
+  if (!document->ok()) {
+    result.diagnostics.push_back(document->error());
     return result;
   }
-  read_top(r, m.raw, m);
+  Mission m;
+  m.file = document->file();
+  m.dir = fs::path(m.file).parent_path().string();
+  m.source = document;
+  logic::JsonContext context{document.get(), {}};
+  Reader r{context};
+  const json& root = document->root();
+  if (!root.is_object()) {
+    r.error(codes::kMissionShape, "", "a mission is a JSON object");
+    result.diagnostics = std::move(context.diagnostics);
+    return result;
+  }
+  read_top(r, root, m);
   if (m.tree.empty()) r.error(codes::kMissionShape, "", "the mission needs a \"tree\"");
+  result.diagnostics = std::move(context.diagnostics);
   if (!logic::has_errors(result.diagnostics)) result.value = std::move(m);
   return result;
 }
 
+logic::Result<Mission> load_mission_text(std::string_view text, const std::string& file) {
+  return load_mission_document(
+      std::make_shared<const logic::JsonDocument>(std::string(text), file));
+}
+
 logic::Result<Mission> load_mission_file(const std::string& path) {
   logic::Result<Mission> result;
-  auto text = logic::read_input_file(path, result.diagnostics);
-  if (!text) return result;
-  return load_mission_text(*text, path);
+  auto document = logic::read_json_file(path, result.diagnostics);
+  if (!document) return result;
+  return load_mission_document(std::move(document));
 }
 
 }  // namespace pdbt::bt

@@ -2,12 +2,11 @@
 #include "pdbt/bt/run_script.hpp"
 
 #include <algorithm>
-#include <fstream>
-#include <sstream>
+#include <climits>
 
-#include "json_locator.hpp"
 #include "pdbt/bt/diagnostic_codes.hpp"
 #include "pdbt/logic/input_file.hpp"
+#include "pdbt/logic/json_document.hpp"
 #include "pdbt/logic/suggest.hpp"
 
 namespace pdbt::bt {
@@ -34,24 +33,21 @@ namespace {
 using nlohmann::json;
 
 struct ScriptReader {
-  const detail::JsonLocator& where;
-  std::vector<logic::Diagnostic>& diags;
+  logic::JsonContext& context;
   const LoadedMission& m;
 
   void error(const std::string& p, std::string message, std::string suggestion = {}) {
-    diags.push_back({logic::Severity::Error, where.value(p), std::move(message),
-                     std::move(suggestion), codes::kScriptShape});
+    context.error(codes::kScriptShape, p, std::move(message), std::move(suggestion));
   }
   // A key that names nothing the script can set (an atom, a leaf, a field).
   void key_error(const std::string& p, std::string message, std::string suggestion = {}) {
-    diags.push_back({logic::Severity::Error, where.key(p), std::move(message),
-                     std::move(suggestion), codes::kScriptUnknownName});
+    context.error(codes::kScriptUnknownName, p, std::move(message), std::move(suggestion), true);
   }
 
   void facts(const json& j, const std::string& p, RunScript::Change& c) {
     if (!j.is_object()) return error(p, "expected an object of atom: true/false");
     for (const auto& [name, v] : j.items()) {
-      std::string kp = p + "/" + detail::pointer_escape(name);
+      std::string kp = p + "/" + logic::json_pointer_escape(name);
       auto atom = m.policies.find_atom(name);
       if (!atom) {
         key_error(kp, "unknown atom '" + name + "'",
@@ -98,7 +94,7 @@ struct ScriptReader {
   void outcomes(const json& j, const std::string& p, RunScript::Change& c) {
     if (!j.is_object()) return error(p, "expected an object of node: status");
     for (const auto& [key, v] : j.items()) {
-      std::string kp = p + "/" + detail::pointer_escape(key);
+      std::string kp = p + "/" + logic::json_pointer_escape(key);
       int specificity = 0;
       auto nodes = nodes_named(key, specificity);
       if (nodes.empty()) {
@@ -129,7 +125,7 @@ struct ScriptReader {
   void gates(const json& j, const std::string& p, RunScript::Change& c) {
     if (!j.is_object()) return error(p, "expected an object of node: true/false");
     for (const auto& [key, v] : j.items()) {
-      std::string kp = p + "/" + detail::pointer_escape(key);
+      std::string kp = p + "/" + logic::json_pointer_escape(key);
       bool found = false;
       for (std::size_t i = 0; i < m.tree.nodes.size(); ++i) {
         const Node& n = m.tree.nodes[i];
@@ -175,11 +171,13 @@ struct ScriptReader {
         error(p, "each entry needs \"tick\": N (N >= 1)");
         continue;
       }
-      c.tick = t["tick"];
+      auto tick = logic::JsonValue(t["tick"], p + "/tick", context).as_integer(1, INT_MAX);
+      if (!tick) continue;
+      c.tick = static_cast<int>(*tick);
       if (c.tick <= last) error(p + "/tick", "ticks must increase");
       last = c.tick;
       for (const auto& [key, v] : t.items()) {
-        std::string kp = p + "/" + detail::pointer_escape(key);
+        std::string kp = p + "/" + logic::json_pointer_escape(key);
         if (key == "facts" || key == "orders")
           facts(v, kp, c);
         else if (key == "outcomes")
@@ -241,13 +239,15 @@ logic::Result<std::shared_ptr<const RunScript>> load_run_script(std::string_view
                                                                 const std::string& file,
                                                                 const LoadedMission& mission) {
   logic::Result<std::shared_ptr<const RunScript>> result;
-  json j;
-  auto parsed = detail::parse_located(text, file, result.diagnostics);
-  if (!parsed) return result;
-  j = std::move(*parsed);
-  detail::JsonLocator where(text, file);
+  logic::JsonDocument document{std::string(text), file};
+  if (!document.ok()) {
+    result.diagnostics.push_back(document.error());
+    return result;
+  }
+  logic::JsonContext context{&document, {}};
   auto script = std::make_shared<RunScript>();
-  ScriptReader{where, result.diagnostics, mission}.run(j, *script);
+  ScriptReader{context, mission}.run(document.root(), *script);
+  result.diagnostics = std::move(context.diagnostics);
   if (!logic::has_errors(result.diagnostics)) result.value = script;
   return result;
 }

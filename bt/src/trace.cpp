@@ -1,12 +1,11 @@
 // The trace format: writer, reader, and the recorder that names executor results.
 #include "pdbt/bt/trace.hpp"
 
-#include <fstream>
-#include <sstream>
+#include <climits>
 
-#include "json_locator.hpp"
 #include "pdbt/bt/diagnostic_codes.hpp"
 #include "pdbt/logic/input_file.hpp"
+#include "pdbt/logic/json_document.hpp"
 
 namespace pdbt::bt {
 namespace {
@@ -55,77 +54,108 @@ json tick_json(const TraceTick& t) {
   return out;
 }
 
+// Node ids index the node table; -1 (absent) means none. Anything else is an error, so that an
+// id of 2^40 is never read as a small one.
+constexpr std::int64_t kMaxNodeId = INT_MAX;
+
 struct Reader {
-  const detail::JsonLocator& where;
-  std::vector<logic::Diagnostic>& diags;
+  logic::JsonContext& context;
+
   bool fail(const char* code, const std::string& pointer, const std::string& message) {
-    diags.push_back({logic::Severity::Error, where.value(pointer), message, {}, code});
+    context.error(code, pointer, message);
     return false;
   }
-  bool strings(const json& j, const std::string& p, std::vector<std::string>& out) {
-    if (j.is_null()) return true;
-    if (!j.is_array()) return fail(codes::kTraceShape, p, "expected an array of strings");
-    for (const auto& s : j) {
+  logic::JsonValue at(const json& j, const std::string& p) const {
+    return logic::JsonValue(j, p, context);
+  }
+  int node_id(const json& j, const std::string& p) const {
+    return static_cast<int>(at(j, p).integer_or("id", -1, -1, kMaxNodeId));
+  }
+  bool strings(const json* j, const std::string& p, std::vector<std::string>& out) {
+    if (!j) return true;
+    if (!j->is_array()) return fail(codes::kTraceShape, p, "expected an array of strings");
+    for (const auto& s : *j) {
       if (!s.is_string()) return fail(codes::kTraceShape, p, "expected an array of strings");
       out.push_back(s);
     }
     return true;
   }
-  bool pairs(const json& j, const std::string& p,
+  bool pairs(const json* j, const std::string& p,
              std::vector<std::pair<std::string, std::string>>& out) {
-    if (j.is_null()) return true;
-    if (!j.is_object()) return fail(codes::kTraceShape, p, "expected an object of strings");
-    for (const auto& [k, v] : j.items())
+    if (!j) return true;
+    if (!j->is_object()) return fail(codes::kTraceShape, p, "expected an object of strings");
+    for (const auto& [k, v] : j->items())
       out.emplace_back(k, v.is_string() ? v.get<std::string>() : v.dump());
     return true;
   }
-  bool actions(const json& j, const std::string& p, std::vector<TraceAction>& out) {
-    if (j.is_null()) return true;
-    if (!j.is_array()) return fail(codes::kTraceShape, p, "expected an array");
-    for (std::size_t i = 0; i < j.size(); ++i) {
-      const json& a = j[i];
-      if (!a.is_object() || !a.value("action", json()).is_string())
-        return fail(codes::kTraceShape, p + "/" + std::to_string(i),
-                    "an action entry needs \"action\"");
-      out.push_back({a["action"], a.value("id", -1), a.value("path", ""), a.value("status", "")});
+  bool actions(const json* j, const std::string& p, std::vector<TraceAction>& out) {
+    if (!j) return true;
+    if (!j->is_array()) return fail(codes::kTraceShape, p, "expected an array");
+    for (std::size_t i = 0; i < j->size(); ++i) {
+      const json& a = (*j)[i];
+      std::string ap = p + "/" + std::to_string(i);
+      if (!a.is_object() || !a.contains("action") || !a["action"].is_string())
+        return fail(codes::kTraceShape, ap, "an action entry needs \"action\"");
+      auto v = at(a, ap);
+      out.push_back(
+          {a["action"], node_id(a, ap), v.string_or("path", ""), v.string_or("status", "")});
+    }
+    return true;
+  }
+  static const json* find(const json& j, const char* key) {
+    auto it = j.find(key);
+    return it == j.end() || it->is_null() ? nullptr : &*it;
+  }
+  bool lists(const json& j, const std::string& p, TraceTick& t) {
+    return strings(find(j, "facts"), p + "/facts", t.facts) &&
+           strings(find(j, "orders"), p + "/orders", t.orders) &&
+           strings(find(j, "fired"), p + "/fired", t.fired) &&
+           pairs(find(j, "statuses"), p + "/statuses", t.statuses) &&
+           pairs(find(j, "variables"), p + "/variables", t.variables) &&
+           actions(find(j, "executed"), p + "/executed", t.executed) &&
+           actions(find(j, "gated"), p + "/gated", t.gated);
+  }
+  bool nodes(const json& j, const std::string& p, TraceTick& t) {
+    auto v = at(j, p);
+    if (auto list = v.member("nodes")) {
+      for (const auto& n : list->elements()) {
+        auto s = n.json().is_object() && n.json().value("status", json()).is_string()
+                     ? parse_status(n.json()["status"].get<std::string>())
+                     : std::nullopt;
+        if (!s)
+          return fail(codes::kTraceShape, n.pointer(),
+                      "a node entry needs \"id\" and a \"status\"");
+        t.nodes.push_back({node_id(n.json(), n.pointer()), n.string_or("path", ""), *s});
+      }
+    }
+    if (auto list = v.member("halted")) {
+      for (const auto& h : list->elements()) {
+        if (h.json().is_object())
+          t.halted.push_back({node_id(h.json(), h.pointer()), h.string_or("path", "")});
+      }
     }
     return true;
   }
   bool tick(const json& j, const std::string& p, TraceTick& t) {
     if (!j.is_object() || !j.contains("tick") || !j["tick"].is_number_integer())
       return fail(codes::kTraceShape, p, "a tick needs an integer \"tick\"");
-    t.tick = j["tick"];
+    auto v = at(j, p);
+    t.tick = static_cast<int>(v.integer_or("tick", 1, INT_MIN, INT_MAX));
     if (j.contains("time") && j["time"].is_number()) t.time = j["time"].get<double>();
-    auto status = parse_status(j.value("root", "IDLE"));
+    auto status = parse_status(v.string_or("root", "IDLE"));
     if (!status) return fail(codes::kTraceShape, p + "/root", "unknown status");
     t.root = *status;
-    if (!strings(j.value("facts", json()), p + "/facts", t.facts) ||
-        !strings(j.value("orders", json()), p + "/orders", t.orders) ||
-        !strings(j.value("fired", json()), p + "/fired", t.fired) ||
-        !pairs(j.value("statuses", json()), p + "/statuses", t.statuses) ||
-        !pairs(j.value("variables", json()), p + "/variables", t.variables) ||
-        !actions(j.value("executed", json()), p + "/executed", t.executed) ||
-        !actions(j.value("gated", json()), p + "/gated", t.gated))
-      return false;
-    for (const auto& c : j.value("conflicts", json::array())) {
-      if (c.is_array() && c.size() == 2 && c[0].is_string() && c[1].is_string())
-        t.conflicts.emplace_back(c[0], c[1]);
+    if (!lists(j, p, t) || !nodes(j, p, t)) return false;
+    if (auto conflicts = v.member("conflicts")) {
+      for (const auto& c : conflicts->elements()) {
+        const json& pair = c.json();
+        if (pair.is_array() && pair.size() == 2 && pair[0].is_string() && pair[1].is_string())
+          t.conflicts.emplace_back(pair[0], pair[1]);
+      }
     }
-    const json nodes = j.value("nodes", json::array());
-    for (std::size_t i = 0; i < nodes.size(); ++i) {
-      const json& n = nodes[i];
-      auto s = n.is_object() ? parse_status(n.value("status", "")) : std::nullopt;
-      if (!s)
-        return fail(codes::kTraceShape, p + "/nodes/" + std::to_string(i),
-                    "a node entry needs \"id\" and a \"status\"");
-      t.nodes.push_back({n.value("id", -1), n.value("path", ""), *s});
-    }
-    for (const auto& h : j.value("halted", json::array())) {
-      if (h.is_object()) t.halted.push_back({h.value("id", -1), h.value("path", "")});
-    }
-    t.error = j.value("error", "");
+    t.error = v.string_or("error", "");
     if (j.contains("extra")) t.extra = j["extra"];
-    return true;
+    return !logic::has_errors(context.diagnostics);
   }
 };
 
@@ -148,38 +178,52 @@ json to_json(const Trace& trace) {
   return out;
 }
 
+namespace {
+
+bool read_header(Reader& r, const logic::JsonValue& root, Trace& t) {
+  const json& j = root.json();
+  if (!j.is_object() || !j.contains("format") || j["format"] != "pdbt-trace")
+    return r.fail(codes::kTraceFormat, "",
+                  "not a pdbt trace (expected \"format\": \"pdbt-trace\")");
+  if (!j.contains("version") || j["version"] != 1)
+    return r.fail(codes::kTraceFormat, "/version", "unsupported trace version");
+  t.source = root.string_or("source", "");
+  t.mission = root.string_or("mission", "");
+  if (auto nodes = root.member("nodes")) {
+    for (const auto& n : nodes->elements()) {
+      if (!n.json().is_object()) continue;
+      t.nodes.push_back({r.node_id(n.json(), n.pointer()), n.string_or("path", "")});
+      t.node_ids.push_back(n.string_or("node", ""));
+    }
+  }
+  return !logic::has_errors(r.context.diagnostics);
+}
+
+}  // namespace
+
 logic::Result<Trace> read_trace(std::string_view text, const std::string& file) {
   logic::Result<Trace> result;
-  json j;
-  auto parsed = detail::parse_located(text, file, result.diagnostics);
-  if (!parsed) return result;
-  j = std::move(*parsed);
-  detail::JsonLocator where(text, file);
-  Reader r{where, result.diagnostics};
-  if (!j.is_object() || j.value("format", "") != "pdbt-trace") {
-    r.fail(codes::kTraceFormat, "", "not a pdbt trace (expected \"format\": \"pdbt-trace\")");
+  logic::JsonDocument document{std::string(text), file};
+  if (!document.ok()) {
+    result.diagnostics.push_back(document.error());
     return result;
   }
-  if (j.value("version", 0) != 1) {
-    r.fail(codes::kTraceFormat, "/version", "unsupported trace version");
-    return result;
-  }
+  logic::JsonContext context{&document, {}};
+  Reader r{context};
+  auto root = logic::JsonValue::root_of(context);
   Trace t;
-  t.source = j.value("source", "");
-  t.mission = j.value("mission", "");
-  for (const auto& n : j.value("nodes", json::array())) {
-    if (!n.is_object()) continue;
-    t.nodes.push_back({n.value("id", -1), n.value("path", "")});
-    t.node_ids.push_back(n.value("node", ""));
+  if (read_header(r, root, t)) {
+    if (auto ticks = root.member("ticks")) {
+      for (const auto& tick_value : ticks->elements()) {
+        TraceTick tick;
+        if (!r.tick(tick_value.json(), tick_value.pointer(), tick)) break;
+        t.ticks.push_back(std::move(tick));
+      }
+    }
+    if (root.has("extra")) t.extra = root.json()["extra"];
   }
-  const json ticks = j.value("ticks", json::array());
-  for (std::size_t i = 0; i < ticks.size(); ++i) {
-    TraceTick tick;
-    if (!r.tick(ticks[i], "/ticks/" + std::to_string(i), tick)) return result;
-    t.ticks.push_back(std::move(tick));
-  }
-  if (j.contains("extra")) t.extra = j["extra"];
-  result.value = std::move(t);
+  result.diagnostics = std::move(context.diagnostics);
+  if (!logic::has_errors(result.diagnostics)) result.value = std::move(t);
   return result;
 }
 

@@ -15,6 +15,7 @@
 #include "pdbt/bt/json_form.hpp"
 #include "pdbt/bt/mission.hpp"
 #include "pdbt/bt/tree.hpp"
+#include "pdbt/mission/mission_file.hpp"
 
 namespace pdbt::cli {
 
@@ -39,7 +40,7 @@ struct DotArgs {
 int export_dot(const DotArgs& args) {
   std::string dot;
   if (!args.mission.empty()) {
-    auto mission = bt::load_mission(args.mission, args.tree);
+    auto mission = pdbt::mission::load_mission(args.mission, args.tree);
     print(mission.diagnostics);
     if (!mission.ok()) return kExitInput;
     dot = bt::to_dot(mission.value->tree, &mission.value->policies);

@@ -11,6 +11,7 @@
 #include "pdbt/bt/lint.hpp"
 #include "pdbt/bt/mission.hpp"
 #include "pdbt/bt/xml.hpp"
+#include "pdbt/mission/mission_file.hpp"
 
 namespace pdbt::cli {
 namespace {
@@ -101,7 +102,7 @@ int run(const LintArgs& args) {
     extra_models = std::move(*models.value);
   }
   if (!args.mission.empty()) {
-    auto mission = bt::load_mission(args.mission, args.tree);
+    auto mission = pdbt::mission::load_mission(args.mission, args.tree);
     if (emit(mission.diagnostics) || (!mission.ok() && findings.empty())) return kExitInput;
     if (mission.ok()) {
       bt::LintOptions options;

@@ -10,6 +10,7 @@
 
 #include "command.hpp"
 #include "outcome_exit.hpp"
+#include "pdbt/mission/mission_file.hpp"
 #include "pdbt/mission/pipeline.hpp"
 #include "pdbt/sim/sim_mission.hpp"
 
@@ -75,7 +76,7 @@ void print_summary(const MissionArgs& args, const mission::MissionReport& result
 }
 
 int run_mission(const MissionArgs& args) {
-  auto loaded = sim::load_sim_mission(args.pipeline.mission_file);
+  auto loaded = pdbt::mission::load_sim_mission(args.pipeline.mission_file);
   for (const auto& d : loaded.diagnostics) std::cerr << logic::format(d) << "\n";
   if (!loaded.ok()) return kExitInput;
   mission::MissionReport result = mission::run_pipeline(**loaded.value, args.pipeline);

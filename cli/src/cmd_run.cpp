@@ -10,6 +10,7 @@
 #include "pdbt/bt/mission.hpp"
 #include "pdbt/bt/run_script.hpp"
 #include "pdbt/bt/trace.hpp"
+#include "pdbt/mission/mission_file.hpp"
 
 namespace pdbt::cli {
 namespace {
@@ -63,7 +64,7 @@ void print_tick(const bt::TraceTick& t, const bt::Tree& tree, const std::string&
 }
 
 int run(const RunArgs& args) {
-  auto mission = bt::load_mission(args.mission);
+  auto mission = pdbt::mission::load_mission(args.mission);
   print(mission.diagnostics);
   if (!mission.ok()) return kExitInput;
   auto script = bt::load_run_script_file(args.script, *mission.value);

@@ -21,6 +21,7 @@
 #include "command.hpp"
 #include "outcome_exit.hpp"
 #include "pdbt/logic/input_file.hpp"
+#include "pdbt/mission/mission_file.hpp"
 #include "pdbt/mission/sim_conformance.hpp"
 #include "pdbt/mission/sim_replay.hpp"
 #include "pdbt/sim/campaign.hpp"
@@ -210,7 +211,7 @@ int run(const SimArgs& args) {
     std::cerr << "pdbt sim: error: a MISSION is required (or --merge FILES)\n";
     return kExitInput;
   }
-  auto loaded = sim::load_sim_mission(args.mission);
+  auto loaded = pdbt::mission::load_sim_mission(args.mission);
   print(loaded.diagnostics);
   if (!loaded.ok()) return kExitInput;
   const sim::SimMission& mission = **loaded.value;

@@ -11,6 +11,7 @@
 #include "pdbt/bt/mission.hpp"
 #include "pdbt/bt/property.hpp"
 #include "pdbt/mc/trace.hpp"
+#include "pdbt/mission/mission_file.hpp"
 #include "pdbt/mission/verification.hpp"
 
 namespace pdbt::cli {
@@ -49,7 +50,7 @@ bool write_trace(const VerifyArgs& args, const bt::LoadedMission& loaded,
 }
 
 int run_verify(VerifyArgs args) {
-  auto loaded = bt::load_mission(args.mission);
+  auto loaded = pdbt::mission::load_mission(args.mission);
   print(loaded.diagnostics);
   if (!loaded.ok()) return kExitInput;
   const bt::LoadedMission& m = *loaded.value;

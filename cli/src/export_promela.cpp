@@ -9,6 +9,7 @@
 #include "pdbt/bt/mission.hpp"
 #include "pdbt/mc/model.hpp"
 #include "pdbt/mc/promela.hpp"
+#include "pdbt/mission/mission_file.hpp"
 
 namespace pdbt::cli {
 namespace {
@@ -27,7 +28,7 @@ void print(const std::vector<logic::Diagnostic>& diagnostics, const std::string&
 }
 
 int export_promela(const PromelaArgs& args) {
-  auto loaded = bt::load_mission(args.mission);
+  auto loaded = pdbt::mission::load_mission(args.mission);
   print(loaded.diagnostics, args.mission);
   if (!loaded.ok()) return kExitInput;
   const bt::LoadedMission& mission = *loaded.value;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -9,7 +10,8 @@
 #include <sstream>
 #include <thread>
 
-#include "json_reader.hpp"
+#include "pdbt/logic/json_document.hpp"
+#include "pdbt/sim/diagnostic_codes.hpp"
 
 namespace pdbt::sim {
 
@@ -127,13 +129,13 @@ nlohmann::json campaign_json(const CampaignResult& c) {
 
 logic::Result<CampaignResult> read_campaign(std::string_view text, const std::string& file) {
   logic::Result<CampaignResult> result;
-  detail::JsonDocument doc{std::string(text), file};
+  logic::JsonDocument doc{std::string(text), file};
   if (!doc.ok()) {
-    result.diagnostics.push_back(doc.syntax_error());
+    result.diagnostics.push_back(doc.error());
     return result;
   }
-  detail::JsonContext ctx{&doc, {}};
-  detail::JsonValue root(doc.root(), "", ctx);
+  logic::JsonContext ctx{&doc, {}};
+  logic::JsonValue root(doc.root(), "", ctx);
   CampaignResult c;
   if (root.expect_object({"format", "version", "mission", "properties", "runs", "aggregate"})) {
     if (root.string_or("format", "") != "pdbt-campaign")
@@ -148,11 +150,11 @@ logic::Result<CampaignResult> read_campaign(std::string_view text, const std::st
           continue;
         }
         RunSummary r;
-        r.seed = static_cast<std::uint64_t>(e.number_or("seed", 0, detail::Range::non_negative()));
+        r.seed = static_cast<std::uint64_t>(e.integer_or("seed", 0, 0, INT64_MAX));
         auto ending = parse_ending(e.string_or("ending", ""));
         if (!ending) e.error(codes::kCampaignFormat, "unknown ending");
         r.ending = ending.value_or(Ending::Error);
-        r.ticks = static_cast<int>(e.number_or("ticks", 0));
+        r.ticks = static_cast<int>(e.integer_or("ticks", 0, 0, INT_MAX));
         r.time_s = e.number_or("time_s", 0);
         r.distance_m = e.number_or("distance_m", 0);
         if (auto v = e.member("violated")) {

@@ -2,9 +2,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "json_document.hpp"
 #include "pdbt/logic/diagnostic_codes.hpp"
 #include "pdbt/logic/input_file.hpp"
+#include "pdbt/logic/json_document.hpp"
 #include "pdbt/logic/suggest.hpp"
 #include "pdbt/sim/diagnostic_codes.hpp"
 #include "pdbt/sim/replay.hpp"
@@ -59,7 +59,7 @@ class TraceChecker {
     for (std::size_t k = 0; k < t.nodes.size(); ++k) node_id(t.nodes[k].id, at(base + "/nodes", k));
     for (std::size_t k = 0; k < t.variables.size(); ++k) {
       if (!m_.mission.find_variable(t.variables[k].first)) {
-        issue(base + "/variables/" + detail::pointer_escape(t.variables[k].first),
+        issue(base + "/variables/" + logic::json_pointer_escape(t.variables[k].first),
               "the mission has no variable '" + t.variables[k].first + "'");
       }
     }
@@ -77,10 +77,15 @@ class TraceChecker {
   void issue(std::string pointer, std::string message) {
     out_.push_back({std::move(pointer), std::move(message)});
   }
-  bool node_id(int id, const std::string& pointer) {
-    if (id >= 0 && static_cast<std::size_t>(id) < m_.tree.nodes.size()) return true;
-    issue(pointer + "/id", "no node has id " + std::to_string(id));
-    return false;
+  // Compared in the type nlohmann holds, so that an id of 2^40 is not read as a small one.
+  bool node_id(const nlohmann::json& id, const std::string& pointer) {
+    std::uint64_t size = m_.tree.nodes.size();
+    bool known = id.is_number_unsigned()
+                     ? id.get<std::uint64_t>() < size
+                     : id.get<std::int64_t>() >= 0 &&
+                           static_cast<std::uint64_t>(id.get<std::int64_t>()) < size;
+    if (!known) issue(pointer + "/id", "no node has id " + id.dump());
+    return known;
   }
   void atoms(const std::vector<std::string>& names, const std::string& pointer, bool orders) {
     std::vector<std::string> all;
@@ -109,7 +114,7 @@ class TraceChecker {
         issue(p, "an oracle answer needs an integer \"id\"");
         continue;
       }
-      if (!node_id(a["id"].get<int>(), p)) continue;
+      if (!node_id(a["id"], p)) continue;
       if (a.contains("gate")) {
         if (a["gate"] != "open" && a["gate"] != "closed") issue(p + "/gate", "open or closed");
         continue;
@@ -157,7 +162,7 @@ logic::Result<bt::Trace> load_replay_trace(const SimMission& mission, const std:
     out.value = std::move(trace.value);
     return out;
   }
-  detail::JsonDocument document(*text, path);
+  logic::JsonDocument document(*text, path);
   for (const auto& i : issues) {
     out.diagnostics.push_back(
         {logic::Severity::Error, document.locate(i.pointer), i.message, "", codes::kTraceMismatch});

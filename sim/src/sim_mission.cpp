@@ -1,20 +1,18 @@
 #include "pdbt/sim/sim_mission.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <set>
-#include <sstream>
 
-#include "json_reader.hpp"
-#include "pdbt/logic/input_file.hpp"
+#include "pdbt/logic/json_document.hpp"
 #include "pdbt/logic/suggest.hpp"
+#include "pdbt/sim/diagnostic_codes.hpp"
 #include "pdbt/sim/facts.hpp"
 #include "pdbt/sim/world_loader.hpp"
 
 namespace pdbt::sim {
 
-using detail::JsonValue;
-using detail::Range;
+using logic::JsonValue;
+using Range = logic::JsonRange;
 
 namespace {
 
@@ -157,17 +155,21 @@ void read_simulation(const Reader& r, const JsonValue& v, SimSettings& out) {
 
 }  // namespace
 
-logic::Result<SimSettings> load_sim_settings(std::string_view mission_text, const std::string& file,
+const std::vector<std::string>& mission_keys() {
+  static const std::vector<std::string> keys = {"operator", "simulation"};
+  return keys;
+}
+
+logic::Result<SimSettings> load_sim_settings(const logic::JsonDocument& mission,
                                              const logic::PolicySet& policies, const bt::Tree& tree,
                                              int tick_period_ms) {
   logic::Result<SimSettings> result;
-  detail::JsonDocument doc{std::string(mission_text), file};
-  if (!doc.ok()) {
-    result.diagnostics.push_back(doc.syntax_error());
+  if (!mission.ok()) {
+    result.diagnostics.push_back(mission.error());
     return result;
   }
-  detail::JsonContext context{&doc, {}};
-  JsonValue root(doc.root(), "", context);
+  logic::JsonContext context{&mission, {}};
+  JsonValue root = JsonValue::root_of(context);
   SimSettings settings;
   if (tick_period_ms > 0) settings.tree_hz = 1000.0 / tick_period_ms;
   Reader reader(policies, tree);
@@ -209,16 +211,22 @@ void take(std::vector<logic::Diagnostic>& out, logic::Result<T>& r) {
 }  // namespace
 
 logic::Result<std::unique_ptr<SimMission>> load_sim_mission(const std::string& path) {
-  logic::Result<std::unique_ptr<SimMission>> result;
   auto loaded = bt::load_mission(path);
-  take(result.diagnostics, loaded);
-  if (!loaded.ok()) return result;
+  if (!loaded.ok()) return {std::nullopt, std::move(loaded.diagnostics)};
+  auto result = load_sim_mission(std::move(*loaded.value));
+  result.diagnostics.insert(result.diagnostics.begin(), loaded.diagnostics.begin(),
+                            loaded.diagnostics.end());
+  return result;
+}
+
+logic::Result<std::unique_ptr<SimMission>> load_sim_mission(bt::LoadedMission loaded) {
+  logic::Result<std::unique_ptr<SimMission>> result;
   auto m = std::make_unique<SimMission>();
-  m->loaded = std::move(*loaded.value);
+  m->loaded = std::move(loaded);
   const bt::Mission& mission = m->loaded.mission;
   if (mission.world.empty()) {
     result.diagnostics.push_back({logic::Severity::Error,
-                                  {path, 1, 1},
+                                  {mission.file, 1, 1},
                                   "the mission names no \"world\" to simulate in",
                                   "",
                                   codes::kSimNoWorld});
@@ -233,10 +241,8 @@ logic::Result<std::unique_ptr<SimMission>> load_sim_mission(const std::string& p
   auto props =
       bt::compile_properties(mission.properties, m->loaded.property_scope(), mission.builtins);
   take(result.diagnostics, props);
-  auto text = logic::read_input_file(path, result.diagnostics);
-  if (!text) return result;
-  auto settings =
-      load_sim_settings(*text, path, m->loaded.policies, m->loaded.tree, mission.tick_period_ms);
+  auto settings = load_sim_settings(*mission.source, m->loaded.policies, m->loaded.tree,
+                                    mission.tick_period_ms);
   take(result.diagnostics, settings);
   if (logic::has_errors(result.diagnostics)) return result;
   m->properties = std::move(*props.value);

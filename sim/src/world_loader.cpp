@@ -5,16 +5,17 @@
 #include <set>
 #include <sstream>
 
-#include "json_reader.hpp"
 #include "pdbt/logic/input_file.hpp"
+#include "pdbt/logic/json_document.hpp"
 #include "pdbt/logic/suggest.hpp"
+#include "pdbt/sim/diagnostic_codes.hpp"
 #include "world_validate.hpp"
 
 namespace pdbt::sim {
 
-using detail::JsonContext;
-using detail::JsonValue;
-using detail::Range;
+using logic::JsonContext;
+using logic::JsonValue;
+using Range = logic::JsonRange;
 
 const char* to_string(DoorState state) {
   switch (state) {
@@ -259,9 +260,9 @@ RobotDef read_robot(const JsonValue& v) {
 
 logic::Result<WorldDef> load_world_text(std::string_view text, const std::string& file) {
   logic::Result<WorldDef> result;
-  detail::JsonDocument doc{std::string(text), file};
+  logic::JsonDocument doc{std::string(text), file};
   if (!doc.ok()) {
-    result.diagnostics.push_back(doc.syntax_error());
+    result.diagnostics.push_back(doc.error());
     return result;
   }
   JsonContext context{&doc, {}};

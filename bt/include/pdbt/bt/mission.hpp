@@ -1,9 +1,12 @@
 #pragma once
 // The mission file (docs/mission-format.md): one JSON schema for the whole project, read by
-// `pdbt run`, `pdbt verify`, `pdbt sim` and `pdbt lint --mission`. `load_mission_file` reads
-// and checks the file itself; `load_mission` also loads the policies and the tree it names,
-// builds the executable tree and applies the bindings. Every error is located (file:line:col,
-// semantic errors at the offending key or value).
+// `pdbt run`, `pdbt verify`, `pdbt sim` and `pdbt lint --mission`. The file is parsed once;
+// each layer reads its own top-level sections from the kept document (Mission::source) and
+// declares the keys it owns (bt: mission_keys()); the mission layer warns about the keys no
+// layer owns. `load_mission_file` reads and checks bt's sections; `load_mission` also loads the
+// policies and the tree it names, builds the executable tree and applies the bindings. Every error
+// is located (file:line:col, semantic errors at the offending key or value).
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,6 +18,7 @@
 #include "pdbt/bt/status.hpp"
 #include "pdbt/bt/tree.hpp"
 #include "pdbt/logic/diagnostic.hpp"
+#include "pdbt/logic/json_document.hpp"
 #include "pdbt/logic/policy_set.hpp"
 
 namespace pdbt::bt {
@@ -73,8 +77,8 @@ struct Mission {
   bool repeat = false;
   std::vector<PropertySource> properties;
   BuiltinSelection builtins;
-  nlohmann::json operator_script;  // "operator": raw, for the simulation (null when absent)
-  nlohmann::json raw;              // the whole file, for other layers' extensions
+  /// The parsed file, for the sections of other layers ("operator", "simulation", ...).
+  std::shared_ptr<const logic::JsonDocument> source;
   logic::SourceLocation policies_location, tree_location;
 
   const BindingSpec* find_binding(const std::string& node_id) const;
@@ -83,8 +87,12 @@ struct Mission {
   Dynamics dynamics_of(const std::string& atom) const;
 };
 
-/// Reads and checks the mission file alone (names are checked against the policies and the
-/// tree by load_mission).
+/// The top-level keys bt reads; keys bt does not own are left to other layers, unwarned.
+const std::vector<std::string>& mission_keys();
+
+/// Reads and checks bt's sections of the mission file alone (names are checked against the
+/// policies and the tree by load_mission). A document that did not parse gives its error.
+logic::Result<Mission> load_mission_document(std::shared_ptr<const logic::JsonDocument> document);
 logic::Result<Mission> load_mission_text(std::string_view text, const std::string& file);
 logic::Result<Mission> load_mission_file(const std::string& path);
 
@@ -103,6 +111,9 @@ struct LoadedMission {
 /// applies the bindings. Leaves without a binding stay opaque and get a warning.
 /// `tree_override` (non-empty) replaces the mission's tree file (for `pdbt lint TREE --mission M`).
 logic::Result<LoadedMission> load_mission(const std::string& path,
+                                          const std::string& tree_override = {});
+/// The same, from a mission file already parsed.
+logic::Result<LoadedMission> load_mission(std::shared_ptr<const logic::JsonDocument> document,
                                           const std::string& tree_override = {});
 
 /// Applies `mission`'s bindings to `tree` (exposed for tests and for lint).

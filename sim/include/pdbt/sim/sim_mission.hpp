@@ -1,10 +1,12 @@
 #pragma once
 // The simulation's parts of a mission file (docs/simulation.md): the operator script
 // ("operator") and the simulation settings ("simulation": time limit, rates, skill overrides).
-// Read from the mission's own text so that errors are located in it.
+// Read from the mission's parsed file that bt kept (bt::Mission::source), so that the file is
+// parsed once and errors are located in it.
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "pdbt/bt/mission.hpp"
 #include "pdbt/bt/property.hpp"
@@ -26,10 +28,13 @@ struct SimSettings {
   int physics_hz = 60;                      // a multiple of tree_hz
 };
 
-/// Reads "operator" and "simulation" from the mission file's text. Order atoms must be policy
+/// The top-level keys of the mission file the simulation reads.
+const std::vector<std::string>& mission_keys();
+
+/// Reads "operator" and "simulation" from the parsed mission file. Order atoms must be policy
 /// atoms; answer and event nodes must name a node of `tree` (name, ID or path); skill names and
 /// node IDs are checked; physics_hz must be a multiple of tree_hz.
-logic::Result<SimSettings> load_sim_settings(std::string_view mission_text, const std::string& file,
+logic::Result<SimSettings> load_sim_settings(const logic::JsonDocument& mission,
                                              const logic::PolicySet& policies, const bt::Tree& tree,
                                              int tick_period_ms);
 
@@ -50,5 +55,7 @@ struct SimMission {
 /// Loads a mission for `pdbt sim`: the mission must name a world; the world's classes must be
 /// the policy set's. Errors are located in whichever file they are in.
 logic::Result<std::unique_ptr<SimMission>> load_sim_mission(const std::string& path);
+/// The same, for a bt mission already loaded (its kept document gives the sections of sim).
+logic::Result<std::unique_ptr<SimMission>> load_sim_mission(bt::LoadedMission loaded);
 
 }  // namespace pdbt::sim
