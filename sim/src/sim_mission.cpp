@@ -241,8 +241,10 @@ logic::Result<std::unique_ptr<SimMission>> load_sim_mission(bt::LoadedMission lo
   auto props =
       bt::compile_properties(mission.properties, m->loaded.property_scope(), mission.builtins);
   take(result.diagnostics, props);
-  auto settings = load_sim_settings(*mission.source, m->loaded.policies, m->loaded.tree,
-                                    mission.tick_period_ms);
+  // A mission built in code rather than loaded has no file: its sections are the defaults.
+  static const logic::JsonDocument kNoSections("{}", "");
+  auto settings = load_sim_settings(mission.source ? *mission.source : kNoSections,
+                                    m->loaded.policies, m->loaded.tree, mission.tick_period_ms);
   take(result.diagnostics, settings);
   if (logic::has_errors(result.diagnostics)) return result;
   m->properties = std::move(*props.value);

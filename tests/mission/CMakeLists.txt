@@ -2,7 +2,8 @@
 # counterexample replay and campaign conformance.
 pdbt_test(pdbt_report_tests SOURCES report_html_test.cpp report_browser_test.cpp
           DEPS pdbt::mission tinyxml2::tinyxml2)
-pdbt_test(mission_tests SOURCES replay_conformance_test.cpp DEPS pdbt::mission)
+pdbt_test(mission_tests SOURCES replay_conformance_test.cpp mission_file_test.cpp
+          DEPS pdbt::mission)
 
 # `pdbt mission` end to end on the house search (a few seconds: 2 simulation runs).
 add_test(NAME MissionCommand.RunsEveryStepInOrderAndWritesTheReport
