@@ -85,8 +85,8 @@ struct Reader {
 std::optional<std::string> named_path(Reader& r, const Mission& m, const std::string& key,
                                       const std::string& named, const std::string& pointer) {
   if (named.empty()) return std::string();
-  return logic::confine_path(key, named, m.file, logic::confinement_root(m.file),
-                             r.where.key(pointer), r.diags);
+  return logic::confine_path(key, named, m.file, logic::confinement_root(m.file), r.key(pointer),
+                             r.diags);
 }
 
 void read_binding(Reader& r, const std::string& id, const json& j, const std::string& ptr,
