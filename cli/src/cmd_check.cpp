@@ -36,9 +36,11 @@ logic::Result<logic::PolicySet> load(const CheckArgs& args) {
   if (!is_drl(args.file)) return logic::parse_policy_file(args.file);
   logic::Result<logic::PolicySet> failed;
   auto error = [&](std::string message) {
-    failed.diagnostics.push_back(
-        {logic::Severity::Error, {args.file, 0, 0}, std::move(message), {},
-         logic::codes::kDrlNeedsOntology});
+    failed.diagnostics.push_back({logic::Severity::Error,
+                                  {args.file, 0, 0},
+                                  std::move(message),
+                                  {},
+                                  logic::codes::kDrlNeedsOntology});
     return failed;
   };
   if (args.ontology.empty()) return error("checking Drools rules needs --ontology FILE.policy");
