@@ -54,8 +54,9 @@ std::vector<PToken> tokenize_property(std::string_view text, const logic::Source
   auto advance = [&](std::size_t bytes) {
     for (std::size_t i = 0; i < bytes && pos < text.size(); ++i, ++pos) {
       unsigned char c = static_cast<unsigned char>(text[pos]);
-      if (c == '\n') {
-        ++line, col = 1;
+      if (c == '\n' || c == '\r') {  // "\r\n" ends one line, a lone "\r" too
+        if (!(c == '\n' && pos > 0 && text[pos - 1] == '\r')) ++line;
+        col = 1;
       } else if ((c & 0xC0) != 0x80) {
         ++col;
       }
@@ -68,7 +69,7 @@ std::vector<PToken> tokenize_property(std::string_view text, const logic::Source
       if (std::isspace(static_cast<unsigned char>(c))) {
         advance(1);
       } else if (c == '#' || text.substr(pos, 2) == "//") {
-        while (pos < text.size() && text[pos] != '\n') advance(1);
+        while (pos < text.size() && text[pos] != '\n' && text[pos] != '\r') advance(1);
       } else {
         break;
       }

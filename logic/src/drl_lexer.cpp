@@ -41,9 +41,11 @@ class Lexer {
   char peek(size_t ahead = 0) const {
     return pos_ + ahead < text_.size() ? text_[pos_ + ahead] : '\0';
   }
+  // "\n", "\r\n" and a lone "\r" all end a line; "\r\n" counts once.
+  static bool is_line_end(char c) { return c == '\n' || c == '\r'; }
   void advance() {
-    if (text_[pos_] == '\n') {
-      ++line_;
+    if (is_line_end(text_[pos_])) {
+      if (!(text_[pos_] == '\n' && pos_ > 0 && text_[pos_ - 1] == '\r')) ++line_;
       column_ = 1;
     } else {
       ++column_;
@@ -62,7 +64,7 @@ class Lexer {
       if (std::isspace(static_cast<unsigned char>(c))) {
         advance();
       } else if (c == '/' && peek(1) == '/') {
-        while (pos_ < text_.size() && peek() != '\n') advance();
+        while (pos_ < text_.size() && !is_line_end(peek())) advance();
       } else if (c == '/' && peek(1) == '*') {
         int line = line_, column = column_;
         advance();

@@ -23,6 +23,10 @@ constexpr Symbol kSymbols[] = {
 bool is_name_start(char c) {
   return std::isalpha(static_cast<unsigned char>(c)) || c == '_';
 }
+// "\n", "\r\n" and a lone "\r" (old Mac files) all end a line.
+bool is_line_end(char c) {
+  return c == '\n' || c == '\r';
+}
 bool is_name_char(char c) {
   return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
 }
@@ -52,8 +56,9 @@ class Scanner {
   void advance(std::size_t bytes) {
     for (std::size_t i = 0; i < bytes && pos_ < text_.size(); ++i, ++pos_) {
       unsigned char c = static_cast<unsigned char>(text_[pos_]);
-      if (c == '\n') {
-        ++line_;
+      bool crlf_tail = c == '\n' && pos_ > 0 && text_[pos_ - 1] == '\r';
+      if (is_line_end(static_cast<char>(c))) {
+        if (!crlf_tail) ++line_;  // "\r\n" is one line end
         col_ = 1;
       } else if ((c & 0xC0) != 0x80) {
         ++col_;  // columns count characters, not UTF-8 continuation bytes
@@ -67,7 +72,7 @@ class Scanner {
       if (std::isspace(static_cast<unsigned char>(c))) {
         advance(1);
       } else if (c == '#' || text_.substr(pos_, 2) == "//") {
-        while (pos_ < text_.size() && text_[pos_] != '\n') advance(1);
+        while (pos_ < text_.size() && !is_line_end(text_[pos_])) advance(1);
       } else {
         return;
       }
