@@ -32,6 +32,9 @@ namespace detail {
 namespace {
 
 constexpr int kMaxDepth = 64;
+// SubTree instances are copies, so a small file can describe an exponential tree (a tree used
+// twice, which uses another twice, ...); the expansion stops at this many nodes.
+constexpr std::size_t kMaxNodes = 200'000;
 
 const char* const kPreNames[] = {"_failureIf", "_successIf", "_skipIf", "_while"};
 const char* const kPostNames[] = {"_onHalted", "_onFailure", "_onSuccess", "_post"};
@@ -290,6 +293,15 @@ int Builder::expand(const Element& e, Scope& scope, int parent, const std::strin
   if (depth > kMaxDepth) {
     error(codes::kTreeStructure, e.location,
           "tree nested more than " + std::to_string(kMaxDepth) + " levels deep");
+    return -1;
+  }
+  if (tree_->nodes.size() >= kMaxNodes) {
+    if (!too_large_reported_) {
+      error(codes::kTreeTooLarge, e.location,
+            "the tree expands to more than " + std::to_string(kMaxNodes) +
+                " nodes (the node cap; every SubTree use is a copy of its tree)");
+    }
+    too_large_reported_ = true;
     return -1;
   }
   int self = static_cast<int>(tree_->nodes.size());

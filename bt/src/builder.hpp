@@ -60,6 +60,7 @@ class Builder {
   std::vector<std::string> subtree_stack_;
   std::map<std::string, int> instance_count_;
   std::vector<std::vector<int>> children_;  // per node, while building
+  bool too_large_reported_ = false;         // the node cap was hit (reported once)
 };
 
 /// Parses the kind's parameters from its ports into node.params (errors through the builder).

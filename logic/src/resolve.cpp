@@ -4,6 +4,7 @@
 #include <functional>
 #include <map>
 #include <set>
+#include <unordered_map>
 
 #include "pdbt/logic/diagnostic_codes.hpp"
 #include "pdbt/logic/suggest.hpp"
@@ -18,6 +19,34 @@ bool is_reserved(const std::string& name) {
       "at", "ontology", "atoms", "actions", "levels", "constraint", "exclusive", "policy"};
   return kReserved.count(name) > 0;
 }
+
+// Name -> index of the atoms, actions, policies or levels declared so far: a file may declare
+// a hundred thousand atoms, so lookups must not scan the list.
+class NameIndex {
+ public:
+  template <class T>
+  static NameIndex of(const std::vector<T>& items) {
+    NameIndex index;
+    for (std::size_t i = 0; i < items.size(); ++i) index.add(items[i].name, static_cast<int>(i));
+    return index;
+  }
+  std::optional<int> find(const std::string& name) const {
+    auto it = map_.find(name);
+    if (it == map_.end()) return std::nullopt;
+    return it->second;
+  }
+  void add(const std::string& name, int index) { map_.emplace(name, index); }
+
+ private:
+  std::unordered_map<std::string, int> map_;
+};
+
+// What a stand-alone expression needs to resolve names.
+struct Symbols {
+  const PolicySet& set;
+  const NameIndex& atoms;
+  const NameIndex& actions;
+};
 
 std::string where(const SourceLocation& loc) {
   return "line " + std::to_string(loc.line);
@@ -44,13 +73,20 @@ class Resolver {
   // Used for stand-alone expressions against an existing symbol table.
   static std::optional<Expr> expression(const RawExpr& raw, const PolicySet& symbols,
                                         std::vector<Diagnostic>& diagnostics) {
+    return expression(
+        raw, Symbols{symbols, NameIndex::of(symbols.atoms), NameIndex::of(symbols.actions)},
+        diagnostics);
+  }
+
+ private:
+  static std::optional<Expr> expression(const RawExpr& raw, const Symbols& symbols,
+                                        std::vector<Diagnostic>& diagnostics) {
     std::size_t errors_before = count_errors(diagnostics);
     Expr e = resolve(raw, symbols, diagnostics);
     if (count_errors(diagnostics) != errors_before) return std::nullopt;
     return e;
   }
 
- private:
   static std::size_t count_errors(const std::vector<Diagnostic>& ds) {
     return static_cast<std::size_t>(std::count_if(
         ds.begin(), ds.end(), [](const Diagnostic& d) { return d.severity == Severity::Error; }));
@@ -75,7 +111,7 @@ class Resolver {
     }
     check_not_reserved(name, "an ontology class");
     int atom = static_cast<int>(set_.atoms.size());
-    set_.atoms.push_back({name.text, AtomKind::Class, name.location});
+    add_atom({name.text, AtomKind::Class, name.location});
     class_index_[name.text] = static_cast<int>(set_.classes.size());
     set_.classes.push_back({name.text, atom, {}, {}, std::nullopt});
     return atom;
@@ -115,14 +151,14 @@ class Resolver {
   void add_attribute(const RawName& cls, const RawName& attribute, int class_atom_index) {
     if (!check_not_reserved(attribute, "an attribute")) return;
     std::string full = cls.text + "." + attribute.text;
-    if (auto existing = set_.find_atom(full)) {
+    if (auto existing = atom_index_.find(full)) {
       error(codes::kPolicyDuplicate, attribute.location,
             "attribute '" + full + "' is already declared (" +
                 where(set_.atoms[static_cast<std::size_t>(*existing)].location) + ")");
       return;
     }
     int atom = static_cast<int>(set_.atoms.size());
-    set_.atoms.push_back({full, AtomKind::Attribute, attribute.location});
+    add_atom({full, AtomKind::Attribute, attribute.location});
     set_.classes[static_cast<std::size_t>(class_of(cls.text))].attributes.push_back(atom);
     set_.axioms.push_back({Expr::implication(Expr::atom(atom), Expr::atom(class_atom_index)),
                            full + " -> " + cls.text, attribute.location});
@@ -156,23 +192,29 @@ class Resolver {
 
   void declare_atom(const RawName& name, AtomKind kind) {
     if (!check_not_reserved(name, "an atom")) return;
-    if (auto existing = set_.find_atom(name.text)) {
+    if (auto existing = atom_index_.find(name.text)) {
       error(codes::kPolicyDuplicate, name.location,
             "'" + name.text + "' is already declared (" +
                 where(set_.atoms[static_cast<std::size_t>(*existing)].location) + ")");
       return;
     }
-    set_.atoms.push_back({name.text, kind, name.location});
+    add_atom({name.text, kind, name.location});
+  }
+
+  void add_atom(AtomInfo atom) {
+    atom_index_.add(atom.name, static_cast<int>(set_.atoms.size()));
+    set_.atoms.push_back(std::move(atom));
   }
 
   void declare_action(const RawName& name) {
     if (!check_not_reserved(name, "an action")) return;
-    if (auto existing = set_.find_action(name.text)) {
+    if (auto existing = action_index_.find(name.text)) {
       error(codes::kPolicyDuplicate, name.location,
             "action '" + name.text + "' is already declared (" +
                 where(set_.actions[static_cast<std::size_t>(*existing)].location) + ")");
       return;
     }
+    action_index_.add(name.text, static_cast<int>(set_.actions.size()));
     set_.actions.push_back({name.text, name.location});
   }
 
@@ -188,25 +230,26 @@ class Resolver {
     }
     for (const auto& level : blocks.front()) {
       if (!check_not_reserved(level, "a level")) continue;
-      if (set_.find_level(level.text)) {
+      if (level_index_.find(level.text)) {
         error(codes::kPolicyDuplicate, level.location,
               "level '" + level.text + "' appears twice in 'levels'");
         continue;
       }
+      level_index_.add(level.text, static_cast<int>(set_.levels.size()));
       set_.levels.push_back({level.text, level.location});
     }
     if (set_.levels.empty()) set_.levels.push_back({"default", {set_.file, 0, 0}});
   }
 
   void add_constraint(const RawConstraint& c) {
-    auto e = expression(c.formula, set_, diagnostics_);
+    auto e = expression(c.formula, current_symbols(), diagnostics_);
     if (e) set_.constraints.push_back({*e, c.text, c.location});
   }
 
   std::optional<int> action_ref(const RawName& name) {
-    if (auto a = set_.find_action(name.text)) return a;
+    if (auto a = action_index_.find(name.text)) return a;
     std::string message = "unknown action '" + name.text + "'";
-    if (set_.find_atom(name.text)) message += " ('" + name.text + "' is an atom, not an action)";
+    if (atom_index_.find(name.text)) message += " ('" + name.text + "' is an atom, not an action)";
     error(codes::kPolicyUnknownName, name.location, message,
           closest_name(name.text, set_.action_names()));
     return std::nullopt;
@@ -230,7 +273,7 @@ class Resolver {
 
   std::optional<int> level_ref(const std::optional<RawName>& level) {
     if (!level) return 0;
-    if (auto l = set_.find_level(level->text); l && set_.levels[0].name != "default") return l;
+    if (auto l = level_index_.find(level->text); l && set_.levels[0].name != "default") return l;
     bool declared = !(set_.levels.size() == 1 && set_.levels[0].name == "default");
     std::vector<std::string> names;
     for (const auto& l : set_.levels) names.push_back(l.name);
@@ -243,14 +286,14 @@ class Resolver {
 
   void add_policy(const RawPolicy& raw) {
     if (!check_not_reserved(raw.name, "a policy")) return;
-    if (auto existing = set_.find_policy(raw.name.text)) {
+    if (auto existing = policy_index_.find(raw.name.text)) {
       error(codes::kPolicyDuplicate, raw.name.location,
             "policy '" + raw.name.text + "' is already defined (" +
                 where(set_.policies[static_cast<std::size_t>(*existing)].location) + ")");
       return;
     }
     auto level = level_ref(raw.level);
-    auto condition = expression(raw.condition, set_, diagnostics_);
+    auto condition = expression(raw.condition, current_symbols(), diagnostics_);
     Policy policy{raw.name.text,     level.value_or(0), condition.value_or(Expr()), {},
                   raw.name.location, raw.source_text};
     bool ok = level && condition;
@@ -265,10 +308,14 @@ class Resolver {
       bool positive = deon.modality == 'F' ? deon.negated : !deon.negated;
       policy.head.push_back({modality, *action, positive});
     }
-    if (ok) set_.policies.push_back(std::move(policy));
+    if (!ok) return;
+    policy_index_.add(policy.name, static_cast<int>(set_.policies.size()));
+    set_.policies.push_back(std::move(policy));
   }
 
-  static Expr resolve(const RawExpr& raw, const PolicySet& symbols,
+  Symbols current_symbols() const { return {set_, atom_index_, action_index_}; }
+
+  static Expr resolve(const RawExpr& raw, const Symbols& symbols,
                       std::vector<Diagnostic>& diagnostics) {
     switch (raw.op) {
       case Op::True:
@@ -295,23 +342,24 @@ class Resolver {
     }
   }
 
-  static Expr resolve_atom(const RawExpr& raw, const PolicySet& symbols,
+  static Expr resolve_atom(const RawExpr& raw, const Symbols& symbols,
                            std::vector<Diagnostic>& diagnostics) {
-    if (auto atom = symbols.find_atom(raw.name)) return Expr::atom(*atom);
+    if (auto atom = symbols.atoms.find(raw.name)) return Expr::atom(*atom);
     std::string message = "unknown name '" + raw.name + "'";
-    if (symbols.find_action(raw.name)) {
+    if (symbols.actions.find(raw.name)) {
       message = "'" + raw.name +
                 "' is an action; conditions speak of atoms (use it in a head: 'O " + raw.name +
                 "')";
     }
     diagnostics.push_back({Severity::Error, raw.location, message,
-                           closest_name(raw.name, symbols.atom_names()),
+                           closest_name(raw.name, symbols.set.atom_names()),
                            codes::kPolicyUnknownName});
     return Expr::constant(false);
   }
 
   PolicySet set_;
   std::map<std::string, int> class_index_;
+  NameIndex atom_index_, action_index_, policy_index_, level_index_;
   std::vector<Diagnostic>& diagnostics_;
 };
 

@@ -18,6 +18,7 @@ inline constexpr char kTreeNoTree[] = "tree/no-tree";
 inline constexpr char kTreeInclude[] = "tree/include";
 inline constexpr char kTreeUnknownNode[] = "tree/unknown-node";
 inline constexpr char kTreeRecursiveSubtree[] = "tree/recursive-subtree";
+inline constexpr char kTreeTooLarge[] = "tree/too-large";
 inline constexpr char kTreePort[] = "tree/port";
 inline constexpr char kTreeScript[] = "tree/script";
 
