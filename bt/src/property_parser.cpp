@@ -43,10 +43,11 @@ class FormulaParser {
     return true;
   }
 
-  bool error(const PToken& at, std::string message, std::string suggestion = {}) {
+  bool error(const PToken& at, std::string message, std::string suggestion = {},
+             const char* code = codes::kPropertySyntax) {
     if (!failed_) {
-      diagnostics_.push_back({logic::Severity::Error, at.location, std::move(message),
-                              std::move(suggestion), codes::kPropertySyntax});
+      diagnostics_.push_back(
+          {logic::Severity::Error, at.location, std::move(message), std::move(suggestion), code});
     }
     failed_ = true;
     return false;
@@ -58,29 +59,46 @@ class FormulaParser {
   }
   int binary(FormulaOp op, int lhs, int rhs) { return add({op, Compare::Eq, 0, 0, lhs, rhs}); }
 
-  int iff() {
-    int lhs = implies();
-    while (!failed_ && accept(PTok::Iff)) lhs = binary(FormulaOp::Iff, lhs, implies());
-    return lhs;
-  }
+  // Chains of one operator are read in loops and built as balanced trees (and, or, iff are
+  // associative), so only parentheses nest the parser and the walks over the formula.
+  int iff() { return balanced(FormulaOp::Iff, chain(PTok::Iff, &FormulaParser::implies)); }
+
+  // a1 -> a2 -> ... -> an (right-associative) is (a1 & ... & an-1) -> an.
   int implies() {
-    int lhs = disjunction();
-    if (!failed_ && accept(PTok::Implies)) return binary(FormulaOp::Implies, lhs, implies());
-    return lhs;
+    std::vector<int> operands = chain(PTok::Implies, &FormulaParser::disjunction);
+    if (operands.size() == 1) return operands.front();
+    int conclusion = operands.back();
+    operands.pop_back();
+    return binary(FormulaOp::Implies, balanced(FormulaOp::And, operands), conclusion);
   }
   int disjunction() {
-    int lhs = conjunction();
-    while (!failed_ && accept(PTok::Or)) lhs = binary(FormulaOp::Or, lhs, conjunction());
-    return lhs;
+    return balanced(FormulaOp::Or, chain(PTok::Or, &FormulaParser::conjunction));
   }
-  int conjunction() {
-    int lhs = unary();
-    while (!failed_ && accept(PTok::And)) lhs = binary(FormulaOp::And, lhs, unary());
-    return lhs;
+  int conjunction() { return balanced(FormulaOp::And, chain(PTok::And, &FormulaParser::unary)); }
+
+  std::vector<int> chain(PTok separator, int (FormulaParser::*operand)()) {
+    std::vector<int> operands{(this->*operand)()};
+    while (!failed_ && accept(separator)) operands.push_back((this->*operand)());
+    return operands;
   }
+
+  // Up to three operands this is the left-nested tree the grammar describes.
+  int balanced(FormulaOp op, const std::vector<int>& operands) {
+    return balanced(op, operands, 0, operands.size());
+  }
+  int balanced(FormulaOp op, const std::vector<int>& operands, std::size_t begin, std::size_t end) {
+    if (end - begin == 1) return operands[begin];
+    std::size_t mid = begin + (end - begin + 1) / 2;
+    int lhs = balanced(op, operands, begin, mid);
+    return binary(op, lhs, balanced(op, operands, mid, end));
+  }
+
+  // A run of '!' is counted, not recursed: '!!x' is x.
   int unary() {
-    if (accept(PTok::Not)) return add({FormulaOp::Not, Compare::Eq, 0, 0, unary(), -1});
-    return primary();
+    bool negated = false;
+    while (accept(PTok::Not)) negated = !negated;
+    int operand = primary();
+    return negated ? add({FormulaOp::Not, Compare::Eq, 0, 0, operand, -1}) : operand;
   }
 
   int primary() {
@@ -88,8 +106,14 @@ class FormulaParser {
     const PToken& token = take();
     switch (token.kind) {
       case PTok::LParen: {
+        if (++nesting_ > kMaxFormulaNesting) {
+          error(token, "nesting too deep (limit " + std::to_string(kMaxFormulaNesting) + ")", {},
+                codes::kPropertyTooDeep);
+          return 0;
+        }
         int inner = iff();
         if (!failed_ && !accept(PTok::RParen)) error(peek(), "expected ')' here");
+        --nesting_;
         return inner;
       }
       case PTok::Name:
@@ -304,6 +328,7 @@ class FormulaParser {
   const PropertyScope& scope_;
   std::vector<logic::Diagnostic>& diagnostics_;
   std::vector<FormulaNode> nodes_;
+  int nesting_ = 0;  // open parentheses
   bool failed_ = false;
 };
 }  // namespace

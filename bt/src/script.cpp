@@ -42,8 +42,7 @@ class Compiler {
     if (first) emit(ScriptOpCode::Const, 0);
     if (ok_ && script_.max_stack > 48) fail("expression nested too deeply");
     if (!ok_) {
-      result.diagnostics.push_back(
-          {logic::Severity::Error, start_, error_, {}, codes::kTreeScript});
+      result.diagnostics.push_back({logic::Severity::Error, start_, error_, {}, error_code_});
       return result;
     }
     result.value = std::move(script_);
@@ -51,9 +50,10 @@ class Compiler {
   }
 
  private:
-  void fail(std::string message) {
+  void fail(std::string message, const char* code = codes::kTreeScript) {
     if (!ok_) return;
     ok_ = false;
+    error_code_ = code;
     error_ = "script '" + std::string(text_) + "': " + std::move(message);
   }
   bool is_op(std::string_view op) const { return tok_.kind == Tok::Op && tok_.text == op; }
@@ -237,15 +237,15 @@ class Compiler {
       emit(times ? ScriptOpCode::Mul : ScriptOpCode::Div);
     }
   }
+  // A run of prefix operators is read in a loop, so only parentheses nest the compiler.
   void unary() {
-    if (is_op("!") || is_op("-")) {
-      bool negation = is_op("!");
+    std::vector<ScriptOpCode> prefix;
+    while (is_op("!") || is_op("-")) {
+      prefix.push_back(is_op("!") ? ScriptOpCode::Not : ScriptOpCode::Neg);
       advance();
-      unary();
-      emit(negation ? ScriptOpCode::Not : ScriptOpCode::Neg);
-      return;
     }
     primary();
+    for (auto op = prefix.rbegin(); op != prefix.rend(); ++op) emit(*op);
   }
   void primary() {
     if (!ok_) return;
@@ -262,10 +262,16 @@ class Compiler {
         return identifier();
       case Tok::Op:
         if (is_op("(")) {
+          if (++nesting_ > kMaxScriptNesting) {
+            return fail("nesting too deep (limit " + std::to_string(kMaxScriptNesting) +
+                            ") at the '(' at character " + std::to_string(pos_),
+                        codes::kTreeScriptTooDeep);
+          }
           advance();
           expression();
           if (!is_op(")")) return fail("expected ')'");
           advance();
+          --nesting_;
           return;
         }
         return fail("operator '" + tok_.text + "' is outside pdbt's script subset");
@@ -304,9 +310,11 @@ class Compiler {
   std::size_t pos_ = 0;
   Token tok_;
   Script script_;
-  int depth_ = 0;
+  int depth_ = 0;    // values on the run-time stack
+  int nesting_ = 0;  // open parentheses
   bool ok_ = true;
   std::string error_;
+  const char* error_code_ = codes::kTreeScript;
 };
 
 }  // namespace

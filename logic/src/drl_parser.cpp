@@ -6,6 +6,7 @@
 
 #include "drl_syntax.hpp"
 #include "pdbt/logic/diagnostic_codes.hpp"
+#include "pdbt/logic/drl.hpp"
 
 namespace pdbt::logic::drl {
 namespace {
@@ -62,12 +63,21 @@ class Parser {
   bool is_symbol(const Token& t, std::string_view symbol) const {
     return t.kind == TokenKind::Symbol && t.text == symbol;
   }
-  void fail(const Token& at, std::string message) {
+  void fail(const Token& at, std::string message, const char* code = codes::kDrlSyntax) {
     if (failed_) return;
     failed_ = true;
     diagnostics_.push_back(
-        {Severity::Error, {file_, at.line, at.column}, std::move(message), "", codes::kDrlSyntax});
+        {Severity::Error, {file_, at.line, at.column}, std::move(message), "", code});
   }
+
+  // Counts the open '(' groups of a condition while one is parsed.
+  struct Nesting {
+    explicit Nesting(int& depth) : depth_(++depth) {}
+    ~Nesting() { --depth_; }
+    Nesting(const Nesting&) = delete;
+    Nesting& operator=(const Nesting&) = delete;
+    int& depth_;
+  };
   void note(RuleFile& rules, const Token& at, std::string message) {
     rules.notes.push_back({Severity::Warning,
                            {file_, at.line, at.column},
@@ -281,6 +291,12 @@ class Parser {
     const Token start = peek();
     if (is_symbol(start, "(")) {
       take();
+      Nesting nesting(depth_);
+      if (depth_ > kMaxDrlNesting) {
+        fail(start, "nesting too deep (limit " + std::to_string(kMaxDrlNesting) + ")",
+             codes::kDrlTooDeep);
+        return nullptr;
+      }
       if ((is_word(peek(), "or") || is_word(peek(), "and")) && !is_symbol(peek(1), "(")) {
         return parse_prefix_group(start);
       }
@@ -468,6 +484,7 @@ class Parser {
   std::vector<Token> tokens_;
   const std::string& file_;
   size_t pos_ = 0;
+  int depth_ = 0;  // open '(' groups around the current condition
   bool failed_ = false;
   std::vector<Diagnostic> diagnostics_;
 };

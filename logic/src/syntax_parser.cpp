@@ -2,6 +2,7 @@
 #include <stdexcept>
 
 #include "pdbt/logic/diagnostic_codes.hpp"
+#include "pdbt/logic/parser.hpp"
 #include "syntax.hpp"
 
 namespace pdbt::logic::detail {
@@ -24,6 +25,7 @@ class Parser {
     RawFile out;
     while (peek().kind != Tok::End) {
       std::size_t before = pos_;
+      depth_ = 0;
       try {
         item(out);
       } catch (const SyntaxError&) {
@@ -59,10 +61,11 @@ class Parser {
     return true;
   }
 
-  [[noreturn]] void fail(const Token& at, std::string message, std::string suggestion = {}) {
+  [[noreturn]] void fail(const Token& at, std::string message, std::string suggestion = {},
+                         const char* code = codes::kPolicySyntax) {
     if (at.kind == Tok::Invalid) message = "unexpected character '" + at.text + "'";
-    diagnostics_.push_back({Severity::Error, at.location, std::move(message), std::move(suggestion),
-                            codes::kPolicySyntax});
+    diagnostics_.push_back(
+        {Severity::Error, at.location, std::move(message), std::move(suggestion), code});
     throw SyntaxError{};
   }
 
@@ -205,23 +208,53 @@ class Parser {
     return d;
   }
 
-  // expr := iff; iff := implies ('<->' implies)*; implies := or ('->' implies)?
-  RawExpr expression() {
-    RawExpr lhs = implication();
-    while (peek().kind == Tok::Iff) {
-      SourceLocation at = take().location;
-      RawExpr rhs = implication();
-      lhs = RawExpr{Op::Iff, {}, at, {std::move(lhs), std::move(rhs)}};
-    }
-    return lhs;
+  static RawExpr node(Op op, const SourceLocation& at, std::vector<RawExpr> children) {
+    return RawExpr{op, {}, at, std::move(children)};  // moved, never copied: chains stay linear
   }
 
+  // expr := iff; iff := implies ('<->' implies)*; implies := or ('->' implies)?
+  // Chains are read in loops, so only parentheses nest the parser (and the tree walks after it).
+  RawExpr expression() {
+    std::vector<RawExpr> operands;
+    std::vector<SourceLocation> operators;
+    operands.push_back(implication());
+    while (peek().kind == Tok::Iff) {
+      operators.push_back(take().location);
+      operands.push_back(implication());
+    }
+    return balanced_iff(operands, operators, 0, operands.size());
+  }
+
+  // '<->' is associative, so a chain becomes a tree of logarithmic depth; up to three operands
+  // it is the left-nested tree the grammar describes.
+  static RawExpr balanced_iff(std::vector<RawExpr>& operands,
+                              const std::vector<SourceLocation>& operators, std::size_t begin,
+                              std::size_t end) {
+    if (end - begin == 1) return std::move(operands[begin]);
+    std::size_t mid = begin + (end - begin + 1) / 2;
+    std::vector<RawExpr> kids;
+    kids.push_back(balanced_iff(operands, operators, begin, mid));
+    kids.push_back(balanced_iff(operands, operators, mid, end));
+    return node(Op::Iff, operators[mid - 1], std::move(kids));
+  }
+
+  // a1 -> a2 -> ... -> an (right-associative) is (a1 & ... & an-1) -> an: one flat node.
   RawExpr implication() {
-    RawExpr lhs = disjunction();
-    if (peek().kind != Tok::Implies) return lhs;
+    SourceLocation first = peek().location;
+    std::vector<RawExpr> premises;
+    premises.push_back(disjunction());
+    if (peek().kind != Tok::Implies) return std::move(premises.front());
     SourceLocation at = take().location;
-    RawExpr rhs = implication();
-    return RawExpr{Op::Implies, {}, at, {std::move(lhs), std::move(rhs)}};
+    RawExpr conclusion = disjunction();
+    while (accept(Tok::Implies)) {
+      premises.push_back(std::move(conclusion));
+      conclusion = disjunction();
+    }
+    std::vector<RawExpr> kids;
+    kids.push_back(premises.size() == 1 ? std::move(premises.front())
+                                        : node(Op::And, first, std::move(premises)));
+    kids.push_back(std::move(conclusion));
+    return node(Op::Implies, at, std::move(kids));
   }
 
   RawExpr disjunction() { return chain(Op::Or, Tok::Or, &Parser::conjunction); }
@@ -233,22 +266,31 @@ class Parser {
     items.push_back((this->*operand)());
     while (accept(tok)) items.push_back((this->*operand)());
     if (items.size() == 1) return std::move(items.front());
-    return RawExpr{op, {}, at, std::move(items)};
+    return node(op, at, std::move(items));
   }
 
+  // A run of '!' is counted, not recursed: '!!x' is x.
   RawExpr unary() {
-    if (peek().kind == Tok::Not) {
-      SourceLocation at = take().location;
-      return RawExpr{Op::Not, {}, at, {unary()}};
-    }
-    return primary();
+    SourceLocation at = peek().location;
+    bool negated = false;
+    while (accept(Tok::Not)) negated = !negated;
+    RawExpr operand = primary();
+    if (!negated) return operand;
+    std::vector<RawExpr> kids;
+    kids.push_back(std::move(operand));
+    return node(Op::Not, at, std::move(kids));
   }
 
   RawExpr primary() {
     const Token& t = peek();
     if (accept(Tok::LParen)) {
+      if (++depth_ > kMaxPolicyNesting) {
+        fail(t, "nesting too deep (limit " + std::to_string(kMaxPolicyNesting) + ")", {},
+             codes::kPolicyTooDeep);
+      }
       RawExpr inner = expression();
       expect(Tok::RParen, "to close '('");
+      --depth_;
       return inner;
     }
     if (t.kind != Tok::Name) {
@@ -278,6 +320,7 @@ class Parser {
   std::string_view text_;
   std::vector<Token> tokens_;
   std::size_t pos_ = 0;
+  int depth_ = 0;  // open parentheses around the current token
   std::vector<Diagnostic>& diagnostics_;
 };
 

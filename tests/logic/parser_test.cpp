@@ -72,9 +72,10 @@ TEST(PolicyParser, PrecedenceNotAndOrImpliesIff) {
 TEST(PolicyParser, ImplicationIsRightAssociative) {
   PolicySet set = parse_ok(std::string(kBase) + "constraint a -> b -> c;");
   Expr e = set.constraints[0].formula;
+  // Read as the equivalent (a & b) -> c, so that a long chain is one flat node.
   ASSERT_EQ(e.op(), Op::Implies);
-  EXPECT_EQ(e.children()[0].op(), Op::Atom);
-  EXPECT_EQ(e.children()[1].op(), Op::Implies);
+  EXPECT_EQ(e.children()[0].op(), Op::And);
+  EXPECT_EQ(e.children()[1].op(), Op::Atom);
   // a=1 b=0 c=0: a -> (b -> c) is true, (a -> b) -> c would be true too; a=0,b=?,c=0 separates.
   EXPECT_TRUE(e.evaluate({false, false, false}));
   EXPECT_TRUE(e.evaluate({true, false, false}));

@@ -21,6 +21,7 @@ inline constexpr char kTreeRecursiveSubtree[] = "tree/recursive-subtree";
 inline constexpr char kTreeTooLarge[] = "tree/too-large";
 inline constexpr char kTreePort[] = "tree/port";
 inline constexpr char kTreeScript[] = "tree/script";
+inline constexpr char kTreeScriptTooDeep[] = "tree/script-too-deep";
 
 // Lint rules; the part after "lint/" is the rule `pdbt lint` reports.
 inline constexpr char kLintUndefinedSubtree[] = "lint/undefined-subtree";
@@ -42,6 +43,7 @@ inline constexpr char kMissionBinding[] = "mission/binding";
 
 // Properties (property.hpp).
 inline constexpr char kPropertySyntax[] = "property/syntax";
+inline constexpr char kPropertyTooDeep[] = "property/too-deep";
 inline constexpr char kPropertyInvalid[] = "property/invalid";
 
 // Traces (trace.hpp).

@@ -133,6 +133,10 @@ struct PropertySource {
   int within = 0;
 };
 
+/// How deeply parentheses may nest in a tick formula; deeper input is a located
+/// `property/too-deep` error. Chains of one operator and runs of `!` do not nest.
+inline constexpr int kMaxFormulaNesting = 256;
+
 /// Parses one tick formula; `start` locates its first character.
 logic::Result<Formula> parse_formula(std::string_view text, const PropertyScope& scope,
                                      const logic::SourceLocation& start);

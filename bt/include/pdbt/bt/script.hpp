@@ -64,6 +64,10 @@ struct ScriptEnvironment {
   std::function<std::int32_t(std::string_view literal)> intern;
 };
 
+/// How deeply parentheses may nest in a script; deeper input is a `tree/script-too-deep`
+/// error. Runs of `!` and `-` do not nest.
+inline constexpr int kMaxScriptNesting = 256;
+
 /// Compiles `text`; `start` is where it begins in the file (attribute values have no exact
 /// column, so errors point at the attribute's element and quote the offending token).
 logic::Result<Script> compile_script(std::string_view text, const logic::SourceLocation& start,

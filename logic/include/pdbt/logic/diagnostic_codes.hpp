@@ -20,6 +20,7 @@ inline constexpr char kJsonNumberRange[] = "json/number-range";
 
 // The policy language (parser.hpp).
 inline constexpr char kPolicySyntax[] = "policy/syntax";
+inline constexpr char kPolicyTooDeep[] = "policy/too-deep";
 inline constexpr char kPolicyReservedName[] = "policy/reserved-name";
 inline constexpr char kPolicyDuplicate[] = "policy/duplicate";
 inline constexpr char kPolicyHierarchyCycle[] = "policy/hierarchy-cycle";
@@ -28,6 +29,7 @@ inline constexpr char kPolicyUnknownLevel[] = "policy/unknown-level";
 
 // Drools import (drl.hpp).
 inline constexpr char kDrlSyntax[] = "drl/syntax";
+inline constexpr char kDrlTooDeep[] = "drl/too-deep";
 inline constexpr char kDrlNeedsOntology[] = "drl/needs-ontology";
 inline constexpr char kDrlUnknownName[] = "drl/unknown-name";
 inline constexpr char kDrlAddedToOntology[] = "drl/added-to-ontology";

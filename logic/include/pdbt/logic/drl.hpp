@@ -92,6 +92,10 @@ struct Import {
   std::vector<std::string> imports;  // the `import` lines, kept as information
 };
 
+/// How deeply '(' groups may nest in a rule's conditions; deeper input is a located
+/// `drl/too-deep` error.
+inline constexpr int kMaxDrlNesting = 256;
+
 /// Imports DRL text. `file` names it in locations. Warnings (unknown class or action, variable
 /// used before it is bound, a variable declared twice in one consequence, not-understood Java, a
 /// rule that inserts nothing, ...) accompany a value: Drools itself would reject some of these,

@@ -8,6 +8,11 @@
 
 namespace pdbt::logic {
 
+/// How deeply parentheses may nest in a policy expression; deeper input is a located
+/// `policy/too-deep` error. Chains of one operator (`a & b & ...`, `a -> b -> ...`, `!!...`)
+/// do not nest, so the parsed formula is at most a few nodes deeper per parenthesis.
+inline constexpr int kMaxPolicyNesting = 256;
+
 /// Parses and resolves a whole policy file's text. On any error the value is empty and the
 /// diagnostics say where and why (unknown names carry a suggestion). `file` names the input in
 /// locations.
