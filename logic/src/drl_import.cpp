@@ -136,9 +136,7 @@ class Vocabulary {
       return *set_.find_atom(name);
     }
     if (auto index = set_.find_atom(name)) return *index;
-    std::vector<std::string> names;
-    for (const auto& c : set_.classes) names.push_back(c.name);
-    std::string suggestion = closest_name(name, names);
+    std::string suggestion = closest_name(name, class_names());
     if (options_.unknown_class_is_error) {
       report(codes::kDrlUnknownName, Severity::Error, at,
              "class '" + name + "' is not in the ontology", suggestion);
@@ -152,6 +150,14 @@ class Vocabulary {
     added_classes_[name] = at;
     first_suggestion_[name] = suggestion;
     return add_class(name, at);
+  }
+
+  // The names of set_.classes, kept up to date as classes are appended (never removed), so that
+  // each new class does not copy every name before it.
+  const std::vector<std::string>& class_names() {
+    for (std::size_t i = class_names_.size(); i < set_.classes.size(); ++i)
+      class_names_.push_back(set_.classes[i].name);
+    return class_names_;
   }
 
   /// The atom `Class.field`, or -1 after an error.
@@ -228,6 +234,7 @@ class Vocabulary {
   std::vector<Diagnostic>& out_;
   std::map<std::string, Token> added_classes_;  // unknown classes, at their first use
   std::map<std::string, std::string> first_suggestion_;
+  std::vector<std::string> class_names_;  // see class_names()
 };
 
 /// Reads one rule: its consequence (the head) first, then its conditions.

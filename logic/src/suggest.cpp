@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdlib>
+#include <vector>
 
 namespace pdbt::logic {
 
@@ -21,38 +23,49 @@ bool equal_ignoring_case(std::string_view a, std::string_view b) {
 
 int edit_distance(std::string_view a, std::string_view b) {
   // Optimal string alignment: insertions, deletions, substitutions and adjacent transpositions
-  // ("mvoe" -> "move") each cost 1.
-  const std::size_t n = a.size(), m = b.size();
-  std::vector<std::vector<int>> d(n + 1, std::vector<int>(m + 1));
-  for (std::size_t i = 0; i <= n; ++i) d[i][0] = static_cast<int>(i);
-  for (std::size_t j = 0; j <= m; ++j) d[0][j] = static_cast<int>(j);
-  for (std::size_t i = 1; i <= n; ++i) {
+  // ("mvoe" -> "move") each cost 1. Three rolling rows: this runs once per candidate name, and
+  // a file can have thousands.
+  const std::size_t m = b.size();
+  std::vector<int> rows(3 * (m + 1));
+  int* before = rows.data();       // row i - 2
+  int* previous = before + m + 1;  // row i - 1
+  int* current = previous + m + 1;
+  for (std::size_t j = 0; j <= m; ++j) previous[j] = static_cast<int>(j);
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    current[0] = static_cast<int>(i);
     for (std::size_t j = 1; j <= m; ++j) {
       int cost = lower(a[i - 1]) == lower(b[j - 1]) ? 0 : 1;
-      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      current[j] = std::min({previous[j] + 1, current[j - 1] + 1, previous[j - 1] + cost});
       if (i > 1 && j > 1 && lower(a[i - 1]) == lower(b[j - 2]) &&
           lower(a[i - 2]) == lower(b[j - 1])) {
-        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+        current[j] = std::min(current[j], before[j - 2] + 1);
       }
     }
+    int* recycled = before;
+    before = previous;
+    previous = current;
+    current = recycled;
   }
-  return d[n][m];
+  return previous[m];
 }
 
 std::string closest_name(std::string_view name, const std::vector<std::string>& candidates) {
+  const int allowed = std::max<int>(1, static_cast<int>(name.size()) / 3);
   std::string best;
-  int best_distance = 1 << 30;
+  int best_distance = allowed + 1;
   for (const auto& candidate : candidates) {
     if (candidate == name) continue;
     if (equal_ignoring_case(candidate, name)) return candidate;
+    // The distance is at least the difference in length: skip what cannot beat the best.
+    int length_gap = std::abs(static_cast<int>(candidate.size()) - static_cast<int>(name.size()));
+    if (length_gap >= best_distance) continue;
     int distance = edit_distance(name, candidate);
     if (distance < best_distance) {
       best_distance = distance;
       best = candidate;
     }
   }
-  int allowed = std::max<int>(1, static_cast<int>(name.size()) / 3);
-  return best_distance <= allowed ? best : std::string();
+  return best;
 }
 
 }  // namespace pdbt::logic

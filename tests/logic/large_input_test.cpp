@@ -6,6 +6,7 @@
 #include "pdbt/logic/diagnostic_codes.hpp"
 #include "pdbt/logic/drl.hpp"
 #include "pdbt/logic/parser.hpp"
+#include "pdbt/logic/suggest.hpp"
 
 using namespace pdbt::logic;
 
@@ -42,4 +43,47 @@ TEST(PolicySize, DuplicateAmongManyAtomsNamesTheFirstDeclaration) {
   EXPECT_EQ(parsed.diagnostics[0].code, std::string(codes::kPolicyDuplicate));
   EXPECT_EQ(parsed.diagnostics[0].message, "'x5' is already declared (line 6)");
   EXPECT_EQ(parsed.diagnostics[0].location.line, 1001);
+}
+
+namespace {
+
+const char* kDrlOntology = R"(
+ontology { Actor > Robot; DangerousObject > Bomb; }
+actions { move }
+)";
+
+}  // namespace
+
+TEST(DrlSize, FiveThousandRulesWithNewClassesImportQuickly) {
+  // Each class not in the ontology gets a suggestion computed against every class so far: the
+  // edit distance allocated a matrix per candidate (seconds for 5,000 rules).
+  std::string text;
+  for (int i = 0; i < 5000; ++i) {
+    text += "rule \"R" + std::to_string(i) + "\"\nwhen\n  C" + std::to_string(i) +
+            "()\n  $robot : Robot()\n  $action : MoveAction()\nthen\n"
+            "  MoveObligationPolicyDecision d = new MoveObligationPolicyDecision($robot, "
+            "$action);\n  insert(d);\nend\n";
+  }
+  auto ontology = parse_policy_text(kDrlOntology, "o.policy");
+  ASSERT_TRUE(ontology.ok());
+  auto imported = drl::import_text(text, "r.drl", *ontology.value, {});
+  ASSERT_TRUE(imported.ok()) << messages(imported.diagnostics);
+  EXPECT_EQ(imported.value->set.policies.size(), 5000u);
+  const Diagnostic* last = nullptr;
+  for (const auto& d : imported.diagnostics) {
+    if (d.message.find("class 'C4999'") != std::string::npos) last = &d;
+  }
+  ASSERT_NE(last, nullptr);
+  EXPECT_EQ(last->code, std::string(codes::kDrlAddedToOntology));
+  EXPECT_EQ(last->suggestion, "C499");  // the first class one edit away
+}
+
+TEST(Suggestions, EditDistanceCountsTranspositionsAsOneEdit) {
+  EXPECT_EQ(edit_distance("mvoe", "move"), 1);
+  EXPECT_EQ(edit_distance("", "abc"), 3);
+  EXPECT_EQ(edit_distance("kitten", "sitting"), 3);
+  EXPECT_EQ(edit_distance("Bomb", "bomb"), 0);
+  EXPECT_EQ(closest_name("Boobytarp", {"Bomb", "Boobytrap", "Boobytraps"}), "Boobytrap");
+  EXPECT_EQ(closest_name("xyz", {"Bomb", "Boobytrap"}), "");
+  EXPECT_EQ(closest_name("bomb", {"Bombs", "BOMB"}), "BOMB");
 }
