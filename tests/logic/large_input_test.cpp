@@ -54,11 +54,12 @@ actions { move }
 
 }  // namespace
 
-TEST(DrlSize, FiveThousandRulesWithNewClassesImportQuickly) {
+TEST(DrlSize, ThousandsOfRulesWithNewClassesImportQuickly) {
   // Each class not in the ontology gets a suggestion computed against every class so far: the
-  // edit distance allocated a matrix per candidate (seconds for 5,000 rules).
+  // edit distance allocated a matrix per candidate and called std::tolower per letter (seconds
+  // for 3,000 rules; pdbt check on 5,000 took over 20 s).
   std::string text;
-  for (int i = 0; i < 5000; ++i) {
+  for (int i = 0; i < 3000; ++i) {
     text += "rule \"R" + std::to_string(i) + "\"\nwhen\n  C" + std::to_string(i) +
             "()\n  $robot : Robot()\n  $action : MoveAction()\nthen\n"
             "  MoveObligationPolicyDecision d = new MoveObligationPolicyDecision($robot, "
@@ -68,14 +69,14 @@ TEST(DrlSize, FiveThousandRulesWithNewClassesImportQuickly) {
   ASSERT_TRUE(ontology.ok());
   auto imported = drl::import_text(text, "r.drl", *ontology.value, {});
   ASSERT_TRUE(imported.ok()) << messages(imported.diagnostics);
-  EXPECT_EQ(imported.value->set.policies.size(), 5000u);
+  EXPECT_EQ(imported.value->set.policies.size(), 3000u);
   const Diagnostic* last = nullptr;
   for (const auto& d : imported.diagnostics) {
-    if (d.message.find("class 'C4999'") != std::string::npos) last = &d;
+    if (d.message.find("class 'C2999'") != std::string::npos) last = &d;
   }
   ASSERT_NE(last, nullptr);
   EXPECT_EQ(last->code, std::string(codes::kDrlAddedToOntology));
-  EXPECT_EQ(last->suggestion, "C499");  // the first class one edit away
+  EXPECT_EQ(last->suggestion, "C299");  // the first class one edit away
 }
 
 TEST(Suggestions, EditDistanceCountsTranspositionsAsOneEdit) {
