@@ -281,15 +281,14 @@ int Builder::expand_subtree(const Element& e, Scope& scope, int self, int depth)
   child->prefix = node.id + "#" + std::to_string(++instance_count_[node.id]) + "/";
   remap_subtree(e, scope, *child);
   subtree_stack_.push_back(node.id);
-  std::string path = node.path;
-  expand(def->root, *child, self, path, def->id, depth + 1);
+  expand(def->root, *child, self, def->id, depth + 1);
   subtree_stack_.pop_back();
   scopes_.push_back(std::move(child));
   return self;
 }
 
-int Builder::expand(const Element& e, Scope& scope, int parent, const std::string& parent_path,
-                    const std::string& tree_id, int depth) {
+int Builder::expand(const Element& e, Scope& scope, int parent, const std::string& tree_id,
+                    int depth) {
   if (depth > kMaxDepth) {
     error(codes::kTreeStructure, e.location,
           "tree nested more than " + std::to_string(kMaxDepth) + " levels deep");
@@ -307,6 +306,7 @@ int Builder::expand(const Element& e, Scope& scope, int parent, const std::strin
   int self = static_cast<int>(tree_->nodes.size());
   tree_->nodes.emplace_back();
   children_.emplace_back();
+  segments_.emplace_back();
   {
     Node& node = tree_->nodes.back();
     node.parent = parent;
@@ -330,7 +330,7 @@ int Builder::expand(const Element& e, Scope& scope, int parent, const std::strin
   Node& node = tree_->nodes[static_cast<std::size_t>(self)];
   std::string label = node.name.empty() ? node.id : node.name;
   std::replace(label.begin(), label.end(), '/', '_');
-  node.path = (parent < 0 ? tree_id : parent_path) + "/" + label;
+  segments_[static_cast<std::size_t>(self)] = std::move(label);
   if (parent >= 0) children_[static_cast<std::size_t>(parent)].push_back(self);
 
   if (node.kind == NodeKind::SubTree) {
@@ -354,7 +354,6 @@ int Builder::expand(const Element& e, Scope& scope, int parent, const std::strin
   }
   parse_params(*this, scope, tree_->nodes[static_cast<std::size_t>(self)]);
   if (node.kind == NodeKind::OpaqueControl) return self;  // children are never ticked
-  std::string my_path = tree_->nodes[static_cast<std::size_t>(self)].path;
   // Labels that repeat among siblings get their child index.
   std::map<std::string, int> seen;
   for (const auto& c : e.children) {
@@ -368,23 +367,23 @@ int Builder::expand(const Element& e, Scope& scope, int parent, const std::strin
     ++seen[l];
   }
   for (std::size_t i = 0; i < e.children.size(); ++i) {
-    int child = expand(e.children[i], scope, self, my_path, tree_id, depth + 1);
+    int child = expand(e.children[i], scope, self, tree_id, depth + 1);
     if (child < 0) continue;
     Node& cn = tree_->nodes[static_cast<std::size_t>(child)];
     std::string l = cn.name.empty() ? cn.id : cn.name;
-    if (seen[l] > 1) {
-      // Rename the child's subtree paths with the index suffix.
-      std::string old_prefix = cn.path;
-      std::string new_prefix = old_prefix + "[" + std::to_string(i) + "]";
-      for (std::size_t k = static_cast<std::size_t>(child); k < tree_->nodes.size(); ++k) {
-        auto& p = tree_->nodes[k].path;
-        if (p.compare(0, old_prefix.size(), old_prefix) == 0 &&
-            (p.size() == old_prefix.size() || p[old_prefix.size()] == '/'))
-          p = new_prefix + p.substr(old_prefix.size());
-      }
-    }
+    if (seen[l] > 1) segments_[static_cast<std::size_t>(child)] += "[" + std::to_string(i) + "]";
   }
   return self;
+}
+
+// Parents come before their children in the node list, so one pass joins every path.
+void Builder::join_paths(const std::string& main_id) {
+  for (std::size_t i = 0; i < tree_->nodes.size(); ++i) {
+    Node& node = tree_->nodes[i];
+    const std::string& above =
+        node.parent < 0 ? main_id : tree_->nodes[static_cast<std::size_t>(node.parent)].path;
+    node.path = above + "/" + segments_[i];
+  }
 }
 
 bool Builder::build(Tree& tree) {
@@ -404,8 +403,9 @@ bool Builder::build(Tree& tree) {
     return false;
   }
   subtree_stack_.push_back(main->id);
-  expand(main->root, root_, -1, "", main->id, 0);
+  expand(main->root, root_, -1, main->id, 0);
   if (logic::has_errors(diags_)) return false;
+  join_paths(main->id);
   // Flatten children and lay out the state.
   tree.status_words = static_cast<int>(tree.nodes.size());
   int memory = tree.status_words;

@@ -45,8 +45,8 @@ class Builder {
   Tree* tree_ = nullptr;
 
  private:
-  int expand(const Element& e, Scope& scope, int parent, const std::string& parent_path,
-             const std::string& tree_id, int depth);
+  int expand(const Element& e, Scope& scope, int parent, const std::string& tree_id, int depth);
+  void join_paths(const std::string& main_id);
   void classify(const Element& e, Node& node);
   void read_attributes(const Element& e, Scope& scope, Node& node);
   int expand_subtree(const Element& e, Scope& scope, int self, int depth);
@@ -60,7 +60,11 @@ class Builder {
   std::vector<std::string> subtree_stack_;
   std::map<std::string, int> instance_count_;
   std::vector<std::vector<int>> children_;  // per node, while building
-  bool too_large_reported_ = false;         // the node cap was hit (reported once)
+  // Per node, its path segment: the name, else the ID, with "[index]" when siblings share it.
+  // Paths are joined once at the end: renaming a copied subtree's paths per repeat was
+  // quadratic in the depth.
+  std::vector<std::string> segments_;
+  bool too_large_reported_ = false;  // the node cap was hit (reported once)
 };
 
 /// Parses the kind's parameters from its ports into node.params (errors through the builder).

@@ -2,8 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 #include "pdbt/bt/diagnostic_codes.hpp"
+#include "pdbt/bt/tree.hpp"
 #include "pdbt/bt/xml.hpp"
 
 namespace pdbt::bt {
@@ -55,6 +57,30 @@ TEST(SubTreeExpansion, TreesBelowTheCapExpandFully) {
   ASSERT_TRUE(tree.ok());
   // Each of the 2^i instances of tree i < 10 is a Sequence and two SubTree nodes; 2^10 leaves.
   EXPECT_EQ(tree.value->nodes.size(), 3u * ((1u << 10) - 1) + (1u << 10));
+}
+
+TEST(SubTreeExpansion, RepeatedSiblingLabelsGetTheirIndexAtEveryLevel) {
+  auto doc = load_xml_text(doubling_trees(2), "small.xml");
+  ASSERT_TRUE(doc.ok());
+  auto tree = build_tree(*doc.value);
+  ASSERT_TRUE(tree.ok());
+  std::vector<std::string> paths;
+  for (const auto& node : tree.value->nodes) paths.push_back(node.path);
+  EXPECT_EQ(paths, (std::vector<std::string>{
+                       "T0/Sequence",
+                       "T0/Sequence/T1[0]",
+                       "T0/Sequence/T1[0]/Sequence",
+                       "T0/Sequence/T1[0]/Sequence/T2[0]",
+                       "T0/Sequence/T1[0]/Sequence/T2[0]/AlwaysSuccess",
+                       "T0/Sequence/T1[0]/Sequence/T2[1]",
+                       "T0/Sequence/T1[0]/Sequence/T2[1]/AlwaysSuccess",
+                       "T0/Sequence/T1[1]",
+                       "T0/Sequence/T1[1]/Sequence",
+                       "T0/Sequence/T1[1]/Sequence/T2[0]",
+                       "T0/Sequence/T1[1]/Sequence/T2[0]/AlwaysSuccess",
+                       "T0/Sequence/T1[1]/Sequence/T2[1]",
+                       "T0/Sequence/T1[1]/Sequence/T2[1]/AlwaysSuccess",
+                   }));
 }
 
 }  // namespace pdbt::bt
