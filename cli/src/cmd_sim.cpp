@@ -8,210 +8,23 @@
 // ticks, 3 when the world departed from the trace and the property held (inconclusive).
 // `--check-conformance` (any run, campaign or replay): every tick of the runs is checked to be a
 // step of the abstract model; a deviation makes the exit code 1.
-#include <unistd.h>
-
 #include <CLI/CLI.hpp>
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <optional>
-#include <sstream>
+#include <memory>
 
 #include "command.hpp"
 #include "outcome_exit.hpp"
 #include "path_options.hpp"
-#include "pdbt/logic/file_name.hpp"
-#include "pdbt/logic/input_file.hpp"
 #include "pdbt/mission/mission_file.hpp"
-#include "pdbt/mission/sim_conformance.hpp"
-#include "pdbt/mission/sim_replay.hpp"
-#include "pdbt/sim/campaign.hpp"
-#include "pdbt/sim/report.hpp"
-#include "pdbt/sim/sim_mission.hpp"
+#include "sim_command.hpp"
 
 namespace pdbt::cli {
 namespace {
 
-using pdbt::mission::CampaignConformance;
-using pdbt::mission::check_run_conformance;
-using pdbt::mission::CheckedCampaign;
-using pdbt::mission::conformance_json;
-using pdbt::mission::conformance_text;
-using pdbt::mission::replay_json;
-using pdbt::mission::replay_outcome;
-using pdbt::mission::replay_text;
-using pdbt::mission::run_checked_campaign;
-
-struct SimArgs {
-  std::string mission;
-  std::uint64_t seed = 1;
-  std::string trace_out;
-  std::string svg_out;
-  std::string format = "text";
-  int runs = 0;
-  int jobs = 1;
-  std::string shard = "1/1";
-  std::string campaign_out;
-  std::vector<std::string> merge;
-  std::string replay;
-  bool no_force = false;
-  bool check_conformance = false;
-};
-
-void print(const std::vector<logic::Diagnostic>& diagnostics) {
-  for (const auto& d : diagnostics) std::cerr << logic::format(d) << "\n";
-}
-
-bool write_file(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  if (out) return true;
-  std::cerr << path << ": error: cannot write file\n";
-  return false;
-}
-
-// --trace-out and --svg-out of one run; false when a file cannot be written.
-bool write_run_files(const SimArgs& args, const sim::SimMission& mission,
-                     const sim::SimResult& result) {
-  if (!args.trace_out.empty() &&
-      !write_file(args.trace_out, sim::trace_json(result, mission.world, args.seed).dump(1))) {
-    return false;
-  }
-  if (!args.svg_out.empty()) {
-    std::error_code error;
-    std::filesystem::create_directories(args.svg_out, error);
-    std::vector<std::string> floors;
-    for (const auto& floor : mission.world.floors) floors.push_back(floor.name);
-    auto names = logic::file_names_for(floors, ".svg");
-    for (std::size_t f = 0; f < names.size(); ++f) {
-      std::string path = (std::filesystem::path(args.svg_out) / names[f]).string();
-      if (!write_file(path, sim::floor_svg(result, mission.world, static_cast<int>(f)))) {
-        return false;
-      }
-    }
-  }
-  return true;
-}
-
-// A non-conforming run turns "ok" into "findings".
-int with_conformance(int code, bool conforms) {
-  return code == kExitOk && !conforms ? kExitFindings : code;
-}
-
-int single_run(const SimArgs& args, const sim::SimMission& mission) {
-  sim::Simulation simulation(mission.model(), mission.config(args.seed));
-  sim::SimResult result = simulation.run();
-  if (!write_run_files(args, mission, result)) return kExitInput;
-  std::optional<mc::ConformanceResult> conformance;
-  if (args.check_conformance) conformance = check_run_conformance(mission, result);
-  if (args.format == "json") {
-    nlohmann::json j = sim::summary_json(result, mission.world, args.seed);
-    if (conformance) j["conformance"] = conformance_json(*conformance);
-    std::cout << j.dump(2) << "\n";
-  } else {
-    std::cout << sim::summary_text(result, mission.world, args.seed);
-    if (conformance) std::cout << conformance_text(*conformance);
-  }
-  if (result.summary.ending == sim::Ending::Error) return kExitInternal;
-  int code = result.summary.any_violation ? kExitFindings : kExitOk;
-  return with_conformance(code, !conformance || conformance->conforms());
-}
-
-int replay_run(const SimArgs& args, const sim::SimMission& mission) {
-  auto trace = sim::load_replay_trace(mission, args.replay);
-  print(trace.diagnostics);
-  if (!trace.ok()) return kExitInput;
-  sim::ReplayOptions options;
-  options.force = !args.no_force;
-  options.seed = args.seed;
-  auto replayed = sim::replay(mission, *trace.value, options);
-  print(replayed.diagnostics);
-  if (!replayed.ok()) return kExitInput;
-  const sim::ReplayResult& r = *replayed.value;
-  if (!write_run_files(args, mission, r.run)) return kExitInput;
-  std::optional<mc::ConformanceResult> conformance;
-  if (args.check_conformance) conformance = check_run_conformance(mission, r.run);
-  if (args.format == "json") {
-    nlohmann::json j = replay_json(r);
-    if (conformance) j["conformance"] = conformance_json(*conformance);
-    std::cout << j.dump(2) << "\n";
-  } else {
-    std::cout << replay_text(r);
-    if (conformance) std::cout << conformance_text(*conformance);
-  }
-  if (r.run.summary.ending == sim::Ending::Error) return kExitInternal;
-  return with_conformance(exit_code_of(replay_outcome(r)), !conformance || conformance->conforms());
-}
-
-void progress_bar(int done, int total) {
-  int width = 40, filled = total > 0 ? done * width / total : width;
-  std::fprintf(stderr, "\r[%s%s] %d/%d", std::string(filled, '#').c_str(),
-               std::string(width - filled, ' ').c_str(), done, total);
-  if (done == total) std::fprintf(stderr, "\n");
-}
-
-int report_campaign(const SimArgs& args, const sim::CampaignResult& campaign,
-                    const CampaignConformance* conformance = nullptr) {
-  nlohmann::json j = sim::campaign_json(campaign);
-  if (conformance) j["conformance"] = conformance_json(*conformance);
-  if (!args.campaign_out.empty() && !write_file(args.campaign_out, j.dump(1) + "\n")) {
-    return kExitInput;
-  }
-  if (args.format == "json") {
-    std::cout << j.dump(2) << "\n";
-  } else {
-    std::cout << sim::campaign_table(campaign);
-    if (conformance) std::cout << conformance_text(*conformance);
-  }
-  bool violated = std::any_of(campaign.runs.begin(), campaign.runs.end(),
-                              [](const sim::RunSummary& r) { return !r.violated.empty(); });
-  return with_conformance(violated ? kExitFindings : kExitOk,
-                          !conformance || conformance->conforms());
-}
-
-int campaign(const SimArgs& args, const sim::SimMission& mission) {
-  sim::CampaignOptions options;
-  options.first_seed = args.seed;
-  options.runs = args.runs;
-  options.jobs = std::max(1, args.jobs);
-  int k = 0, n = 0;
-  char slash = 0;
-  std::istringstream shard(args.shard);
-  if (!(shard >> k >> slash >> n) || slash != '/' || n < 1 || k < 1 || k > n) {
-    std::cerr << "pdbt sim: error: --shard must be K/N with 1 <= K <= N, got '" << args.shard
-              << "'\n";
-    return kExitInput;
-  }
-  options.shard = k - 1;
-  options.shard_count = n;
-  if (isatty(STDERR_FILENO)) options.progress = progress_bar;
-  if (args.check_conformance) {
-    CheckedCampaign checked = run_checked_campaign(mission, args.mission, options);
-    return report_campaign(args, checked.campaign, &checked.conformance);
-  }
-  return report_campaign(args, sim::run_campaign(mission, args.mission, options));
-}
-
-int merge(const SimArgs& args) {
-  std::vector<sim::CampaignResult> shards;
-  for (const auto& file : args.merge) {
-    std::vector<logic::Diagnostic> unread;
-    auto text = logic::read_input_file(file, unread);
-    print(unread);
-    if (!text) return kExitInput;
-    auto shard = sim::read_campaign(*text, file);
-    print(shard.diagnostics);
-    if (!shard.ok()) return kExitInput;
-    shards.push_back(std::move(*shard.value));
-  }
-  auto merged = sim::merge_campaigns(shards);
-  print(merged.diagnostics);
-  if (!merged.ok()) return kExitInput;
-  return report_campaign(args, *merged.value);
-}
+using sim_command::SimArgs;
 
 int run(const SimArgs& args) {
+  using namespace sim_command;
   if (!args.merge.empty()) return merge(args);
   if (args.mission.empty()) {
     std::cerr << "pdbt sim: error: a MISSION is required (or --merge FILES)\n";
