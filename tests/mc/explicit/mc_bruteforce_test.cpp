@@ -1,14 +1,18 @@
-// The explicit engine against a brute-force reference on generated models: the reference
-// walks every run up to a depth by ticking the bt/ executor over all environment choices and
-// all oracle answers, without any state store or quotient, and records the first tick at which
-// each property is violated (or witnessed). The engine, bounded to the same depth, must give
-// the same verdict and a trace of exactly that length, and the trace must replay.
+// The explicit engine against a brute-force reference on generated models (random_models.hpp,
+// which draws every node kind): the reference walks every run up to a depth by ticking the bt/
+// executor over all environment choices and all oracle answers, without any state store or
+// quotient, and records the first tick at which each property is violated (or witnessed). The
+// engine, bounded to the same depth, must give the same verdict and a trace of exactly that length,
+// and the trace must replay.
 #include <random>
+#include <regex>
+#include <set>
 
 #include "mc_fixture.hpp"
 #include "pdbt/bt/dynamics.hpp"
 #include "pdbt/bt/property_monitor.hpp"
 #include "pdbt/logic/evaluator.hpp"
+#include "random_models.hpp"
 
 namespace pdbt::mc::test {
 namespace {
@@ -80,84 +84,75 @@ struct Reference {
   }
 };
 
-// A random tree of controls and decorators over leaves L0, L1, ... (at most 4).
-std::string random_tree(std::mt19937& rng, int depth, int& leaves) {
-  std::uniform_int_distribution<int> pick(0, 9);
-  int k = depth >= 2 || leaves >= 4 ? 9 : pick(rng);
-  auto leaf = [&] { return "<X name=\"L" + std::to_string(leaves++) + "\"/>"; };
-  auto kids = [&](int count) {
-    std::string out;
-    for (int i = 0; i < count; ++i) out += random_tree(rng, depth + 1, leaves);
-    return out;
-  };
-  switch (k) {
-    case 0:
-      return "<Sequence>" + kids(2) + "</Sequence>";
-    case 1:
-      return "<Fallback>" + kids(2) + "</Fallback>";
-    case 2:
-      return "<ReactiveSequence>" + kids(2) + "</ReactiveSequence>";
-    case 3:
-      return "<ReactiveFallback>" + kids(2) + "</ReactiveFallback>";
-    case 4:
-      return "<SequenceWithMemory>" + kids(2) + "</SequenceWithMemory>";
-    case 5:
-      return "<Inverter>" + kids(1) + "</Inverter>";
-    case 6:
-      return "<RetryUntilSuccessful num_attempts=\"2\">" + kids(1) + "</RetryUntilSuccessful>";
-    case 7:
-      return "<Repeat num_cycles=\"2\">" + kids(1) + "</Repeat>";
-    case 8:
-      return "<ForceSuccess>" + kids(1) + "</ForceSuccess>";
-    default:
-      return leaf();
+// Bindings for the Action and Condition leaves of a generated tree (random_models.hpp names
+// them n0, n1, ...): conditions read an atom, actions perform one with random outcomes, gates
+// and effects.
+std::map<std::string, LeafSpec> random_leaf_specs(std::mt19937& rng, const std::string& body) {
+  std::map<std::string, LeafSpec> specs;
+  static const std::regex leaf(R"re(<(Action|Condition) ID="(?:Act|Cond)" name="(n\d+)")re");
+  for (std::sregex_iterator it(body.begin(), body.end(), leaf), end; it != end; ++it) {
+    LeafSpec s;
+    if ((*it)[1] == "Condition") {
+      s.reads = rng() % 2 ? "a0" : "a1";
+    } else {
+      s.performs = rng() % 2 ? "x0" : "x1";
+      s.outcomes = static_cast<bt::StatusMask>(1 + rng() % 7) << 1;  // non-empty subset
+      s.gated = rng() % 5 != 0;
+      if (rng() % 3 == 0) s.effects = {{"a2", true}};
+    }
+    specs[(*it)[2]] = s;
   }
+  return specs;
+}
+
+// Small trees over every node kind the generator draws (bt::kAllNodeKinds), few oracle leaves:
+// the reference enumerates every choice of every tick.
+symbolic_test::ModelShape brute_force_shape() {
+  symbolic_test::ModelShape shape;
+  shape.max_depth = 3;
+  shape.max_children = 2;
+  shape.leaf_bias = 40;
+  shape.bounded = true;
+  shape.max_oracle_leaves = 4;
+  return shape;
 }
 
 TEST(McBruteForce, ExplicitEngineAgreesWithExhaustiveRunsOnGeneratedModels) {
+  // a2 is the "done" fact that leaves set; scripts of the generated trees read a0..a2.
   const char* policies = R"(
-atoms { a, b, done }
-actions { move, talk }
-policy StopMove: a -> F move;
-policy Talk: b -> O talk;
-policy Go: !a & b -> O move;
+atoms { a0, a1, a2 }
+actions { x0, x1 }
+policy StopMove: a0 -> F x0;
+policy Talk: a1 -> O x1;
+policy Go: !a0 & a1 -> O x0;
 )";
   std::mt19937 rng(20261214);
   const Dynamics kinds[] = {Dynamics::Free, Dynamics::Sticky, Dynamics::Fixed, Dynamics::Operator,
                             Dynamics::Never};
   int models = 0, decided = 0;
+  std::set<std::string> tags;  // the node kinds the generated trees used
+  const symbolic_test::ModelShape shape = brute_force_shape();
   for (int round = 0; round < 220; ++round) {
-    int leaves = 0;
-    std::string body = random_tree(rng, 0, leaves);
-    std::map<std::string, LeafSpec> specs;
-    for (int i = 0; i < leaves; ++i) {
-      LeafSpec s;
-      int what = static_cast<int>(rng() % 4);
-      if (what == 0) {
-        s.reads = rng() % 2 ? "a" : "b";
-      } else {
-        s.performs = what == 1 ? "move" : "talk";
-        s.outcomes = static_cast<bt::StatusMask>(1 + rng() % 7) << 1;  // non-empty subset
-        s.gated = rng() % 5 != 0;
-        if (rng() % 3 == 0) s.effects = {{"done", true}};
-      }
-      specs["L" + std::to_string(i)] = s;
-    }
+    std::string body = symbolic_test::random_tree_body(rng, shape);
+    static const std::regex tag("<([A-Za-z]+)");
+    for (std::sregex_iterator it(body.begin(), body.end(), tag), end; it != end; ++it)
+      tags.insert((*it)[1]);
+    std::map<std::string, LeafSpec> specs = random_leaf_specs(rng, body);
     std::map<std::string, Dynamics> dynamics = {
-        {"a", kinds[rng() % 5]},
-        {"b", kinds[rng() % 5]},
-        {"done", rng() % 2 ? Dynamics::Never : kinds[rng() % 5]}};
-    TestMission m(policies, body, specs, dynamics,
-                  {always("no-move-on-a", "!(a & executing(move))"),
-                   reachable("success", "status(root) == SUCCESS"),
-                   reachable("done-late", "done & ticks >= 2"),
-                   respond("talk-on-b", "b", "executing(talk)", 1),
-                   // Atoms mixed with the tick's result: the engine sees valuations only
-                   // through `a & !b | !a & b`, `a <-> b` and `a & done` (its quotient).
-                   always("no-move-on-one-of-a-b",
-                          "!((a & !b | !a & b) & executing(move)) | executing(talk)"),
-                   respond("talk-when-a-iff-b", "a <-> b", "executing(talk) | (a & done)", 1)},
-                  {true, true, true, true, 1});
+        {"a0", kinds[rng() % 5]},
+        {"a1", kinds[rng() % 5]},
+        {"a2", rng() % 2 ? Dynamics::Never : kinds[rng() % 5]}};
+    TestMission m(
+        policies, body, specs, dynamics,
+        {always("no-move-on-a", "!(a0 & executing(x0))"),
+         reachable("success", "status(root) == SUCCESS"), reachable("done-late", "a2 & ticks >= 2"),
+         respond("talk-on-b", "a1", "executing(x1)", 1),
+         // Atoms mixed with the tick's result: the engine sees valuations only
+         // through `a0 & !a1 | !a0 & a1`, `a0 <-> a1` and `a0 & a2` (its quotient).
+         always("no-move-on-one-of-a-b",
+                "!((a0 & !a1 | !a0 & a1) & executing(x0)) | executing(x1)"),
+         respond("talk-when-a-iff-b", "a0 <-> a1", "executing(x1) | (a0 & a2)", 1)},
+        {true, true, true, true, 1});
     ASSERT_TRUE(m.ok) << body;
     ++models;
     Reference reference(m);
@@ -185,6 +180,9 @@ policy Go: !a & b -> O move;
   }
   EXPECT_GE(models, 200);
   EXPECT_GT(decided, 200);  // the comparison is not vacuous
+  std::string used;
+  for (const auto& t : tags) used += " " + t;
+  EXPECT_GE(tags.size(), 30u) << "the generated trees used only" << used;
 }
 
 }  // namespace

@@ -180,14 +180,24 @@ class TreeWriter {
     return 0;
   }
 
+  // Action and Condition leaves stop at max_oracle_leaves: each multiplies the choices of a
+  // tick, and the brute-force references enumerate them all.
+  int drawn_weight(bt::NodeKind kind) const {
+    bool oracle = kind == bt::NodeKind::Action || kind == bt::NodeKind::Condition;
+    return oracle && oracle_leaves_ >= s_.max_oracle_leaves ? 0 : weight(kind);
+  }
+
   bt::NodeKind draw(Pool pool) {
     int total = 0;
-    for (bt::NodeKind k : bt::kAllNodeKinds) total += pool_of(k) == pool ? weight(k) : 0;
+    for (bt::NodeKind k : bt::kAllNodeKinds) total += pool_of(k) == pool ? drawn_weight(k) : 0;
     int r = pick(rng_, total);
     for (bt::NodeKind k : bt::kAllNodeKinds) {
       if (pool_of(k) != pool) continue;
-      r -= weight(k);
-      if (r < 0) return k;
+      r -= drawn_weight(k);
+      if (r < 0) {
+        if (k == bt::NodeKind::Action || k == bt::NodeKind::Condition) ++oracle_leaves_;
+        return k;
+      }
     }
     return bt::NodeKind::Action;  // not reached: r < total
   }
@@ -303,6 +313,7 @@ class TreeWriter {
   std::mt19937& rng_;
   const ModelShape& s_;
   int counter_ = 0;
+  int oracle_leaves_ = 0;
 };
 
 void bind_leaves(std::mt19937& rng, const ModelShape& s, bt::Tree& tree) {
@@ -332,6 +343,11 @@ void bind_leaves(std::mt19937& rng, const ModelShape& s, bt::Tree& tree) {
 
 }  // namespace
 
+std::string random_tree_body(std::mt19937& rng, const ModelShape& shape) {
+  TreeWriter writer(rng, shape);
+  return writer.node(0);
+}
+
 bool random_model(std::mt19937& rng, const ModelShape& shape, RandomModel& out, std::string& why) {
   out.policy = policy_text(rng, shape);
   auto set = logic::parse_policy_text(out.policy, "random.policy");
@@ -341,8 +357,7 @@ bool random_model(std::mt19937& rng, const ModelShape& shape, RandomModel& out, 
     return false;
   }
   out.policies = std::make_unique<logic::PolicySet>(*set.value);
-  TreeWriter writer(rng, shape);
-  out.xml = "<root BTCPP_format=\"4\"><BehaviorTree ID=\"T\">" + writer.node(0) +
+  out.xml = "<root BTCPP_format=\"4\"><BehaviorTree ID=\"T\">" + random_tree_body(rng, shape) +
             "</BehaviorTree></root>";
   auto doc = bt::load_xml_text(out.xml, "random.xml");
   if (!doc.ok()) {

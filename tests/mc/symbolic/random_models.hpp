@@ -26,16 +26,23 @@ struct ModelShape {
   int policies = 3;
   int max_depth = 3;
   int max_children = 3;
-  bool scripts = true;   // blackboard scripts and pre/post-conditions
-  bool nav2 = true;      // Nav2 controls and decorators
-  bool timers = true;    // Delay, Timeout, Sleep
-  int leaf_bias = 45;    // percent chance that a node below the root is a leaf
-  bool bounded = false;  // no num_cycles/num_attempts = -1 (their counters grow forever)
+  bool scripts = true;              // blackboard scripts and pre/post-conditions
+  bool nav2 = true;                 // Nav2 controls and decorators
+  bool timers = true;               // Delay, Timeout, Sleep
+  int leaf_bias = 45;               // percent chance that a node below the root is a leaf
+  bool bounded = false;             // no num_cycles/num_attempts = -1 (their counters grow forever)
+  int max_oracle_leaves = 1 << 20;  // Action/Condition leaves; beyond, other leaf kinds only
 };
 
 /// A random model; returns false (and sets `why`) when the generated text does not load, which
 /// is a bug in the generator or the loaders.
 bool random_model(std::mt19937& rng, const ModelShape& shape, RandomModel& out, std::string& why);
+
+/// The XML of one random tree (what goes inside a <BehaviorTree>), drawn from every node kind
+/// the shape allows. Nodes are named n0, n1, ... in document order; Action leaves are
+/// `<Action ID="Act" name="nK"/>` and Condition leaves `<Condition ID="Cond" name="nK"/>`, so a
+/// caller can bind them by name.
+std::string random_tree_body(std::mt19937& rng, const ModelShape& shape);
 
 /// An oracle answering uniformly at random from the allowed outcomes.
 class RandomOracle : public bt::Oracle {
