@@ -12,6 +12,7 @@
 #include "pdbt/bt/lint.hpp"
 #include "pdbt/bt/mission.hpp"
 #include "pdbt/bt/xml.hpp"
+#include "pdbt/logic/sarif.hpp"
 #include "pdbt/mission/mission_file.hpp"
 
 namespace pdbt::cli {
@@ -55,28 +56,26 @@ nlohmann::json to_json(const std::vector<bt::LintFinding>& findings) {
   return {{"findings", out}, {"count", findings.size()}};
 }
 
-nlohmann::json to_sarif(const std::vector<bt::LintFinding>& findings) {
-  nlohmann::json results = nlohmann::json::array();
+nlohmann::ordered_json to_sarif(const std::vector<bt::LintFinding>& findings) {
+  nlohmann::ordered_json results = nlohmann::ordered_json::array();
   for (const auto& f : findings) {
     const auto& d = f.diagnostic;
     std::string text =
         d.message + (d.suggestion.empty() ? "" : " (did you mean '" + d.suggestion + "'?)");
-    nlohmann::json region = {{"startLine", std::max(1, d.location.line)},
-                             {"startColumn", std::max(1, d.location.column)}};
-    results.push_back(
-        {{"ruleId", f.rule},
-         {"level", level(d.severity)},
-         {"message", {{"text", text}}},
-         {"locations",
-          {{{"physicalLocation",
-             {{"artifactLocation", {{"uri", d.location.file}}}, {"region", region}}}}}}});
+    nlohmann::ordered_json region = {{"startLine", std::max(1, d.location.line)},
+                                     {"startColumn", std::max(1, d.location.column)}};
+    results.push_back({{"ruleId", f.rule},
+                       {"level", level(d.severity)},
+                       {"message", {{"text", text}}},
+                       {"locations",
+                        {{{"physicalLocation",
+                           {{"artifactLocation", logic::sarif::artifact_location(d.location.file)},
+                            {"region", region}}}}}}});
   }
-  return {{"version", "2.1.0"},
-          {"$schema", "https://json.schemastore.org/sarif-2.1.0.json"},
-          {"runs",
-           {{{"tool",
-              {{"driver", {{"name", "pdbt lint"}, {"informationUri", "docs/bt-semantics.md"}}}}},
-             {"results", results}}}}};
+  nlohmann::ordered_json run{
+      {"tool", {{"driver", logic::sarif::driver("pdbt lint", nlohmann::ordered_json::array())}}},
+      {"results", results}};
+  return logic::sarif::log(run);
 }
 
 int run(const LintArgs& args) {

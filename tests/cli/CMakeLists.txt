@@ -13,6 +13,7 @@ function(pdbt_golden name)
   add_test(NAME cli.${name}
            COMMAND ${CMAKE_COMMAND} -DPDBT=$<TARGET_FILE:pdbt> "-DARGS=${args}" -DEXIT=${ARG_EXIT}
                    -DSTREAM=${stream} -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/${ARG_OUTPUT}
+                   -DSOURCE_DIR=${PDBT_SOURCE_DIR}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_golden.cmake
            WORKING_DIRECTORY ${PDBT_SOURCE_DIR})
 endfunction()
@@ -44,3 +45,11 @@ add_test(NAME cli.ConfinementAndNoInjection
          COMMAND ${CMAKE_COMMAND} -DPDBT=$<TARGET_FILE:pdbt> -DSRC=${PDBT_SOURCE_DIR}
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/confinement
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/run_confinement.cmake)
+
+# check, diff and lint SARIF through Microsoft's validator (skipped, saying so, without it).
+add_test(NAME cli.SarifPassesTheMultitoolValidator
+         COMMAND ${CMAKE_COMMAND} -DPDBT=$<TARGET_FILE:pdbt> -DSRC=${PDBT_SOURCE_DIR}
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/sarif
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_sarif_validation.cmake)
+set_tests_properties(cli.SarifPassesTheMultitoolValidator PROPERTIES SKIP_REGULAR_EXPRESSION
+                                                                     "SKIPPED:")

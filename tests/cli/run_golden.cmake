@@ -7,6 +7,8 @@ if(STREAM STREQUAL "stderr")
 else()
   set(actual "${out}")
 endif()
+# Where the checkout is differs between machines (SARIF's informationUri names docs/cli.md).
+string(REPLACE "file://${SOURCE_DIR}/" "file://CHECKOUT/" actual "${actual}")
 if(DEFINED ENV{PDBT_UPDATE_GOLDEN})
   file(WRITE ${GOLDEN} "${actual}")
 endif()

@@ -2,6 +2,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "pdbt/logic/sarif.hpp"
 #include "pdbt/policy/diff.hpp"
 
 namespace pdbt::policy {
@@ -201,7 +202,8 @@ std::string diff_sarif(const DiffResult& result, const std::string& old_file,
   for (const auto& d : result.differences) {
     const auto& located = !d.new_policies.empty() ? d.new_policies : d.old_policies;
     Json physical = {
-        {"artifactLocation", {{"uri", located.empty() ? new_file : located[0].location.file}}}};
+        {"artifactLocation",
+         logic::sarif::artifact_location(located.empty() ? new_file : located[0].location.file)}};
     if (!located.empty() && located[0].location.line > 0) {
       physical["region"] = {{"startLine", located[0].location.line}};
     }
@@ -214,14 +216,9 @@ std::string diff_sarif(const DiffResult& result, const std::string& old_file,
                {"shortDescription",
                 {{"text", "An action's effective status differs between " + old_file + " and " +
                               new_file}}}};
-  Json run = {
-      {"tool",
-       {{"driver", {{"name", "pdbt"}, {"version", "0.1.0"}, {"rules", Json::array({rule})}}}}},
-      {"results", results}};
-  Json sarif = {{"$schema", "https://json.schemastore.org/sarif-2.1.0.json"},
-                {"version", "2.1.0"},
-                {"runs", Json::array({run})}};
-  return sarif.dump(2) + "\n";
+  Json run = {{"tool", {{"driver", logic::sarif::driver("pdbt", Json::array({rule}))}}},
+              {"results", results}};
+  return logic::sarif::log(run).dump(2) + "\n";
 }
 
 }  // namespace pdbt::policy

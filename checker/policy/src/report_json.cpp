@@ -1,6 +1,7 @@
 // The JSON report (docs/cli.md) and SARIF 2.1.0.
 #include <nlohmann/json.hpp>
 
+#include "pdbt/logic/sarif.hpp"
 #include "pdbt/policy/report.hpp"
 
 namespace pdbt::policy {
@@ -39,7 +40,7 @@ ordered_json conflict_json(const logic::PolicySet& set, const Conflict& c) {
 ordered_json sarif_location(const logic::SourceLocation& l) {
   return {
       {"physicalLocation",
-       {{"artifactLocation", {{"uri", l.file}}},
+       {{"artifactLocation", logic::sarif::artifact_location(l.file)},
         {"region", {{"startLine", std::max(1, l.line)}, {"startColumn", std::max(1, l.column)}}}}}};
 }
 
@@ -100,14 +101,10 @@ std::string to_sarif(const logic::PolicySet& set, const CheckResult& result) {
       sarif_rule("vacuous", "The policy fires in no situation"),
       sarif_rule("shadowed", "Wherever the policy fires, all its literals are defeated"),
       sarif_rule("redundant", "Removing the policy changes no action's effective status")};
-  ordered_json run{
-      {"tool", {{"driver", {{"name", "pdbt"}, {"version", "0.1.0"}, {"rules", rules}}}}},
-      {"results", results}};
+  ordered_json run{{"tool", {{"driver", logic::sarif::driver("pdbt", rules)}}},
+                   {"results", results}};
   run["properties"] = {{"status", to_string(result.status)}};
-  ordered_json log{{"$schema", "https://json.schemastore.org/sarif-2.1.0.json"},
-                   {"version", "2.1.0"},
-                   {"runs", {run}}};
-  return log.dump(2) + "\n";
+  return logic::sarif::log(run).dump(2) + "\n";
 }
 
 }  // namespace pdbt::policy
