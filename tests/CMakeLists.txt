@@ -8,6 +8,7 @@ function(pdbt_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES} ${PDBT_SOURCE_DIR}/tests/allow_source_tree.cpp)
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PDBT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE PDBT_SOURCE_DIR="${PDBT_SOURCE_DIR}"
                                              PDBT_BINARY_DIR="${PROJECT_BINARY_DIR}"
                                              PDBT_CORPUS_DIR="${PDBT_CORPUS_DIR}")

@@ -2,12 +2,6 @@
 // rendered DOM and a screenshot is taken. Skipped, saying so, where chromium is absent.
 #include <gtest/gtest.h>
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cerrno>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -16,6 +10,7 @@
 
 #include "pdbt/mission/report_html.hpp"
 #include "sample_report.hpp"
+#include "spawn_program.hpp"
 
 namespace fs = std::filesystem;
 
@@ -27,23 +22,11 @@ std::string chromium() {
   return {};
 }
 
-// Runs `argv` without a shell, stdout into `out`, stderr discarded; its exit status, or -1.
+// Runs `argv` without a shell, stdout into `out` (truncated first); its exit status, or -1.
 int run(std::vector<std::string> argv, const fs::path& out) {
-  std::vector<char*> args;
-  for (auto& a : argv) args.push_back(a.data());
-  args.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-  pid_t child = 0;
-  int status = -1;
-  if (posix_spawnp(&child, args[0], &actions, nullptr, args.data(), environ) == 0) {
-    while (waitpid(child, &status, 0) < 0 && errno == EINTR) {
-    }
-  }
-  posix_spawn_file_actions_destroy(&actions);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::error_code ignored;
+  fs::remove(out, ignored);
+  return pdbt::test::run_program(std::move(argv), {}, out, {});
 }
 
 std::string read(const fs::path& path) {

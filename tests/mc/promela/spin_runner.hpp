@@ -1,19 +1,20 @@
 #pragma once
 // Runs SPIN on an exported model: spin -a, gcc -O0 -DSAFETY, ./pan -c0 (every violated
-// assertion is reported), and reads which properties' assertions failed.
+// assertion is reported), each without a shell, and reads which properties' assertions failed.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "spawn_program.hpp"
+
 namespace pdbt::promela_test {
 
 inline bool have_tool(const std::string& tool) {
-  return std::system(("command -v " + tool + " >/dev/null 2>&1").c_str()) == 0;
+  return !test::find_program(tool).empty();
 }
 
 inline bool have_spin() {
@@ -35,14 +36,20 @@ inline std::string read_all(const std::filesystem::path& path) {
 
 /// Checks `model` (the .pml text) with `properties` properties in folder `dir`.
 inline SpinRun run_spin(const std::string& model, std::size_t properties,
-                        const std::filesystem::path& dir) {
+                        const std::filesystem::path& folder) {
   SpinRun run;
+  const std::filesystem::path dir = std::filesystem::absolute(folder);
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "model.pml") << model;
-  std::string cmd = "cd '" + dir.string() +
-                    "' && spin -a model.pml > spin.log 2>&1 && gcc -O0 -w -DSAFETY -o pan pan.c "
-                    ">> spin.log 2>&1 && ./pan -m100000 -w18 -c0 > pan.out 2>&1";
-  int rc = std::system(cmd.c_str());
+  std::filesystem::remove(dir / "spin.log");
+  std::filesystem::remove(dir / "pan.out");
+  int rc = test::run_program({"spin", "-a", "model.pml"}, dir, dir / "spin.log", dir / "spin.log");
+  if (rc == 0)
+    rc = test::run_program({"gcc", "-O0", "-w", "-DSAFETY", "-o", "pan", "pan.c"}, dir,
+                           dir / "spin.log", dir / "spin.log");
+  if (rc == 0)
+    rc = test::run_program({(dir / "pan").string(), "-m100000", "-w18", "-c0"}, dir,
+                           dir / "pan.out", dir / "pan.out");
   run.log = read_all(dir / "spin.log") + read_all(dir / "pan.out");
   if (rc != 0) return run;
   run.error.assign(properties, false);
