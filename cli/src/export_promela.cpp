@@ -1,11 +1,12 @@
 // `pdbt export promela MISSION.json [-o FILE] [--property NAME]`: the mission's abstract model
-// as Promela for SPIN (checker/include/pdbt/mc/promela.hpp, docs/verification.md).
+// as Promela for SPIN (checker/mc/include/pdbt/mc/promela.hpp, docs/verification.md).
 #include <CLI/CLI.hpp>
 #include <fstream>
 #include <iostream>
 
 #include "command.hpp"
 #include "export_registry.hpp"
+#include "path_options.hpp"
 #include "pdbt/bt/mission.hpp"
 #include "pdbt/mc/model.hpp"
 #include "pdbt/mc/promela.hpp"
@@ -69,7 +70,8 @@ const ExportRegistration promela_registration{
     [](CLI::App& app) {
       auto args = std::make_shared<PromelaArgs>();
       app.add_option("MISSION", args->mission, "mission file (mission.json)")->required();
-      app.add_option("-o,--output", args->output, "write the model to FILE instead of stdout");
+      app.add_option("-o,--output", args->output, "write the model to FILE instead of stdout")
+          ->check(output_file());
       app.add_option("--property", args->property,
                      "check only this property (default: all, reported per assertion ok_i)");
       return [args] { return export_promela(*args); };

@@ -165,18 +165,18 @@ std::string environment(const McSpec& spec, const Scan& s) {
     switch (spec.dynamics[a]) {
       case Dynamics::Free:
       case Dynamics::Operator:
-        c.line(pick + ";  /* " + set.atoms[a].name + " */");
+        c.line(pick + ";  /* " + promela::comment_text(set.atoms[a].name) + " */");
         break;
       case Dynamics::Sticky:
         c.line("if :: " + p + " -> " + v + " = 1 :: else -> " + pick + " fi;  /* " +
-               set.atoms[a].name + " */");
+               promela::comment_text(set.atoms[a].name) + " */");
         break;
       case Dynamics::Fixed:
         c.line("if :: tk == 0 -> " + pick + " :: else -> " + v + " = " + p + " fi;  /* " +
-               set.atoms[a].name + " */");
+               promela::comment_text(set.atoms[a].name) + " */");
         break;
       case Dynamics::Never:
-        c.line(v + " = " + p + ";  /* " + set.atoms[a].name + " */");
+        c.line(v + " = " + p + ";  /* " + promela::comment_text(set.atoms[a].name) + " */");
         break;
     }
   }
@@ -234,7 +234,8 @@ std::string policies(const logic::PolicySet& set, std::string& decls) {
       }
     }
     const std::string xs = num(static_cast<long long>(x));
-    decls += "hidden byte st_" + xs + ";  /* " + set.actions[x].name + " */\n";
+    decls +=
+        "hidden byte st_" + xs + ";  /* " + promela::comment_text(set.actions[x].name) + " */\n";
     decls += "hidden byte bl_" + xs + ";\nhidden byte ex_" + xs + ";\n";
     c.line("st_" + xs + " = ((" + conflict + ") -> 4 : ((" + obliged + ") -> 2 : ((" + forbidden +
            ") -> 3 : ((" + permitted + ") -> 1 : 0))));");
@@ -306,7 +307,7 @@ logic::Result<PromelaModel> to_promela(const McSpec& spec, const std::string& ti
   PromelaModel model;
   const auto& props = spec.properties->properties;
   std::string out =
-      "/* " + title +
+      "/* " + promela::comment_text(title) +
       "\n   pdbt's abstract mission model (docs/verification.md, \"Promela export\").\n"
       "   All properties at once (default), or only property i with -DPROP=i:\n"
       "     spin -a model.pml && gcc -O2 -DSAFETY -o pan pan.c && ./pan -m10000000 -c0\n"
@@ -315,8 +316,8 @@ logic::Result<PromelaModel> to_promela(const McSpec& spec, const std::string& ti
   for (std::size_t i = 0; i < props.size(); ++i) {
     const bt::Property& p = props[i];
     model.properties.push_back({p.name, p.form, p.form == bt::PropertyForm::Reachable});
-    out += "     PROP " + num(static_cast<long long>(i)) + ": " + p.name + " (" +
-           bt::to_string(p.form) + ")\n";
+    out += "     PROP " + num(static_cast<long long>(i)) + ": " + promela::comment_text(p.name) +
+           " (" + bt::to_string(p.form) + ")\n";
   }
   out += "*/\n#ifndef PROP\n#define PROP -1\n#endif\n\n";
   out += "#define IDLE 0\n#define RUN 1\n#define SUCC 2\n#define FAIL 3\n#define SKIP 4\n\n";
@@ -324,7 +325,7 @@ logic::Result<PromelaModel> to_promela(const McSpec& spec, const std::string& ti
   std::string decls;
   for (std::size_t a = 0; a < set.atoms.size(); ++a) {
     const std::string i = num(static_cast<long long>(a));
-    decls += "hidden byte v_" + i + ";  /* " + set.atoms[a].name + " */\n";
+    decls += "hidden byte v_" + i + ";  /* " + promela::comment_text(set.atoms[a].name) + " */\n";
     if (stored[a]) decls += "bit p_" + i + ";\n";
   }
   const std::string policy_code = policies(set, decls);
@@ -336,7 +337,7 @@ logic::Result<PromelaModel> to_promela(const McSpec& spec, const std::string& ti
     const bt::Property& p = props[i];
     const std::string index = num(static_cast<long long>(i));
     const std::string guard = "#if PROP < 0 || PROP == " + index + "\n";
-    decls += guard + "hidden byte ok_" + index + ";  /* " + p.name + " */\n";
+    decls += guard + "hidden byte ok_" + index + ";  /* " + promela::comment_text(p.name) + " */\n";
     if (p.form == bt::PropertyForm::Respond)
       decls += "unsigned rc_" + index + " : " + num(promela::bits_for_value(p.within + 1)) +
                ";  /* age of the oldest pending trigger */\n";

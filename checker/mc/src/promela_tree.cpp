@@ -7,6 +7,7 @@
 #include <cctype>
 #include <map>
 
+#include "pdbt/logic/diagnostic.hpp"
 #include "promela_writer.hpp"
 
 namespace pdbt::mc::promela {
@@ -32,6 +33,13 @@ void Code::close(const std::string& text) {
 int bits_for_value(long long max_value) {
   if (max_value <= 1) return 1;
   return static_cast<int>(std::bit_width(static_cast<unsigned long long>(max_value)));
+}
+
+std::string comment_text(std::string_view text) {
+  std::string out = logic::printable(text);
+  for (std::size_t at = out.find("*/"); at != std::string::npos; at = out.find("*/", at + 3))
+    out.replace(at, 2, "*\\/");
+  return out;
 }
 
 namespace {
@@ -91,9 +99,11 @@ TreeWriter::TreeWriter(const bt::Tree& tree, std::vector<bool> persistent)
 std::vector<logic::Diagnostic> TreeWriter::check() const {
   std::vector<logic::Diagnostic> out;
   auto refuse = [&](const bt::Node& n, const std::string& why) {
-    out.push_back(
-        {logic::Severity::Error, n.location, "promela export: node '" + n.path + "': " + why, {},
-         codes::kPromelaUnsupported});
+    out.push_back({logic::Severity::Error,
+                   n.location,
+                   "promela export: node '" + n.path + "': " + why,
+                   {},
+                   codes::kPromelaUnsupported});
   };
   for (const bt::Node& n : tree_.nodes) {
     bool scripted = std::any_of(n.pre.begin(), n.pre.end(), [](int s) { return s >= 0; }) ||
@@ -418,7 +428,7 @@ std::string TreeWriter::tick() {
   halt_sites_.assign(tree_.nodes.size(), {});
   for (int n = static_cast<int>(tree_.nodes.size()) - 1; n >= 0; --n) {
     Code e;
-    e.line("/* " + node(n).path + " */");
+    e.line("/* " + comment_text(node(n).path) + " */");
     exec(e, n);
     exec_bodies_["exec_" + num(n)] = e.text();
   }
@@ -451,7 +461,8 @@ std::string TreeWriter::declarations() const {
   Code c;
   for (std::size_t n = 0; n < tree_.nodes.size(); ++n) {
     const bt::Node& nd = tree_.nodes[n];
-    c.line("unsigned s_" + num(static_cast<long long>(n)) + " : 2;  /* " + nd.path + " */");
+    c.line("unsigned s_" + num(static_cast<long long>(n)) + " : 2;  /* " + comment_text(nd.path) +
+           " */");
     auto maxima = promela_memory_maxima(nd);
     for (std::size_t j = 0; j < maxima.size(); ++j) {
       int bits = bits_for_value(maxima[j]);
@@ -463,7 +474,7 @@ std::string TreeWriter::declarations() const {
   for (std::size_t k = 0; k < written_slot_.size(); ++k) {
     if (!written_slot_[k]) continue;
     c.line("int b_" + num(static_cast<long long>(k)) + " = " + num(tree_.key_init[k]) + ";  /* " +
-           tree_.keys[k] + " */");
+           comment_text(tree_.keys[k]) + " */");
     c.line("hidden byte pw_" + num(static_cast<long long>(k)) + ";");
     c.line("hidden int pv_" + num(static_cast<long long>(k)) + ";");
   }

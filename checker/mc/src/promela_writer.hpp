@@ -10,6 +10,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "pdbt/bt/tree.hpp"
@@ -94,5 +95,10 @@ class TreeWriter {
 
 /// Bits for values 0..max_value (1 at least).
 int bits_for_value(long long max_value);
+
+/// `text` (a name from the mission) made safe inside a /* */ comment of the model: it cannot
+/// close the comment ("*/" becomes "*\/") and has no control characters (escaped as
+/// logic::printable does), so no name can inject Promela.
+std::string comment_text(std::string_view text);
 
 }  // namespace pdbt::mc::promela
