@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <sstream>
 
+#include "pdbt/logic/diagnostic.hpp"
+
 namespace pdbt::bt {
 namespace {
 
@@ -32,14 +34,19 @@ void tick_text(std::ostringstream& out, const TraceTick& t) {
   out << "\n";
   for (const auto& n : t.nodes) {
     if (n.path.find('/') == std::string::npos && n.id != 0) continue;
-    out << "      " << to_string(n.status) << "  " << n.path << "\n";
+    out << "      " << to_string(n.status) << "  " << logic::printable(n.path) << "\n";
   }
-  for (const auto& a : t.executed) out << "      executed " << a.action << " by " << a.path << "\n";
+  for (const auto& a : t.executed) {
+    out << "      executed " << a.action << " by " << logic::printable(a.path) << "\n";
+  }
   for (const auto& a : t.gated) {
-    out << "      gated    " << a.action << " (" << a.status << ") at " << a.path << "\n";
+    out << "      gated    " << a.action << " (" << a.status << ") at " << logic::printable(a.path)
+        << "\n";
   }
-  for (const auto& [name, value] : t.variables) out << "      " << name << " = " << value << "\n";
-  if (!t.error.empty()) out << "      error: " << t.error << "\n";
+  for (const auto& [name, value] : t.variables) {
+    out << "      " << logic::printable(name) << " = " << logic::printable(value) << "\n";
+  }
+  if (!t.error.empty()) out << "      error: " << logic::printable(t.error) << "\n";
 }
 
 }  // namespace

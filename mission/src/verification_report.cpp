@@ -2,6 +2,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "pdbt/logic/diagnostic.hpp"
+
 #include "pdbt/bt/trace_text.hpp"
 #include "pdbt/mc/trace.hpp"
 #include "pdbt/mission/verification.hpp"
@@ -100,14 +102,14 @@ json verification_json(const bt::LoadedMission& mission, const bt::PropertySet& 
 std::string verification_text(const bt::LoadedMission& mission, const bt::PropertySet& properties,
                               const std::string& mission_file, const mc::McResult& result) {
   std::ostringstream out;
-  out << "verify " << mission_file << " (" << result.stats.engine << " engine)\n";
+  out << "verify " << logic::printable(mission_file) << " (" << result.stats.engine << " engine)\n";
   for (const auto& r : result.properties) {
     std::string verdict = mc::to_string(r.verdict);
     if (r.bound) verdict += " up to depth " + std::to_string(*r.bound);
     out << "  " << verdict << std::string(verdict.size() < 10 ? 10 - verdict.size() : 1, ' ')
-        << r.name;
+        << logic::printable(r.name);
     if (r.trace) out << "  [" << r.trace->steps.size() << " ticks]";
-    if (!r.message.empty()) out << "  (" << r.message << ")";
+    if (!r.message.empty()) out << "  (" << logic::printable(r.message) << ")";
     out << "\n";
   }
   stats_text(out, result.stats);
@@ -115,9 +117,10 @@ std::string verification_text(const bt::LoadedMission& mission, const bt::Proper
     const auto& r = result.properties[i];
     if (!r.trace) continue;
     out << "\n"
-        << (r.verdict == mc::Verdict::Violated ? "counterexample" : "witness") << " for " << r.name
-        << ": " << properties.properties[i].description() << "\n";
-    if (!r.trace->cause.empty()) out << "  " << r.trace->cause << "\n";
+        << (r.verdict == mc::Verdict::Violated ? "counterexample" : "witness") << " for "
+        << logic::printable(r.name) << ": "
+        << logic::printable(properties.properties[i].description()) << "\n";
+    if (!r.trace->cause.empty()) out << "  " << logic::printable(r.trace->cause) << "\n";
     out << bt::trace_text(mc::to_trace(mission, r));
   }
   return out.str();

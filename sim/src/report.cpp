@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "pdbt/logic/diagnostic.hpp"
+
 namespace pdbt::sim {
 
 namespace {
@@ -69,13 +71,13 @@ std::string summary_text(const SimResult& result, const WorldDef& world, std::ui
                 static_cast<unsigned long long>(seed), to_string(s.ending), s.ticks, s.time_s,
                 s.distance_m, s.distance_while_forbidden_m);
   out << line;
-  if (!s.error.empty()) out << "  error: " << s.error << "\n";
+  if (!s.error.empty()) out << "  error: " << logic::printable(s.error) << "\n";
   for (const auto& p : s.properties) {
-    out << "  " << to_string(p.verdict) << "  " << p.name;
+    out << "  " << to_string(p.verdict) << "  " << logic::printable(p.name);
     if (p.tick > 0) {
       std::snprintf(line, sizeof line, " at tick %d (%.1f s), %s (%.2f, %.2f): ", p.tick, p.time_s,
-                    floor_name(world, p.floor).c_str(), p.at.x, p.at.y);
-      out << line << p.cause;
+                    logic::printable(floor_name(world, p.floor)).c_str(), p.at.x, p.at.y);
+      out << line << logic::printable(p.cause);
     }
     out << "\n";
   }

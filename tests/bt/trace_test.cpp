@@ -7,6 +7,7 @@
 
 #include "pdbt/bt/run_script.hpp"
 #include "pdbt/bt/trace.hpp"
+#include "pdbt/bt/trace_text.hpp"
 
 namespace pdbt::bt {
 namespace {
@@ -105,6 +106,22 @@ TEST(RunScript, FactsAreClosedUnderTheOntology) {
   close_under_axioms(house().policies, facts);
   EXPECT_TRUE(facts[static_cast<std::size_t>(*house().policies.find_atom("DangerousObject"))]);
   EXPECT_TRUE(facts[static_cast<std::size_t>(*house().policies.find_atom("Object"))]);
+}
+
+// A node name from an XML attribute may hold any character; the text trace must not let it
+// forge a line of its own.
+TEST(TraceText, ControlCharactersInNamesAreEscaped) {
+  Trace trace;
+  TraceTick tick;
+  tick.nodes.push_back({0, "Root\n      executed move by Fake", Status::Success});
+  tick.variables.push_back({"k\r", "v\x1b[2J"});
+  tick.error = "bad\nline";
+  trace.ticks.push_back(tick);
+  const std::string text = trace_text(trace);
+  EXPECT_NE(text.find("Root\\n      executed move by Fake"), std::string::npos) << text;
+  EXPECT_NE(text.find("k\\r = v\\x1b[2J"), std::string::npos) << text;
+  EXPECT_NE(text.find("error: bad\\nline"), std::string::npos) << text;
+  EXPECT_EQ(text.find("\n      executed move"), std::string::npos) << text;
 }
 
 }  // namespace
