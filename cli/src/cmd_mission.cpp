@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "command.hpp"
+#include "interrupt.hpp"
 #include "outcome_exit.hpp"
 #include "path_options.hpp"
 #include "pdbt/mission/mission_file.hpp"
@@ -24,6 +25,7 @@ struct MissionArgs {
   mission::PipelineOptions pipeline;
   std::string out = "out/mission";
   std::string format = "text";
+  bool progress = false;
 };
 
 // The last line says what the exit code means for this mission, so that a red CI step (or a
@@ -80,7 +82,15 @@ int run_mission(const MissionArgs& args) {
   auto loaded = pdbt::mission::load_sim_mission(args.pipeline.mission_file);
   for (const auto& d : loaded.diagnostics) std::cerr << logic::format(d) << "\n";
   if (!loaded.ok()) return kExitInput;
-  mission::MissionReport result = mission::run_pipeline(**loaded.value, args.pipeline);
+  mission::PipelineOptions options = args.pipeline;
+  InterruptScope interrupt;
+  options.interrupt = interrupt.flag();
+  if (progress_wanted(args.progress)) {
+    options.progress = [](const std::string& line) {
+      std::cerr << "mission: " << line << std::endl;
+    };
+  }
+  mission::MissionReport result = mission::run_pipeline(**loaded.value, options);
   auto errors = mission::write_report(result.report, args.out);
   for (const auto& d : errors) std::cerr << logic::format(d) << "\n";
   if (!errors.empty()) return kExitInput;
@@ -113,6 +123,9 @@ const CommandRegistration kMission{
                      "model-checking time limit in seconds (default 600; 0: none; beyond it the "
                      "verdict is unknown)")
           ->check(CLI::NonNegativeNumber);
+      app.add_flag("--progress", args->progress,
+                   "each step and the model checker's progress on stderr as they happen "
+                   "(default: when a terminal)");
       add_allow_outside(app);
       return [args] { return run_mission(*args); };
     }};

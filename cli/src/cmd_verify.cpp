@@ -1,5 +1,6 @@
 // `pdbt verify MISSION.json [--engine explicit|bmc|kind|auto] [--depth N] [--max-states N]
-//  [--max-memory MB] [--timeout S] [--format text|json] [--trace-out FILE]` (docs/verification.md):
+//  [--max-memory MB] [--timeout S] [--format text|json] [--trace-out FILE] [--progress]`
+// (docs/verification.md):
 // checks every property of the mission on the abstract model of its policy-gated tree
 // (mission/verification.hpp). Exit 0 all hold, 1 some violated, 2 input error, 3 some unknown.
 #include <CLI/CLI.hpp>
@@ -7,6 +8,7 @@
 #include <iostream>
 
 #include "command.hpp"
+#include "interrupt.hpp"
 #include "outcome_exit.hpp"
 #include "path_options.hpp"
 #include "pdbt/bt/mission.hpp"
@@ -24,6 +26,7 @@ struct VerifyArgs {
   mission::VerifyOptions options;
   std::string format = "text";
   std::string trace_out;
+  bool progress = false;
 };
 
 void print(const std::vector<logic::Diagnostic>& diagnostics) {
@@ -60,6 +63,13 @@ int run_verify(VerifyArgs args) {
   print(properties.diagnostics);
   if (!properties.ok()) return kExitInput;
   args.options.engine = engine_of(args.engine);
+  InterruptScope interrupt;
+  args.options.interrupt = interrupt.flag();
+  if (progress_wanted(args.progress)) {
+    args.options.progress = [](const mc::Progress& p) {
+      std::cerr << "verify: " << mission::progress_text(p) << std::endl;
+    };
+  }
   auto verified = mission::verify_mission(m, *properties.value, args.mission, args.options);
   print(verified.diagnostics);
   if (!verified.ok()) return kExitInput;
@@ -95,6 +105,8 @@ const CommandRegistration kVerify{
       app.add_option("--trace-out", args->trace_out,
                      "write the first counterexample (docs/trace-format.md) to FILE")
           ->check(output_file());
+      app.add_flag("--progress", args->progress,
+                   "a progress line on stderr about once a second (default: when a terminal)");
       add_allow_outside(app);
       return [args] { return run_verify(*args); };
     }};

@@ -12,6 +12,11 @@ namespace detail {
 
 void PipelineRun::log(const std::string& line) {
   report["log"].push_back(line);
+  if (options.progress) options.progress(line);
+}
+
+bool PipelineRun::interrupted() const {
+  return options.interrupt && options.interrupt->load();
 }
 
 void PipelineRun::note(const std::string& verdict) {
@@ -42,12 +47,21 @@ MissionReport run_pipeline(const sim::SimMission& mission, const PipelineOptions
   run.report["mission"] = options.mission_file;
   run.report["steps"] = nlohmann::json::array();
   run.report["log"] = nlohmann::json::array();
+  // After an interrupt, the steps not yet started are skipped; the report says so.
+  auto go_on = [&run] { return !run.interrupted(); };
   detail::run_policy_check(run, mission.loaded.policies);
-  detail::run_lint(run, mission.loaded);
-  detail::run_model_checking(run, mission.loaded, mission.properties);
-  detail::CheckedRuns runs = detail::run_simulation(run, mission);
-  detail::run_replays(run, mission);
-  detail::report_conformance(run, runs.conformance, runs.ms);
+  if (go_on()) detail::run_lint(run, mission.loaded);
+  if (go_on()) detail::run_model_checking(run, mission.loaded, mission.properties);
+  if (go_on()) {
+    detail::CheckedRuns runs = detail::run_simulation(run, mission);
+    if (go_on()) detail::run_replays(run, mission);
+    detail::report_conformance(run, runs.conformance, runs.ms);
+  }
+  if (run.interrupted()) {
+    run.report["interrupted"] = true;
+    run.note("unknown");
+    run.log("interrupted: the steps after the last one above did not run");
+  }
   run.report["status"] = to_string(run.outcome);
   return {std::move(run.report), run.outcome};
 }

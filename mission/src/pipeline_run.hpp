@@ -21,6 +21,8 @@ struct PipelineRun {
   std::optional<mc::McResult> model_checking;  // kept for the counterexample replays
 
   void log(const std::string& line);
+  /// The program asked the pipeline to stop (PipelineOptions::interrupt).
+  bool interrupted() const;
   /// Folds a step's or a property's verdict word into the outcome: "violated", "conflicting"
   /// and "failed" violate, "unknown" leaves it open, anything else holds.
   void note(const std::string& verdict);

@@ -4,6 +4,7 @@
 #include "pdbt/mc/model.hpp"
 #include "pdbt/mc/trace.hpp"
 #include "pdbt/mission/sim_replay.hpp"
+#include "pdbt/mission/verification.hpp"
 #include "pipeline_run.hpp"
 
 namespace pdbt::mission::detail {
@@ -22,6 +23,12 @@ void run_model_checking(PipelineRun& run, const bt::LoadedMission& loaded,
   mc::ExplicitOptions options;
   options.max_states = run.options.max_states;
   options.deadline = mc::Deadline::after(run.options.timeout_seconds);
+  options.deadline.interrupt = run.options.interrupt;
+  if (run.options.progress) {
+    options.progress = [&run](const mc::Progress& p) {
+      run.options.progress("model checking: " + progress_text(p));
+    };
+  }
   mc::McResult result = mc::check_explicit(**model.value, options);
   json props = json::array();
   for (const auto& p : result.properties) {

@@ -2,6 +2,7 @@
 #include "pdbt/mission/verification.hpp"
 
 #include <algorithm>
+#include <cstdio>
 
 #include "pdbt/mc/explicit.hpp"
 #include "pdbt/mc/model.hpp"
@@ -39,6 +40,7 @@ mc::McResult run_engine(const mc::McModel& model, const VerifyOptions& options,
           options.engine == Engine::KInduction ? mc::SymbolicEngine::Kind : mc::SymbolicEngine::Bmc;
       if (options.depth > 0) symbolic.depth = options.depth;
       symbolic.deadline = deadline;
+      symbolic.progress = options.progress;
       return mc::verify_symbolic(model, symbolic);
     }
     case Engine::Explicit:
@@ -49,10 +51,24 @@ mc::McResult run_engine(const mc::McModel& model, const VerifyOptions& options,
   explicit_options.max_memory_mb = options.max_memory_mb;
   explicit_options.max_depth = options.depth;
   explicit_options.deadline = deadline;
+  explicit_options.progress = options.progress;
   return mc::check_explicit(model, explicit_options);
 }
 
 }  // namespace
+
+std::string progress_text(const mc::Progress& p) {
+  std::string text = p.engine;
+  if (p.pass > 0) text += " pass " + std::to_string(p.pass);
+  text += ":";
+  if (p.states > 0) {
+    text += " " + std::to_string(p.states) + " states, " + std::to_string(p.transitions) +
+            " transitions,";
+  }
+  char seconds[32];
+  std::snprintf(seconds, sizeof seconds, "%.1f s", p.seconds);
+  return text + " depth " + std::to_string(p.depth) + ", " + seconds;
+}
 
 logic::Result<mc::McResult> verify_mission(const bt::LoadedMission& mission,
                                            const bt::PropertySet& properties,
@@ -67,7 +83,8 @@ logic::Result<mc::McResult> verify_mission(const bt::LoadedMission& mission,
     }
     return out;
   }
-  const mc::Deadline deadline = mc::Deadline::after(options.timeout_seconds);
+  mc::Deadline deadline = mc::Deadline::after(options.timeout_seconds);
+  deadline.interrupt = options.interrupt;
   mc::McResult result = run_engine(**model.value, options, deadline);
   for (std::size_t i = 0; i < result.properties.size(); ++i) {
     if (properties.properties[i].builtin != bt::BuiltinProperty::NoReachableConflict) continue;

@@ -117,6 +117,7 @@ class PassSearch final : public detail::PassVisitor {
         stats.stop_reason = options_.deadline.timed_out(depth_);
         break;
       }
+      if ((cursor & 4095) == 0 && options_.progress) report_progress(start, result);
       store_.get(cursor, state);
       parent_ = cursor++;
       decided_.clear();
@@ -160,6 +161,21 @@ class PassSearch final : public detail::PassVisitor {
     stats.bits_per_state = store_.bits_per_state();
     stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     result.stats.passes.push_back(stats);
+  }
+
+  // At most once a second: the pass's size so far.
+  void report_progress(std::chrono::steady_clock::time_point start, const McResult& result) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_progress_ < std::chrono::seconds(1)) return;
+    last_progress_ = now;
+    Progress p;
+    p.engine = "explicit";
+    p.states = store_.size();
+    p.transitions = pass_.transitions();
+    p.depth = depth_;
+    p.pass = static_cast<int>(result.stats.passes.size()) + 1;
+    p.seconds = std::chrono::duration<double>(now - start).count();
+    options_.progress(p);
   }
 
   bool visit(const detail::PassTransition& t) override {
@@ -232,6 +248,7 @@ class PassSearch final : public detail::PassVisitor {
   std::vector<int> decided_;
   std::uint32_t parent_ = 0;
   int depth_ = 0;
+  std::chrono::steady_clock::time_point last_progress_ = std::chrono::steady_clock::now();
   McPassStats stats_;
 };
 

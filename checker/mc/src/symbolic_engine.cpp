@@ -1,7 +1,10 @@
 // BMC and k-induction over the unrolled transition system (symbolic.hpp).
 #include <chrono>
+#include <condition_variable>
 #include <map>
 #include <memory>
+#include <mutex>
+#include <thread>
 
 #include "pdbt/mc/explicit.hpp"
 #include "pdbt/mc/symbolic.hpp"
@@ -21,6 +24,43 @@ using Clock = std::chrono::steady_clock;
 bool finds_witness(const bt::Property& p) {
   return p.form == bt::PropertyForm::Reachable;
 }
+
+// While a query runs, a watcher thread turns an interrupt (SIGINT) into Z3's own interrupt, so
+// that a long query stops within 50 ms instead of at its timeout. Z3_interrupt may be called
+// from another thread.
+class InterruptWatch {
+ public:
+  InterruptWatch(z3::context& ctx, const std::atomic<bool>* flag) {
+    if (!flag) return;
+    thread_ = std::thread([this, &ctx, flag] {
+      std::unique_lock<std::mutex> lock(mutex_);
+      while (!done_) {
+        if (flag->load()) {
+          ctx.interrupt();
+          return;
+        }
+        wake_.wait_for(lock, std::chrono::milliseconds(50));
+      }
+    });
+  }
+  InterruptWatch(const InterruptWatch&) = delete;
+  InterruptWatch& operator=(const InterruptWatch&) = delete;
+  ~InterruptWatch() {
+    if (!thread_.joinable()) return;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      done_ = true;
+    }
+    wake_.notify_one();
+    thread_.join();
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  bool done_ = false;
+  std::thread thread_;
+};
 
 class Engine {
  public:
@@ -47,6 +87,8 @@ class Engine {
   void decide_by_trace(symbolic::Unrolling& u, std::size_t p, const z3::model& m);
   bool base_tick(symbolic::Unrolling& base, int tick);
   void step_check(symbolic::Unrolling& step, int k);
+  /// Calls options_.progress with `depth` when a second has passed since the last call.
+  void report_progress(int depth);
   std::vector<int> houdini();
   void finish(int depth, bool complete);
   bool all_decided() const {
@@ -80,6 +122,7 @@ class Engine {
     return timed_out_;
   }
   std::map<Z3_solver, std::int64_t> timeouts_;  // per solver: the timeout last set (ms)
+  Clock::time_point last_progress_ = Clock::now();
 };
 
 z3::check_result Engine::check(z3::solver& s, const std::vector<Expr>& assumptions) {
@@ -106,7 +149,11 @@ z3::check_result Engine::check(z3::solver& s, const std::vector<Expr>& assumptio
   }
   z3::expr_vector v(ctx_);
   for (const Expr& a : assumptions) v.push_back(a);
-  z3::check_result r = s.check(v);
+  z3::check_result r = z3::unknown;
+  {
+    InterruptWatch watch(ctx_, options_.deadline.interrupt);
+    r = s.check(v);
+  }
   if (r == z3::unknown) timed_out_ = true;
   return r;
 }
@@ -253,6 +300,17 @@ std::vector<int> Engine::houdini() {
   return kept;
 }
 
+void Engine::report_progress(int depth) {
+  const auto now = Clock::now();
+  if (!options_.progress || now - last_progress_ < std::chrono::seconds(1)) return;
+  last_progress_ = now;
+  Progress p;
+  p.engine = to_string(options_.engine);
+  p.depth = depth;
+  p.seconds = std::chrono::duration<double>(now - start_).count();
+  options_.progress(p);
+}
+
 void Engine::finish(int depth, bool complete) {
   const auto& props = model_.spec().properties->properties;
   for (std::size_t p = 0; p < props.size(); ++p) {
@@ -302,6 +360,7 @@ McResult Engine::run() {
   while (!all_decided() && depth < options_.depth && !out_of_time()) {
     if (!base_tick(base, depth + 1)) break;
     ++depth;
+    report_progress(depth);
     if (all_decided()) break;
     base.commit(false);
     z3::check_result more = check(base_solver_, {});

@@ -2,9 +2,12 @@
 // free atoms read by the tree give 2^40 distinct environment choices per state.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
+#include <thread>
 
 #include "mc_fixture.hpp"
+#include "pdbt/mc/symbolic.hpp"
 
 namespace pdbt::mc::test {
 namespace {
@@ -94,6 +97,51 @@ TEST(McLimits, ADeadlineThatIsNotReachedChangesNoVerdict) {
   ASSERT_EQ(r.properties.size(), 1u);
   EXPECT_EQ(r.properties[0].verdict, Verdict::Holds);
   EXPECT_TRUE(r.stats.complete);
+}
+
+// SIGINT sets the flag from outside the search (pdbt's CLI does it in a signal handler).
+TEST(McInterrupt, AnInterruptStopsTheExplicitSearchInsideOneStateWithUnknown) {
+  TestMission m = wide_mission();
+  ASSERT_TRUE(m.ok);
+  std::atomic<bool> stop{false};
+  ExplicitOptions options;
+  options.max_states = 0;
+  options.max_memory_mb = 0;
+  options.deadline.interrupt = &stop;
+  std::thread interrupter([&stop] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    stop = true;
+  });
+  auto start = std::chrono::steady_clock::now();
+  McResult r = check_explicit(*m.model, options);
+  interrupter.join();
+  EXPECT_LT(seconds_since(start), 3.0);
+  ASSERT_EQ(r.properties.size(), 1u);
+  EXPECT_EQ(r.properties[0].verdict, Verdict::Unknown);
+  EXPECT_EQ(r.properties[0].message, "interrupted at depth 0");
+}
+
+TEST(McInterrupt, AnInterruptStopsARunningZ3QueryWithUnknown) {
+  TestMission m = wide_mission();
+  ASSERT_TRUE(m.ok);
+  std::atomic<bool> stop{false};
+  SymbolicOptions options;
+  options.engine = SymbolicEngine::Bmc;  // runs never end: it unrolls until stopped
+  options.depth = 100000;
+  options.timeout_ms = 0;
+  options.deadline.interrupt = &stop;
+  std::thread interrupter([&stop] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    stop = true;
+  });
+  auto start = std::chrono::steady_clock::now();
+  McResult r = verify_symbolic(*m.model, options);
+  interrupter.join();
+  EXPECT_LT(seconds_since(start), 5.0);
+  ASSERT_EQ(r.properties.size(), 1u);
+  EXPECT_EQ(r.properties[0].verdict, Verdict::Unknown);
+  EXPECT_EQ(r.properties[0].message.rfind("interrupted at depth ", 0), 0u)
+      << r.properties[0].message;
 }
 
 }  // namespace pdbt::mc::test

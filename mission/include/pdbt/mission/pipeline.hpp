@@ -4,7 +4,9 @@
 // by tick against the abstract model, and the replay of every counterexample in the simulation.
 // The result is the mission report (report_html.hpp documents its JSON) and the overall outcome.
 // Nothing here prints or exits.
+#include <atomic>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -25,6 +27,12 @@ struct PipelineOptions {
   /// Wall time of the model-checking step in seconds (0: none); a property not decided in
   /// time is unknown.
   double timeout_seconds = 600;
+  /// Set (by a SIGINT handler) to stop: model checking ends with what it has decided, the steps
+  /// not yet started do not run, and the outcome is at best unknown.
+  const std::atomic<bool>* interrupt = nullptr;
+  /// Receives each log line as it happens, and the model checker's progress about once a
+  /// second (`--progress`).
+  std::function<void(const std::string&)> progress;
 };
 
 struct MissionReport {

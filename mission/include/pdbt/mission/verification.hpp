@@ -1,6 +1,7 @@
 #pragma once
 // `pdbt verify`: the model checking of a mission's properties with a chosen engine, and its
 // rendering as JSON and text (docs/verification.md, docs/cli.md). Nothing here prints.
+#include <atomic>
 #include <cstdint>
 #include <string>
 
@@ -24,6 +25,10 @@ struct VerifyOptions {
   /// Wall time of the whole verification in seconds, every engine; 0: none. A property not
   /// decided in time is unknown ("timed out after S s at depth D").
   double timeout_seconds = 0;
+  /// Set (by a SIGINT handler) to stop: what is undecided then is unknown ("interrupted ...").
+  const std::atomic<bool>* interrupt = nullptr;
+  /// Called about once a second while an engine searches (`--progress`).
+  mc::ProgressSink progress;
 };
 
 /// Builds the mission's model and checks every property. A model that cannot be built gives its
@@ -33,6 +38,9 @@ logic::Result<mc::McResult> verify_mission(const bt::LoadedMission& mission,
                                            const bt::PropertySet& properties,
                                            const std::string& mission_file,
                                            const VerifyOptions& options);
+
+/// One progress line: "explicit pass 2: 120000 states, 3400000 transitions, depth 14, 3.1 s".
+std::string progress_text(const mc::Progress& progress);
 
 /// Violated if any property is, else unknown if any is, else holds.
 Outcome outcome_of(const mc::McResult& result);

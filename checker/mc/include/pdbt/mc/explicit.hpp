@@ -22,6 +22,8 @@ struct ExplicitOptions {
   bool split_passes = true;
   /// Shared by every pass; checked per state and inside a state's successor enumeration.
   Deadline deadline;
+  /// Called about once a second during the search (none when empty).
+  ProgressSink progress;
 };
 
 /// Runs the search and returns a result per property (McSpec::properties order) with traces.

@@ -1,8 +1,10 @@
 #pragma once
 // Verdicts and counterexamples of the model-checking engines (docs/verification.md, "Results").
 // Every engine (explicit, bmc, kind) reports in these terms so that the CLI prints one format.
+#include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,10 +15,13 @@ namespace pdbt::mc {
 
 /// A wall-clock limit shared by every pass and property of one verification (none by default).
 /// A search that meets it stops and reports `unknown` with the reason timed_out(), never a
-/// verdict.
+/// verdict. An `interrupt` flag (set by the program on SIGINT) stops the work the same way.
 struct Deadline {
   std::optional<std::chrono::steady_clock::time_point> at;
-  double seconds = 0;  // the limit as given, for messages
+  double seconds = 0;                            // the limit as given, for messages
+  const std::atomic<bool>* interrupt = nullptr;  // true: stop now (outlives the verification)
+
+  bool interrupted() const { return interrupt && interrupt->load(std::memory_order_relaxed); }
 
   /// `seconds` from now; 0 or less: none.
   static Deadline after(double seconds) {
@@ -29,23 +34,37 @@ struct Deadline {
     }
     return d;
   }
-  bool passed() const { return at && std::chrono::steady_clock::now() >= *at; }
+  bool passed() const { return interrupted() || (at && std::chrono::steady_clock::now() >= *at); }
   /// Milliseconds left (at least 1 while not passed); -1 without a deadline.
   std::int64_t remaining_ms() const {
+    if (interrupted()) return 0;
     if (!at) return -1;
     auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
                     *at - std::chrono::steady_clock::now())
                     .count();
     return left > 0 ? left : 0;
   }
-  /// "timed out after S s at depth D".
+  /// "timed out after S s at depth D" ("interrupted at depth D" after an interrupt).
   std::string timed_out(int depth) const {
+    if (interrupted()) return "interrupted at depth " + std::to_string(depth);
     std::string s = std::to_string(seconds);
     s.erase(s.find_last_not_of('0') + 1);
     if (!s.empty() && s.back() == '.') s.pop_back();
     return "timed out after " + s + " s at depth " + std::to_string(depth);
   }
 };
+
+/// How far a search has come, for progress lines (`--progress`). Engines report about once a
+/// second while they work, from the thread that runs them.
+struct Progress {
+  const char* engine = "";        // "explicit", "bmc", "kind"
+  std::uint64_t states = 0;       // explicit: states stored in the current pass
+  std::uint64_t transitions = 0;  // explicit: in the current pass
+  int depth = 0;                  // ticks explored (explicit) or unrolled (bmc, kind)
+  int pass = 0, passes = 0;       // explicit: the pass being searched (1-based), of how many
+  double seconds = 0;             // since the engine (explicit: the pass) started
+};
+using ProgressSink = std::function<void(const Progress&)>;
 
 enum class Verdict : std::uint8_t { Holds, Violated, Unknown };
 const char* to_string(Verdict verdict);  // "holds", "violated", "unknown"

@@ -37,6 +37,8 @@ struct SymbolicOptions {
   /// When set, bounds the whole call too (whichever comes first): Z3's timeout is what is
   /// left of it, and the unrolling stops between depths once it has passed.
   Deadline deadline;
+  /// Called after each depth that took the engine past another second (none when empty).
+  ProgressSink progress;
 };
 
 /// Returns a result per property (McSpec::properties order). McStats::engine is "bmc" or
