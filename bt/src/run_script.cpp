@@ -260,7 +260,7 @@ logic::Result<std::shared_ptr<const RunScript>> load_run_script_file(const std::
   return load_run_script(*text, path, mission);
 }
 
-Trace run_mission(const LoadedMission& mission, const RunScript& script) {
+void run_mission(const LoadedMission& mission, const RunScript& script, const TickSink& sink) {
   const Tree& tree = mission.tree;
   const auto& policies = mission.policies;
   logic::Evaluator evaluator(policies);
@@ -294,7 +294,9 @@ Trace run_mission(const LoadedMission& mission, const RunScript& script) {
     logic::Evaluation evaluation = evaluator.evaluate(facts);
     TickInput input{&facts, &evaluation.status, &oracle};
     executor.tick(state, input, result);
-    recorder.record(tick, facts, evaluation, result, state);
+    TraceTick recorded = std::move(recorder.record(tick, facts, evaluation, result, state));
+    recorder.trace().ticks.clear();
+    sink(recorder.trace(), recorded);
     facts = result.next_facts;
     if (!result.ok()) break;
     if (is_completed(result.root)) {
@@ -302,7 +304,15 @@ Trace run_mission(const LoadedMission& mission, const RunScript& script) {
       executor.halt_all(state);
     }
   }
-  return std::move(recorder.trace());
+}
+
+Trace run_mission(const LoadedMission& mission, const RunScript& script) {
+  Trace trace;
+  run_mission(mission, script, [&trace](const Trace& header, const TraceTick& tick) {
+    if (trace.ticks.empty()) trace = header;
+    trace.ticks.push_back(tick);
+  });
+  return trace;
 }
 
 }  // namespace pdbt::bt

@@ -4,6 +4,7 @@
 #include <climits>
 
 #include "pdbt/bt/diagnostic_codes.hpp"
+#include "pdbt/bt/trace_stream.hpp"
 #include "pdbt/logic/input_file.hpp"
 #include "pdbt/logic/json_document.hpp"
 
@@ -28,7 +29,9 @@ json actions_json(const std::vector<TraceAction>& actions, bool with_status) {
   return out;
 }
 
-json tick_json(const TraceTick& t) {
+}  // namespace
+
+json to_json(const TraceTick& t) {
   json nodes = json::array();
   for (const auto& n : t.nodes)
     nodes.push_back({{"id", n.id}, {"path", n.path}, {"status", to_string(n.status)}});
@@ -53,6 +56,8 @@ json tick_json(const TraceTick& t) {
   if (!t.extra.is_null()) out["extra"] = t.extra;
   return out;
 }
+
+namespace {
 
 // Node ids index the node table; -1 (absent) means none. Anything else is an error, so that an
 // id of 2^40 is never read as a small one.
@@ -169,7 +174,7 @@ json to_json(const Trace& trace) {
     nodes.push_back(n);
   }
   json ticks = json::array();
-  for (const auto& t : trace.ticks) ticks.push_back(tick_json(t));
+  for (const auto& t : trace.ticks) ticks.push_back(to_json(t));
   json out = {{"format", "pdbt-trace"},   {"version", 1},   {"source", trace.source},
               {"mission", trace.mission}, {"nodes", nodes}, {"ticks", ticks}};
   out["result"] = {{"root", trace.ticks.empty() ? "IDLE" : to_string(trace.ticks.back().root)},

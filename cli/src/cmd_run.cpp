@@ -5,12 +5,14 @@
 #include <CLI/CLI.hpp>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include "command.hpp"
 #include "path_options.hpp"
 #include "pdbt/bt/mission.hpp"
 #include "pdbt/bt/run_script.hpp"
 #include "pdbt/bt/trace.hpp"
+#include "pdbt/bt/trace_stream.hpp"
 #include "pdbt/mission/mission_file.hpp"
 
 namespace pdbt::cli {
@@ -64,6 +66,7 @@ void print_tick(const bt::TraceTick& t, const bt::Tree& tree, const std::string&
   if (!t.error.empty()) std::cout << "  error: " << t.error << "\n";
 }
 
+// Prints (and writes) each tick as it is run, so that memory does not grow with the run.
 int run(const RunArgs& args) {
   auto mission = pdbt::mission::load_mission(args.mission);
   print(mission.diagnostics);
@@ -71,23 +74,41 @@ int run(const RunArgs& args) {
   auto script = bt::load_run_script_file(args.script, *mission.value);
   print(script.diagnostics);
   if (!script.ok()) return kExitInput;
-  bt::Trace trace = bt::run_mission(*mission.value, **script.value);
+  std::ofstream trace_file;
+  std::optional<bt::TraceStreamWriter> to_file, to_stdout;
   if (!args.trace_out.empty()) {
-    std::ofstream out(args.trace_out);
-    if (!out) {
+    trace_file.open(args.trace_out, std::ios::binary);
+    if (!trace_file) {
       std::cerr << args.trace_out << ": error: cannot write the trace\n";
       return kExitInput;
     }
-    out << bt::to_json(trace).dump(2) << "\n";
+    to_file.emplace(trace_file);
   }
-  if (args.format == "json") {
-    std::cout << bt::to_json(trace).dump(2) << "\n";
+  if (args.format == "json") to_stdout.emplace(std::cout);
+  bt::Trace header;
+  bt::TraceTick last;
+  bt::run_mission(*mission.value, **script.value,
+                  [&](const bt::Trace& trace, const bt::TraceTick& tick) {
+                    if (to_file) to_file->tick(trace, tick);
+                    if (to_stdout) {
+                      to_stdout->tick(trace, tick);
+                    } else {
+                      print_tick(tick, mission.value->tree, args.nodes);
+                    }
+                    if (tick.tick == 1) header = trace;
+                    last = tick;
+                  });
+  if (to_file) to_file->finish(header);
+  if (to_stdout) {
+    to_stdout->finish(header);
   } else {
-    for (const auto& t : trace.ticks) print_tick(t, mission.value->tree, args.nodes);
-    const auto& last = trace.ticks.back();
     std::cout << "run ended at tick " << last.tick << ": root " << bt::to_string(last.root) << "\n";
   }
-  return !trace.ticks.empty() && !trace.ticks.back().error.empty() ? kExitFindings : kExitOk;
+  if (trace_file.is_open() && !trace_file.flush()) {
+    std::cerr << args.trace_out << ": error: cannot write the trace\n";
+    return kExitInput;
+  }
+  return !last.error.empty() ? kExitFindings : kExitOk;
 }
 
 const CommandRegistration registration{

@@ -7,6 +7,7 @@
 
 #include "pdbt/bt/run_script.hpp"
 #include "pdbt/bt/trace.hpp"
+#include "pdbt/bt/trace_stream.hpp"
 #include "pdbt/bt/trace_text.hpp"
 
 namespace pdbt::bt {
@@ -72,6 +73,43 @@ TEST(Trace, WriterAndReaderRoundTrip) {
   auto back = read_trace(text, "t.json");
   ASSERT_TRUE(back.ok());
   EXPECT_EQ(to_json(*back.value).dump(), text);
+}
+
+// `pdbt run` streams its trace; the document must be the one to_json gives, byte for byte
+// apart from the order of its keys.
+TEST(TraceStream, WritesTheSameDocumentAsToJson) {
+  Trace t = run_script_file("boobytrap.json");
+  t.extra = {{"seed", 7}};
+  std::ostringstream streamed;
+  TraceStreamWriter writer(streamed);
+  for (const auto& tick : t.ticks) writer.tick(t, tick);
+  writer.finish(t, t.extra);
+  EXPECT_EQ(nlohmann::json::parse(streamed.str()), to_json(t));
+  auto back = read_trace(streamed.str(), "streamed.json");
+  ASSERT_TRUE(back.ok());
+  EXPECT_EQ(to_json(*back.value), to_json(t));
+}
+
+TEST(TraceStream, ATraceWithoutTicksIsStillADocument) {
+  Trace t = run_script_file("boobytrap.json");
+  t.ticks.clear();
+  std::ostringstream streamed;
+  TraceStreamWriter(streamed).finish(t);
+  EXPECT_EQ(nlohmann::json::parse(streamed.str()), to_json(t));
+}
+
+TEST(ScriptedRun, TheStreamedRunGivesEveryTickOnceInOrder) {
+  auto script = load_run_script_file(kHouse + "scripts/boobytrap.json", house());
+  ASSERT_TRUE(script.ok());
+  Trace collected = run_mission(house(), **script.value);
+  std::vector<int> ticks;
+  run_mission(house(), **script.value, [&](const Trace& header, const TraceTick& tick) {
+    EXPECT_TRUE(header.ticks.empty()) << "the sink owns no earlier tick";
+    EXPECT_EQ(header.nodes.size(), collected.nodes.size());
+    ticks.push_back(tick.tick);
+  });
+  ASSERT_EQ(ticks.size(), collected.ticks.size());
+  for (std::size_t i = 0; i < ticks.size(); ++i) EXPECT_EQ(ticks[i], static_cast<int>(i) + 1);
 }
 
 TEST(Trace, ReaderRejectsOtherFilesWithALocation) {

@@ -10,6 +10,7 @@
 // specific wins. A leaf the script does not name returns `default_outcome` when its binding
 // allows it, else the first of SUCCESS, RUNNING, FAILURE it allows. Facts are closed under the
 // ontology's implications (Weapon -> DangerousObject) before the policies are evaluated.
+#include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -30,8 +31,16 @@ logic::Result<std::shared_ptr<const RunScript>> load_run_script(std::string_view
 logic::Result<std::shared_ptr<const RunScript>> load_run_script_file(const std::string& path,
                                                                      const LoadedMission& mission);
 
+/// Receives each tick as soon as it has run, with the trace's header (source, mission, node
+/// table; its `ticks` stay empty). The tick is gone after the call.
+using TickSink = std::function<void(const Trace& header, const TraceTick& tick)>;
+
 /// Runs the mission under the script until the root returns SUCCESS or FAILURE (the mission's
-/// `repeat` restarts the tree instead) or max_ticks. Deterministic.
+/// `repeat` restarts the tree instead) or max_ticks. Deterministic. Keeps no tick: memory does
+/// not grow with the run.
+void run_mission(const LoadedMission& mission, const RunScript& script, const TickSink& sink);
+
+/// The same run, collected into one trace.
 Trace run_mission(const LoadedMission& mission, const RunScript& script);
 
 /// Sets every atom implied by a true atom through the ontology's axioms (Sub -> Super, C.a -> C).
