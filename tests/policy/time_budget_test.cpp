@@ -132,10 +132,8 @@ TEST(Findings, EqualPoliciesAtDifferentLevelsAreNotTwins) {
   EXPECT_TRUE(p_redundant);
 }
 
-// Disabled: on these 1,500-policy sets the diff's concrete re-check of its first difference runs
-// for minutes after the 200 ms deadline (the re-check does not look at the deadline), so the test
-// does not end. Known gap of the diff's time budget; re-enable once the re-check is bounded.
-TEST(DiffTimeout, DISABLED_IsUnknownWhateverWasFoundBeforeTheDeadline) {
+// On these 1,500-policy sets the diff once ran for minutes past a 200 ms deadline.
+TEST(DiffTimeout, IsUnknownWhateverWasFoundBeforeTheDeadline) {
   logic::PolicySet old_set = parse(many_conflicts(1500));
   logic::PolicySet new_set = parse(many_findings(1500));
   auto start = std::chrono::steady_clock::now();

@@ -284,6 +284,8 @@ class DiffRun {
       if (implicant.answer == Answer::Sat) {
         return fail("the forced literals of a difference on '" + action.name + "' do not imply it");
       }
+      // Building and re-checking a difference evaluates both whole sets: not past the deadline.
+      if (solver_.expired()) return timeout();
       Difference d = make_difference(action, kStatuses[s], kStatuses[t], implicant, example);
       if (std::string why = recheck(action, d, implicant, example); !why.empty()) return fail(why);
       result_.differences.push_back(std::move(d));
