@@ -5,6 +5,7 @@
 #include <memory>
 #include <mutex>
 #include <thread>
+#include <vector>
 
 #include "pdbt/mc/explicit.hpp"
 #include "pdbt/mc/symbolic.hpp"
@@ -80,6 +81,8 @@ class Engine {
   }
 
   McResult run();
+  /// A query was stopped by the time budget or an interrupt.
+  bool stopped_early() const { return timed_out_; }
 
  private:
   // The answer of one query within the remaining time budget.
@@ -380,12 +383,26 @@ McResult Engine::run() {
   return result_;
 }
 
+// Z3 4.8.12 can take minutes to destroy a context whose queries were stopped by a timeout or
+// an interrupt (the house search's k-induction stopped after 10 s: more than 5 min in
+// Z3_del_context at 341 MB). Such an engine is kept, unreachable but not freed, until the process
+// ends, when the operating system reclaims it at once; a verdict is never delayed by it. The list
+// itself is never destroyed, or exit would pay the same cost.
+void retire(std::unique_ptr<Engine> engine) {
+  static std::mutex mutex;
+  static auto* kept = new std::vector<std::unique_ptr<Engine>>();
+  std::lock_guard<std::mutex> lock(mutex);
+  kept->push_back(std::move(engine));
+}
+
 }  // namespace
 
 McResult verify_symbolic(const McModel& model, const SymbolicOptions& options) {
   try {
-    Engine engine(model, options);
-    return engine.run();
+    auto engine = std::make_unique<Engine>(model, options);
+    McResult result = engine->run();
+    if (engine->stopped_early()) retire(std::move(engine));
+    return result;
   } catch (const z3::exception& e) {
     McResult result;
     result.stats.engine = to_string(options.engine);
