@@ -24,3 +24,10 @@ endif()
 add_test(NAME Repo.ReadmeFolderMapMatchesTree
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_folders.cmake)
+
+# The README's main command, then the test command's repository checks, in that order.
+add_test(NAME Repo.ReadmeCommandsPassInOrder
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DPDBT=$<TARGET_FILE:pdbt>
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/readme_copy
+                 -DSCRIPTS=${CMAKE_CURRENT_SOURCE_DIR} -P
+                 ${CMAKE_CURRENT_SOURCE_DIR}/readme_commands.cmake)
