@@ -5,6 +5,7 @@
 
 #include "executor_context.hpp"
 #include "pdbt/bt/parallel_threshold.hpp"
+#include "pdbt/bt/switch_match.hpp"
 
 namespace pdbt::bt::detail {
 namespace {
@@ -15,10 +16,12 @@ int count(const Context& c, int n) {
 
 // Every kind below resumes at pc 1 (or 2) after the child it called returned.
 
-// SequenceNode (asynch_ = false), SequenceWithMemory and FallbackNode: they tick children
-// in order from the current one; `proceed` (SUCCESS for sequences, FAILURE for the fallback)
-// moves to the next child, the other completed status ends the node.
-Step ordered(Context& c, Frame& f, Status proceed, bool memory) {
+// SequenceNode, FallbackNode (with asynch_: AsyncSequence, AsyncFallback) and
+// SequenceWithMemory: they tick children in order from the current one; `proceed` (SUCCESS for
+// sequences, FAILURE for fallbacks) moves to the next child, the other completed status ends
+// the node. The async kinds and SequenceWithMemory yield after a child that completed within
+// this tick.
+Step ordered(Context& c, Frame& f, Status proceed, bool memory, bool async = false) {
   const int n = f.node;
   std::int32_t* m = c.mem(n);  // [0] current child, [1] skipped children
   const int size = c.node(n).child_count;
@@ -43,8 +46,7 @@ Step ordered(Context& c, Frame& f, Status proceed, bool memory) {
     ++m[0];
     if (s == Status::Skipped) {
       ++m[1];
-    } else if (memory && c.yields() && f.before == Status::Idle && m[0] < size) {
-      // v4 SequenceWithMemory yields after a child that completed within this tick.
+    } else if ((memory || async) && c.yields() && f.before == Status::Idle && m[0] < size) {
       return done(Status::Running);
     }
     if (c.aborted()) return done(Status::Failure);
@@ -380,7 +382,110 @@ Step round_robin(Context& c, Frame& f) {
   return done(f.skipped == size ? Status::Skipped : Status::Failure);
 }
 
+// SwitchNode<N>: the index of the first case the variable matches, N (the default) if none.
+int switch_match(Context& c, int n) {
+  const Node& nd = c.node(n);
+  const SwitchPorts& ports = c.tree->switches[static_cast<std::size_t>(nd.params[1])];
+  const int cases = nd.params[0];
+  const SwitchOperand& var = ports.variable;
+  if (var.kind == SwitchOperand::Absent) return cases;
+  const std::int32_t* bb = c.blackboard();
+  for (int i = 0; i < cases; ++i) {
+    const SwitchOperand& k = ports.cases[static_cast<std::size_t>(i)];
+    bool match = false;
+    if (k.kind == SwitchOperand::Absent) continue;
+    if (var.kind == SwitchOperand::Literal && k.kind == SwitchOperand::Literal) {
+      match = switch_texts_match(*c.tree, var.text, k.text);
+    } else if (var.kind == SwitchOperand::Literal) {
+      match = switch_value_matches_text(*c.tree, bb[k.slot], var.text);
+    } else if (k.kind == SwitchOperand::Literal) {
+      match = switch_value_matches_text(*c.tree, bb[var.slot], k.text);
+    } else {
+      match = switch_values_match(*c.tree, bb[var.slot], bb[k.slot]);
+    }
+    if (match) return i;
+  }
+  return cases;
+}
+
+// SwitchNode<N>: halts the child that was running when another case matches now.
+Step switch_node(Context& c, Frame& f) {
+  const int n = f.node;
+  std::int32_t* m = c.mem(n);  // [0] the running child + 1, 0: none
+  if (f.pc == 0) {
+    if (count(c, n) != c.node(n).params[0] + 1)
+      return done(c.fail(n, "Switch: wrong number of children, must be num_cases + default"));
+    f.i = switch_match(c, n);
+    if (m[0] != 0 && m[0] - 1 != f.i) c.reset(c.child(n, m[0] - 1));
+    return c.call(f, c.child(n, f.i), 1);
+  }
+  const Status s = c.child_status;
+  if (s == Status::Skipped) {
+    m[0] = 0;
+  } else if (s == Status::Running) {
+    m[0] = f.i + 1;
+  } else {
+    c.reset_children(n);
+    m[0] = 0;
+  }
+  return done(s);  // IDLE included: BT.CPP's parent throws
+}
+
+// TryCatchNode: children 0..N-2 as a sequence; when one fails, the last (catch) child runs
+// until it completes, and the node returns FAILURE. pc 1: a try child returned; pc 2: the
+// catch child returned.
+Step try_catch(Context& c, Frame& f) {
+  const int n = f.node;
+  std::int32_t* m = c.mem(n);  // [0] current try child, [1] skipped, [2] in the catch child
+  const int size = count(c, n);
+  const int tries = size - 1;
+  if (f.pc == 0) {
+    if (size < 2) return done(c.fail(n, "TryCatch requires at least 2 children"));
+    if (!is_active(f.prev)) {
+      m[1] = 0;
+      m[2] = 0;
+    }
+    c.set_status(n, Status::Running);
+    if (m[2]) return c.call(f, c.child(n, tries), 2);
+  } else if (f.pc == 1) {
+    const Status s = c.child_status;
+    if (s == Status::Running) return done(Status::Running);
+    if (s == Status::Idle) return done(c.fail(c.child(n, m[0]), "a child returned IDLE"));
+    if (s == Status::Failure) {
+      c.reset_children(n);
+      m[0] = 0;
+      m[2] = 1;
+      return c.call(f, c.child(n, tries), 2);
+    }
+    ++m[0];
+    if (s == Status::Skipped) ++m[1];
+  } else {
+    if (c.child_status == Status::Running) return done(Status::Running);
+    c.reset_children(n);  // the catch child completed (or was skipped): FAILURE
+    m[0] = 0;
+    m[2] = 0;
+    return done(Status::Failure);
+  }
+  if (m[0] < tries) return c.call(f, c.child(n, m[0]), 1);
+  const bool all_skipped = m[1] == tries;
+  c.reset_children(n);
+  m[0] = 0;
+  m[1] = 0;
+  return done(all_skipped ? Status::Skipped : Status::Success);
+}
+
 }  // namespace
+
+void catch_while_halting(Context& c, int n) {
+  const Node& nd = c.node(n);
+  const std::int32_t* m = c.mem(n);
+  if (nd.kind != NodeKind::TryCatch || !nd.params[0] || m[2] || !is_active(c.status(n)) ||
+      nd.child_count < 2)
+    return;
+  for (int i = 0; i + 1 < nd.child_count; ++i) c.reset(c.child(n, i));
+  const int catcher = c.child(n, nd.child_count - 1);
+  if (c.tick_while_halting(catcher) == Status::Running) c.reset(catcher);
+}
 
 Step tick_control(Context& c, Frame& f) {
   switch (c.node(f.node).kind) {
@@ -408,6 +513,18 @@ Step tick_control(Context& c, Frame& f) {
       return recovery(c, f);
     case NodeKind::RoundRobin:
       return round_robin(c, f);
+    case NodeKind::AsyncSequence:
+      return ordered(c, f, Status::Success, false, true);
+    case NodeKind::AsyncFallback:
+      return ordered(c, f, Status::Failure, false, true);
+    case NodeKind::Switch2:
+    case NodeKind::Switch3:
+    case NodeKind::Switch4:
+    case NodeKind::Switch5:
+    case NodeKind::Switch6:
+      return switch_node(c, f);
+    case NodeKind::TryCatch:
+      return try_catch(c, f);
     case NodeKind::Inverter:
     case NodeKind::ForceSuccess:
     case NodeKind::ForceFailure:

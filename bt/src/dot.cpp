@@ -24,6 +24,18 @@ const char* symbol(NodeKind kind) {
       return "⇉";
     case NodeKind::PipelineSequence:
       return "→|";
+    case NodeKind::AsyncSequence:
+      return "→~";
+    case NodeKind::AsyncFallback:
+      return "?~";
+    case NodeKind::Switch2:
+    case NodeKind::Switch3:
+    case NodeKind::Switch4:
+    case NodeKind::Switch5:
+    case NodeKind::Switch6:
+      return "≡";
+    case NodeKind::TryCatch:
+      return "↯";
     case NodeKind::IfThenElse:
     case NodeKind::WhileDoElse:
     case NodeKind::RecoveryNode:

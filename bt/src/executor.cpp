@@ -170,11 +170,33 @@ void Context::advance() {
 
 void Context::halt_node(int n) {
   const Node& nd = node(n);
+  catch_while_halting(*this, n);
   if (status(n) == Status::Running && nd.is_leaf()) out->halted.push_back(n);
   reset_children(n);
   halt_memory(*this, n);
   set_status(n, Status::Idle);
   if (nd.post[kOnHalted] >= 0) run(nd.post[kOnHalted]);
+}
+
+Status Context::tick_while_halting(int n) {
+  std::vector<Frame> frames{Frame{n}};
+  std::vector<Frame>* outer = stack_;
+  const Status outer_child = child_status;
+  const bool outer_asks = asks_;
+  stack_ = &frames;
+  asks_ = in->oracle != nullptr;
+  for (advance(); asking_; advance()) {
+    if (question_.gate) {
+      answer_gate(in->oracle->gate_open(question_.node));
+    } else {
+      answer_leaf(in->oracle->leaf_outcome(question_.node, question_.allowed));
+    }
+  }
+  const Status s = child_status;
+  stack_ = outer;
+  child_status = outer_child;
+  asks_ = outer_asks;
+  return s;
 }
 
 void begin_tick(const Tree& t, int action_count, const TickInput& input, TickResult& out) {
@@ -249,9 +271,13 @@ void Executor::halt_all(TreeState& state) const {
   TickResult scratch;
   scratch.returned.assign(tree_->nodes.size(), Status::Idle);
   TickInput none;
-  std::vector<detail::Frame> frames;  // halting asks nothing: no frame is pushed
+  std::vector<detail::Frame> frames;        // halting asks nothing: no frame is pushed
+  std::vector<detail::PendingVar> pending;  // a catch child ticked while halting may succeed
   detail::Context c(*tree_, state, none, scratch, frames);
+  c.pending = &pending;
   c.reset(0);
+  std::int32_t* bb = c.blackboard();
+  for (const auto& p : pending) bb[p.slot] = p.value;
 }
 
 }  // namespace pdbt::bt

@@ -99,6 +99,9 @@ class Context {
 
   /// TreeNode::haltNode: halt() of the kind, then the _onHalted script.
   void halt_node(int n);
+  /// Ticks node `n` to its return from inside a halt (TryCatch's catch_on_halt), asking the
+  /// input's oracle directly: a halt runs within a kind's tick() and cannot stop at a question.
+  Status tick_while_halting(int n);
   /// ControlNode::haltChild / DecoratorNode::resetChild: halt if RUNNING, then IDLE.
   void reset(int n) {
     if (status(n) == Status::Running) halt_node(n);
@@ -159,5 +162,8 @@ Step tick_decorator(Context& c, Frame& f);
 Step tick_leaf(Context& c, Frame& f);
 /// Kind-specific memory reset of halt() (children are reset by the caller).
 void halt_memory(Context& c, int n);
+/// TryCatch::halt with catch_on_halt: halts the try children and ticks the catch child once
+/// (halting it if it is RUNNING), when the node was in its try children. No-op otherwise.
+void catch_while_halting(Context& c, int n);
 
 }  // namespace pdbt::bt::detail

@@ -117,6 +117,14 @@ Step tick_leaf(Context& c, Frame& f) {
     case NodeKind::SingleTrigger:
     case NodeKind::Action:
     case NodeKind::Condition:
+    case NodeKind::AsyncSequence:
+    case NodeKind::AsyncFallback:
+    case NodeKind::Switch2:
+    case NodeKind::Switch3:
+    case NodeKind::Switch4:
+    case NodeKind::Switch5:
+    case NodeKind::Switch6:
+    case NodeKind::TryCatch:
     case NodeKind::OpaqueControl:
       break;
   }

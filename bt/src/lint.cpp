@@ -120,7 +120,9 @@ class Linter {
       case NodeKind::Repeat:
       case NodeKind::RetryUntilSuccessful:
       case NodeKind::SequenceWithMemory:
-        // BTCPP_format 4 loops and memory sequences yield RUNNING between cycles.
+      case NodeKind::AsyncSequence:
+      case NodeKind::AsyncFallback:
+        // BTCPP_format 4 loops, memory and async sequences yield RUNNING between children.
         c = kids;
         c.run |= tree_.format >= 4;
         break;
@@ -153,6 +155,12 @@ class Linter {
       case NodeKind::SubTree:
       case NodeKind::GoalUpdater:
       case NodeKind::SingleTrigger:
+      case NodeKind::Switch2:
+      case NodeKind::Switch3:
+      case NodeKind::Switch4:
+      case NodeKind::Switch5:
+      case NodeKind::Switch6:
+      case NodeKind::TryCatch:  // FAILURE only after a try child failed
         // Whatever the children give.
         c = kids;
         break;

@@ -19,6 +19,15 @@ constexpr std::array kKinds = {
     KindInfo{NodeKind::ParallelAll, "ParallelAll", C::Control, 1, kMany},
     KindInfo{NodeKind::IfThenElse, "IfThenElse", C::Control, 2, 3},
     KindInfo{NodeKind::WhileDoElse, "WhileDoElse", C::Control, 2, 3},
+    KindInfo{NodeKind::AsyncSequence, "AsyncSequence", C::Control, 1, kMany},
+    KindInfo{NodeKind::AsyncFallback, "AsyncFallback", C::Control, 1, kMany},
+    // BT.CPP loads any number of children and throws on the first tick unless there are N + 1.
+    KindInfo{NodeKind::Switch2, "Switch2", C::Control, 1, kMany},
+    KindInfo{NodeKind::Switch3, "Switch3", C::Control, 1, kMany},
+    KindInfo{NodeKind::Switch4, "Switch4", C::Control, 1, kMany},
+    KindInfo{NodeKind::Switch5, "Switch5", C::Control, 1, kMany},
+    KindInfo{NodeKind::Switch6, "Switch6", C::Control, 1, kMany},
+    KindInfo{NodeKind::TryCatch, "TryCatch", C::Control, 1, kMany},  // fewer than 2: tick throws
     KindInfo{NodeKind::PipelineSequence, "PipelineSequence", C::Control, 1, kMany},
     KindInfo{NodeKind::RecoveryNode, "RecoveryNode", C::Control, 2, 2},
     KindInfo{NodeKind::RoundRobin, "RoundRobin", C::Control, 1, kMany},
@@ -74,6 +83,14 @@ bool is_builtin(NodeKind kind) {
     case NodeKind::ParallelAll:
     case NodeKind::IfThenElse:
     case NodeKind::WhileDoElse:
+    case NodeKind::AsyncSequence:
+    case NodeKind::AsyncFallback:
+    case NodeKind::Switch2:
+    case NodeKind::Switch3:
+    case NodeKind::Switch4:
+    case NodeKind::Switch5:
+    case NodeKind::Switch6:
+    case NodeKind::TryCatch:
     case NodeKind::PipelineSequence:
     case NodeKind::RecoveryNode:
     case NodeKind::RoundRobin:
@@ -154,6 +171,14 @@ bool halt_clears_memory(NodeKind kind) {
     case NodeKind::Sequence:
     case NodeKind::Fallback:
     case NodeKind::IfThenElse:
+    case NodeKind::AsyncSequence:
+    case NodeKind::AsyncFallback:
+    case NodeKind::Switch2:
+    case NodeKind::Switch3:
+    case NodeKind::Switch4:
+    case NodeKind::Switch5:
+    case NodeKind::Switch6:
+    case NodeKind::TryCatch:
     case NodeKind::PipelineSequence:
     case NodeKind::RecoveryNode:
     case NodeKind::RoundRobin:
@@ -263,10 +288,27 @@ bool is_nav2_gated(NodeKind kind) {
     case NodeKind::Sleep:
     case NodeKind::Action:
     case NodeKind::Condition:
+    case NodeKind::AsyncSequence:
+    case NodeKind::AsyncFallback:
+    case NodeKind::Switch2:
+    case NodeKind::Switch3:
+    case NodeKind::Switch4:
+    case NodeKind::Switch5:
+    case NodeKind::Switch6:
+    case NodeKind::TryCatch:
     case NodeKind::OpaqueControl:
       break;
   }
   return false;
+}
+
+int switch_cases(NodeKind kind) {
+  constexpr std::array kSwitches = {NodeKind::Switch2, NodeKind::Switch3, NodeKind::Switch4,
+                                    NodeKind::Switch5, NodeKind::Switch6};
+  for (std::size_t i = 0; i < kSwitches.size(); ++i) {
+    if (kind == kSwitches[i]) return static_cast<int>(i) + 2;
+  }
+  return 0;
 }
 
 bool has_script_param(NodeKind kind) {
@@ -311,6 +353,14 @@ bool has_script_param(NodeKind kind) {
     case NodeKind::Sleep:
     case NodeKind::Action:
     case NodeKind::Condition:
+    case NodeKind::AsyncSequence:
+    case NodeKind::AsyncFallback:
+    case NodeKind::Switch2:
+    case NodeKind::Switch3:
+    case NodeKind::Switch4:
+    case NodeKind::Switch5:
+    case NodeKind::Switch6:
+    case NodeKind::TryCatch:
     case NodeKind::OpaqueControl:
       return false;
   }

@@ -120,6 +120,31 @@ struct ParamReader {
     node.params[1] = v->is_key ? v->slot : b.literal_value(v->value);
     node.params[2] |= (a->is_key ? 1 << 8 : 0) | (v->is_key ? 1 << 9 : 0);
   }
+  SwitchOperand switch_operand(const char* name) {
+    SwitchOperand out;
+    const Port* p = find({name});
+    if (!p) return out;
+    if (p->is_key) {
+      out.kind = SwitchOperand::Slot;
+      out.slot = p->slot;
+    } else {
+      out.kind = SwitchOperand::Literal;
+      out.text = p->value;
+    }
+    return out;
+  }
+  // Switch2..6: params[0] the number of cases, params[1] the index of its ports in
+  // Tree::switches. A missing port is kept absent: BT.CPP then takes the default / skips it.
+  void switch_ports() {
+    const int cases = switch_cases(node.kind);
+    SwitchPorts ports;
+    ports.variable = switch_operand("variable");
+    for (int i = 1; i <= cases; ++i)
+      ports.cases.push_back(switch_operand(("case_" + std::to_string(i)).c_str()));
+    node.params[0] = cases;
+    node.params[1] = static_cast<std::int32_t>(b.tree_->switches.size());
+    b.tree_->switches.push_back(std::move(ports));
+  }
   void set_blackboard() {
     const Port* key = find({"output_key"});
     const Port* value = find({"value"});
@@ -185,6 +210,18 @@ void parse_params(Builder& b, Scope& scope, Node& node) {
     case NodeKind::BlackboardCheck:
       r.blackboard_check();
       break;
+    case NodeKind::Switch2:
+    case NodeKind::Switch3:
+    case NodeKind::Switch4:
+    case NodeKind::Switch5:
+    case NodeKind::Switch6:
+      r.switch_ports();
+      break;
+    case NodeKind::TryCatch:
+      r.boolean("catch_on_halt", 0, false);
+      break;
+    case NodeKind::AsyncSequence:
+    case NodeKind::AsyncFallback:
     case NodeKind::Sequence:
     case NodeKind::SequenceWithMemory:
     case NodeKind::ReactiveSequence:
@@ -220,7 +257,17 @@ int memory_words(NodeKind kind, int child_count) {
     case NodeKind::Sequence:
     case NodeKind::SequenceWithMemory:
     case NodeKind::Fallback:
+    case NodeKind::AsyncSequence:
+    case NodeKind::AsyncFallback:
       return 2;  // current child, skipped count
+    case NodeKind::Switch2:
+    case NodeKind::Switch3:
+    case NodeKind::Switch4:
+    case NodeKind::Switch5:
+    case NodeKind::Switch6:
+      return 1;  // the running child + 1, 0: none
+    case NodeKind::TryCatch:
+      return 3;  // current child, skipped count, in the catch child
     case NodeKind::Parallel:
       return 2 + child_count;  // successes, failures, completed flags
     case NodeKind::ParallelAll:
@@ -285,7 +332,17 @@ std::vector<std::int64_t> memory_maxima(const Node& n) {
     case NodeKind::Sequence:
     case NodeKind::SequenceWithMemory:
     case NodeKind::Fallback:
+    case NodeKind::AsyncSequence:
+    case NodeKind::AsyncFallback:
       return {size, size};
+    case NodeKind::Switch2:
+    case NodeKind::Switch3:
+    case NodeKind::Switch4:
+    case NodeKind::Switch5:
+    case NodeKind::Switch6:
+      return {size};
+    case NodeKind::TryCatch:
+      return {size, size, 1};
     case NodeKind::Parallel: {
       std::vector<std::int64_t> m{size, size};
       m.resize(static_cast<std::size_t>(2 + size), 1);

@@ -2,6 +2,7 @@
 // The tick machine stops at each question; every answer but the last continues on a copy of
 // the machine, the last on the machine itself. The prefix of a tick is thus run once, not once
 // per answer sequence (a tick that can stop at any of k leaves costs O(k), not O(k^2)).
+#include <algorithm>
 #include <deque>
 
 #include "executor_context.hpp"
@@ -120,6 +121,75 @@ class Enumeration {
   std::size_t count_ = 0;
 };
 
+// Answers from a recorded sequence, then the first option of each new question; next() moves
+// to the following sequence in depth-first order.
+class ReplayOracle : public Oracle {
+ public:
+  Status leaf_outcome(int node, StatusMask allowed) override {
+    const int option = take(outcome_count(allowed));
+    const Status s = nth_outcome(allowed, option);
+    choices.push_back({node, false, s, false});
+    return s;
+  }
+  bool gate_open(int node) override {
+    const bool open = take(2) == 1;
+    choices.push_back({node, true, Status::Idle, open});
+    return open;
+  }
+  void restart() {
+    position_ = 0;
+    choices.clear();
+  }
+  /// False when every sequence was replayed.
+  bool next() {
+    answers_.resize(position_);
+    options_.resize(position_);
+    while (!answers_.empty() && answers_.back() + 1 == options_.back()) {
+      answers_.pop_back();
+      options_.pop_back();
+    }
+    if (answers_.empty()) return false;
+    ++answers_.back();
+    return true;
+  }
+  std::vector<OracleChoice> choices;
+
+ private:
+  int take(int options) {
+    if (position_ == answers_.size()) {
+      answers_.push_back(0);
+      options_.push_back(options);
+    }
+    return answers_[position_++];
+  }
+  std::vector<int> answers_;
+  std::vector<int> options_;
+  std::size_t position_ = 0;
+};
+
+bool asks_while_halting(const Tree& tree) {
+  return std::any_of(tree.nodes.begin(), tree.nodes.end(), [](const Node& n) {
+    return n.kind == NodeKind::TryCatch && n.params[0] != 0;
+  });
+}
+
+std::size_t replay_successors(const Executor& executor, const TreeState& state,
+                              const TickInput& base, const Visit& visit) {
+  ReplayOracle oracle;
+  TickInput input = base;
+  input.oracle = &oracle;
+  TickResult result;
+  std::size_t count = 0;
+  do {
+    oracle.restart();
+    TreeState next = state;
+    executor.tick(next, input, result);
+    ++count;
+    if (!visit(next, result, oracle.choices)) break;
+  } while (oracle.next());
+  return count;
+}
+
 }  // namespace
 
 std::size_t for_each_successor(const Executor& executor, const TreeState& state,
@@ -128,6 +198,7 @@ std::size_t for_each_successor(const Executor& executor, const TreeState& state,
                                const Visit& visit) {
   const Tree& tree = executor.tree();
   TickInput input{facts, statuses, nullptr};
+  if (asks_while_halting(tree)) return replay_successors(executor, state, input, visit);
   Enumeration enumeration(tree, input, visit);
   Branch& root = enumeration.branch(0);
   root.state = state;

@@ -26,12 +26,22 @@ std::string symbol(const bt::Node& node) {
     case K::SequenceWithMemory:
     case K::ReactiveSequence:
     case K::PipelineSequence:
+    case K::AsyncSequence:
       return "\u2192";
     case K::Fallback:
     case K::ReactiveFallback:
     case K::RecoveryNode:
     case K::RoundRobin:
+    case K::AsyncFallback:
       return "?";
+    case K::Switch2:
+    case K::Switch3:
+    case K::Switch4:
+    case K::Switch5:
+    case K::Switch6:
+      return "\u2261";
+    case K::TryCatch:
+      return "\u21af";
     case K::Parallel:
     case K::ParallelAll:
       return "\u21c9";

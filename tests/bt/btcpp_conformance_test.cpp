@@ -21,7 +21,6 @@ const std::filesystem::path kCases = PDBT_SOURCE_DIR "/../shared/conformance/btc
 // lacks a built-in, (b) pdbt's semantics differ. Every case a key covers must differ.
 const std::map<std::string, std::string>& expected_failures() {
   static const std::map<std::string, std::string> list = {
-      {"hand/switch2", "(a) no node kind Switch2"},
       {"hand/explicit_form_in_reactive",
        "(b) load: BT.CPP 4.10 checks a ReactiveSequence's children by tag and refuses <Condition "
        "ID=...>; pdbt loads the explicit form there as BT.CPP does elsewhere"},
@@ -45,19 +44,11 @@ const std::map<std::string, std::string>& expected_failures() {
        "entries are untyped"},
       {"scripts/setblackboard_then_add",
        "(b) SetBlackboard stores a string in BT.CPP, so `k += 1` throws; pdbt stores 3"},
-      {"builtins/AsyncFallback", "(a) no node kind AsyncFallback"},
-      {"builtins/AsyncSequence", "(a) no node kind AsyncSequence"},
       {"builtins/LoopBool", "(a) no node kind LoopBool"},
       {"builtins/LoopDouble", "(a) no node kind LoopDouble"},
       {"builtins/LoopInt", "(a) no node kind LoopInt"},
       {"builtins/LoopString", "(a) no node kind LoopString"},
       {"builtins/SkipUnlessUpdated", "(a) no node kind SkipUnlessUpdated"},
-      {"builtins/Switch2", "(a) no node kind Switch2"},
-      {"builtins/Switch3", "(a) no node kind Switch3"},
-      {"builtins/Switch4", "(a) no node kind Switch4"},
-      {"builtins/Switch5", "(a) no node kind Switch5"},
-      {"builtins/Switch6", "(a) no node kind Switch6"},
-      {"builtins/TryCatch", "(a) no node kind TryCatch"},
       {"builtins/WaitValueUpdate", "(a) no node kind WaitValueUpdate"},
       {"builtins/UnsetBlackboard",
        "(a) no leaf kind UnsetBlackboard: it loads as an opaque action"},
@@ -67,8 +58,6 @@ const std::map<std::string, std::string>& expected_failures() {
        "(a) no leaf kind WasEntryUpdated: it loads as an opaque action"},
       {"builtins/WasEntryUpdated__random0.s0",
        "(a) no leaf kind WasEntryUpdated: it loads as an opaque action"},
-      {"tickonce/AsyncFallback", "(a) no node kind AsyncFallback"},
-      {"tickonce/AsyncSequence", "(a) no node kind AsyncSequence"},
   };
   return list;
 }

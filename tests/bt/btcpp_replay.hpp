@@ -117,14 +117,16 @@ inline std::string numbering_difference(const Tree& tree, const BtcppCase& c) {
   return {};
 }
 
-/// Whether a Repeat, RetryUntilSuccessful or SequenceWithMemory yielded on this tick: returned
+/// Whether a Repeat, RetryUntilSuccessful, SequenceWithMemory, AsyncSequence or AsyncFallback
+/// yielded on this tick: returned
 /// RUNNING right after its child completed. That is when BT.CPP 4 emits the wake-up signal
 /// that makes Tree::tickOnce() tick the root again.
 inline bool woke_up(const Tree& tree, const std::vector<TickEvent>& events) {
   for (std::size_t i = 1; i < events.size(); ++i) {
     const Node& n = tree.nodes[static_cast<std::size_t>(events[i].node)];
     const bool yielding = n.kind == NodeKind::Repeat || n.kind == NodeKind::RetryUntilSuccessful ||
-                          n.kind == NodeKind::SequenceWithMemory;
+                          n.kind == NodeKind::SequenceWithMemory ||
+                          n.kind == NodeKind::AsyncSequence || n.kind == NodeKind::AsyncFallback;
     const TickEvent& before = events[i - 1];
     if (yielding && events[i].status == Status::Running && is_completed(before.status) &&
         tree.nodes[static_cast<std::size_t>(before.node)].parent == events[i].node)

@@ -2,6 +2,7 @@
 // bt/src/controls.cpp and bt/src/decorators.cpp. Every return is `r_N = value; goto x_N`.
 #include <algorithm>
 
+#include "pdbt/bt/switch_match.hpp"
 #include "promela_writer.hpp"
 
 namespace pdbt::mc::promela {
@@ -20,8 +21,9 @@ std::string completed(const std::string& s) {
 }
 }  // namespace
 
-// SequenceNode, SequenceWithMemory, FallbackNode (controls.cpp `ordered`).
-void TreeWriter::ordered(Code& c, int n, bool fallback, bool memory) {
+// SequenceNode, SequenceWithMemory, FallbackNode, AsyncSequence, AsyncFallback (controls.cpp
+// `ordered`).
+void TreeWriter::ordered(Code& c, int n, bool fallback, bool memory, bool async) {
   const int size = node(n).child_count;
   const std::string m0 = mem(n, 0), m1 = mem(n, 1), s = "s_" + num(n);
   const std::string cs = temp("c_", n), before = temp("f_", n);
@@ -55,7 +57,7 @@ void TreeWriter::ordered(Code& c, int n, bool fallback, bool memory) {
   c.close("fi;");
   c.line(m0 + "++;");
   std::string yield;
-  if (memory && tree_.format >= 4)
+  if ((memory || async) && tree_.format >= 4)
     yield = "if :: " + before + " == IDLE && " + m0 + " < " + num(size) + " -> r_" + num(n) +
             " = RUN; goto x_" + num(n) + " :: else -> skip fi";
   c.line("if :: " + cs + " == SKIP -> " + m1 + "++ :: else -> " + (yield.empty() ? "skip" : yield) +
@@ -71,6 +73,105 @@ void TreeWriter::ordered(Code& c, int n, bool fallback, bool memory) {
   c.close(":: else -> skip");
   c.close("fi;");
   c.line("goto x_" + num(n) + ";");
+}
+
+namespace {
+std::string value_in(const std::string& v, const std::vector<std::int32_t>& values) {
+  std::string any;
+  for (std::int32_t x : values) any += (any.empty() ? "" : " || ") + v + " == " + num(x);
+  return any.empty() ? "0" : "(" + any + ")";
+}
+}  // namespace
+
+// Whether the Switch's variable matches case i (controls.cpp switch_match), as an expression.
+std::string TreeWriter::switch_case_matches(int n, int i) const {
+  const bt::SwitchPorts& ports = tree_.switches[static_cast<std::size_t>(node(n).params[1])];
+  const bt::SwitchOperand& var = ports.variable;
+  const bt::SwitchOperand& k = ports.cases[static_cast<std::size_t>(i)];
+  using O = bt::SwitchOperand;
+  if (var.kind == O::Absent || k.kind == O::Absent) return "0";
+  if (var.kind == O::Literal && k.kind == O::Literal)
+    return bt::switch_texts_match(tree_, var.text, k.text) ? "1" : "0";
+  if (var.kind == O::Literal) return value_in(slot(k.slot), bt::values_matching(tree_, var.text));
+  const std::string v = slot(var.slot);
+  if (k.kind == O::Literal) return value_in(v, bt::values_matching(tree_, k.text));
+  const std::string w = slot(k.slot);
+  std::string match = v + " == " + w;
+  for (const auto& [a, b] : bt::unequal_matches(tree_))
+    match += " || (" + v + " == " + num(a) + " && " + w + " == " + num(b) + ")";
+  return "(" + match + ")";
+}
+
+void TreeWriter::switch_node(Code& c, int n) {
+  const int cases = node(n).params[0];
+  const int size = node(n).child_count;
+  if (size != cases + 1) return fail(c, n);  // BT.CPP throws: wrong number of children
+  const std::string m0 = mem(n, 0), index = temp("i_", n), cs = temp("c_", n);
+  c.line(index + " = " + num(cases) + ";");
+  // From the last case to the first: the first case that matches is the one that stays.
+  for (int i = cases - 1; i >= 0; --i)
+    c.line("if :: " + switch_case_matches(n, i) + " -> " + index + " = " + num(i) +
+           " :: else -> skip fi;");
+  for (int j = 0; j < size; ++j)
+    c.line("if :: " + m0 + " == " + num(j + 1) + " && " + index + " != " + num(j) + " -> reset_" +
+           num(child(n, j)) + "() :: else -> skip fi;");
+  exec_indexed(c, n, index, cs);
+  c.open("if");
+  c.line(":: " + cs + " == SKIP -> " + m0 + " = 0");
+  c.line(":: " + cs + " == RUN -> " + m0 + " = " + index + " + 1");
+  c.open(":: else ->");
+  reset_children(c, n);
+  c.line(m0 + " = 0");
+  c.close("");
+  c.close("fi;");
+  ret(c, n, cs);
+}
+
+// TryCatch without catch_on_halt (check() refuses it).
+void TreeWriter::try_catch(Code& c, int n) {
+  const int size = node(n).child_count;
+  if (size < 2) return fail(c, n);  // BT.CPP throws: fewer than 2 children
+  const int tries = size - 1;
+  const std::string m0 = mem(n, 0), m1 = mem(n, 1), m2 = mem(n, 2), s = "s_" + num(n);
+  const std::string cs = temp("c_", n), r = "r_" + num(n), x = "x_" + num(n);
+  c.line("if :: " + s + " == IDLE -> " + m1 + " = 0; " + m2 + " = 0 :: else -> skip fi;");
+  c.line(s + " = RUN;");
+  c.open("if");
+  c.open(":: " + m2 + " == 0 ->");
+  c.open("do");
+  c.open(":: " + m0 + " < " + num(tries) + " ->");
+  c.open("if");
+  for (int i = 0; i < tries; ++i) {
+    int k = child(n, i);
+    c.line(":: " + m0 + " == " + num(i) + " -> exec_" + num(k) + "(); " + cs + " = r_" + num(k));
+  }
+  c.close("fi;");
+  c.line("if :: " + cs + " == RUN -> " + r + " = RUN; goto " + x + " :: else -> skip fi;");
+  c.open("if");
+  c.open(":: " + cs + " == FAIL ->");
+  reset_children(c, n);
+  c.line(m0 + " = 0; " + m2 + " = 1;");
+  c.line("break");
+  c.close(":: else -> skip");
+  c.close("fi;");
+  c.line(m0 + "++;");
+  c.line("if :: " + cs + " == SKIP -> " + m1 + "++ :: else -> skip fi");
+  c.close("");
+  c.open(":: else ->");
+  c.line(r + " = (" + m1 + " == " + num(tries) + " -> SKIP : SUCC);");
+  reset_children(c, n);
+  c.line(m0 + " = 0; " + m1 + " = 0;");
+  c.line("goto " + x);
+  c.close("");
+  c.close("od;");
+  c.close(":: else -> skip");
+  c.close("fi;");
+  const int catcher = child(n, tries);
+  c.line("exec_" + num(catcher) + "(); " + cs + " = r_" + num(catcher) + ";");
+  c.line("if :: " + cs + " == RUN -> " + r + " = RUN; goto " + x + " :: else -> skip fi;");
+  reset_children(c, n);
+  c.line(m0 + " = 0; " + m2 + " = 0;");
+  ret(c, n, "FAIL");
 }
 
 // ReactiveSequence / ReactiveFallback.
@@ -518,6 +619,14 @@ void TreeWriter::decorator(Code& c, int n) {
     case NodeKind::Sleep:
     case NodeKind::Action:
     case NodeKind::Condition:
+    case NodeKind::AsyncSequence:
+    case NodeKind::AsyncFallback:
+    case NodeKind::Switch2:
+    case NodeKind::Switch3:
+    case NodeKind::Switch4:
+    case NodeKind::Switch5:
+    case NodeKind::Switch6:
+    case NodeKind::TryCatch:
     case NodeKind::OpaqueControl:
       return fail(c, n);  // "not a decorator"
   }

@@ -91,9 +91,11 @@ TreeWriter::TreeWriter(const bt::Tree& tree, std::vector<bool> persistent)
 std::vector<logic::Diagnostic> TreeWriter::check() const {
   std::vector<logic::Diagnostic> out;
   auto refuse = [&](const bt::Node& n, const std::string& why) {
-    out.push_back(
-        {logic::Severity::Error, n.location, "promela export: node '" + n.path + "': " + why, {},
-         codes::kPromelaUnsupported});
+    out.push_back({logic::Severity::Error,
+                   n.location,
+                   "promela export: node '" + n.path + "': " + why,
+                   {},
+                   codes::kPromelaUnsupported});
   };
   for (const bt::Node& n : tree_.nodes) {
     bool scripted = std::any_of(n.pre.begin(), n.pre.end(), [](int s) { return s >= 0; }) ||
@@ -106,6 +108,10 @@ std::vector<logic::Diagnostic> TreeWriter::check() const {
       refuse(n,
              "a loop without a bound has a counter that grows forever; give num_cycles / "
              "num_attempts a value >= 0");
+    if (n.kind == NodeKind::TryCatch && n.params[0])
+      refuse(n,
+             "TryCatch with catch_on_halt=\"true\" ticks its catch child while halting; the "
+             "export does not translate it");
   }
   return out;
 }
@@ -208,6 +214,18 @@ void TreeWriter::tick_kind(Code& c, int n) {
         return recovery(c, n);
       case NodeKind::RoundRobin:
         return round_robin(c, n);
+      case NodeKind::AsyncSequence:
+        return ordered(c, n, false, false, true);
+      case NodeKind::AsyncFallback:
+        return ordered(c, n, true, false, true);
+      case NodeKind::Switch2:
+      case NodeKind::Switch3:
+      case NodeKind::Switch4:
+      case NodeKind::Switch5:
+      case NodeKind::Switch6:
+        return switch_node(c, n);
+      case NodeKind::TryCatch:
+        return try_catch(c, n);
       case NodeKind::Inverter:
       case NodeKind::ForceSuccess:
       case NodeKind::ForceFailure:
@@ -297,6 +315,14 @@ void TreeWriter::leaf(Code& c, int n) {
     case NodeKind::SingleTrigger:
     case NodeKind::Action:
     case NodeKind::Condition:
+    case NodeKind::AsyncSequence:
+    case NodeKind::AsyncFallback:
+    case NodeKind::Switch2:
+    case NodeKind::Switch3:
+    case NodeKind::Switch4:
+    case NodeKind::Switch5:
+    case NodeKind::Switch6:
+    case NodeKind::TryCatch:
     case NodeKind::OpaqueControl:
       break;
   }

@@ -59,7 +59,10 @@ class TreeWriter {
   void reset_children(Code& c, int n, int from = 0);
   void leaf(Code& c, int n);
   void bound_leaf(Code& c, int n);
-  void ordered(Code& c, int n, bool fallback, bool memory);
+  void ordered(Code& c, int n, bool fallback, bool memory, bool async = false);
+  std::string switch_case_matches(int n, int i) const;
+  void switch_node(Code& c, int n);
+  void try_catch(Code& c, int n);
   void reactive(Code& c, int n, bool sequence);
   void parallel(Code& c, int n);
   void parallel_all(Code& c, int n);

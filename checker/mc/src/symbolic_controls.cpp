@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "pdbt/bt/parallel_threshold.hpp"
+#include "pdbt/bt/switch_match.hpp"
 #include "symbolic_encoder.hpp"
 
 namespace pdbt::mc::symbolic {
@@ -11,8 +12,8 @@ namespace pdbt::mc::symbolic {
 using bt::NodeKind;
 using bt::Status;
 
-// SequenceNode and SequenceWithMemory.
-Expr TickEncoder::sequence(int n, const Expr& prev, const Expr& g, bool memory) {
+// SequenceNode (async: AsyncSequence) and SequenceWithMemory.
+Expr TickEncoder::sequence(int n, const Expr& prev, const Expr& g, bool memory, bool async) {
   const int size = node(n).child_count;
   set_mem(n, 1, 0, t_.conj(g, inactive(prev)));
   set_status(n, Status::Running, g);
@@ -38,7 +39,7 @@ Expr TickEncoder::sequence(int n, const Expr& prev, const Expr& g, bool memory) 
     set_mem(n, 0, i + 1, t_.disj(succeeded, skipped));
     set_mem(n, 1, t_.fold(mem(n, 1) + i32(1)), skipped);
     Expr yields = t_.truth(false);
-    if (memory && tree_.format >= 4 && i + 1 < size)
+    if ((memory || async) && tree_.format >= 4 && i + 1 < size)
       yields = t_.conj(succeeded, is(before, Status::Idle));
     ret(result, yields, status(Status::Running));
     Expr passed = t_.disj(t_.conj(succeeded, t_.neg(yields)), skipped);
@@ -54,7 +55,8 @@ Expr TickEncoder::sequence(int n, const Expr& prev, const Expr& g, bool memory) 
   return result;
 }
 
-Expr TickEncoder::fallback(int n, const Expr& prev, const Expr& g) {
+// FallbackNode (async: AsyncFallback).
+Expr TickEncoder::fallback(int n, const Expr& prev, const Expr& g, bool async) {
   const int size = node(n).child_count;
   set_mem(n, 1, 0, t_.conj(g, inactive(prev)));
   set_status(n, Status::Running, g);
@@ -62,6 +64,7 @@ Expr TickEncoder::fallback(int n, const Expr& prev, const Expr& g) {
   Expr looping = g;
   for (int i = 0; i < size; ++i) {
     Expr here = t_.conj(looping, t_.eq(mem(n, 0), i32(i)));
+    Expr before = st(child(n, i));
     Expr s = execute(child(n, i), here);
     ret(result, t_.conj(here, is(s, Status::Running)), status(Status::Running));
     Expr succeeded = t_.conj(here, is(s, Status::Success));
@@ -72,7 +75,12 @@ Expr TickEncoder::fallback(int n, const Expr& prev, const Expr& g) {
     Expr skipped = t_.conj(here, is(s, Status::Skipped));
     set_mem(n, 0, i + 1, t_.disj(failed, skipped));
     set_mem(n, 1, t_.fold(mem(n, 1) + i32(1)), skipped);
-    looping = t_.disj(t_.conj(looping, t_.neg(here)), t_.disj(failed, skipped));
+    Expr yields = t_.truth(false);
+    if (async && tree_.format >= 4 && i + 1 < size)
+      yields = t_.conj(failed, is(before, Status::Idle));
+    ret(result, yields, status(Status::Running));
+    Expr passed = t_.disj(t_.conj(failed, t_.neg(yields)), skipped);
+    looping = t_.disj(t_.conj(looping, t_.neg(here)), passed);
   }
   Expr all_skipped = t_.eq(mem(n, 1), i32(size));
   Expr done = t_.conj(looping, t_.eq(mem(n, 0), i32(size)));
@@ -352,14 +360,127 @@ Expr TickEncoder::round_robin(int n, const Expr& g) {
   return result;
 }
 
+// Whether a value word equals one of `values`.
+Expr TickEncoder::value_in(const Expr& v, const std::vector<std::int32_t>& values) const {
+  Expr any = t_.truth(false);
+  for (std::int32_t x : values) any = t_.disj(any, t_.eq(v, i32(x)));
+  return any;
+}
+
+// Whether the Switch's variable matches case i (bt/src/controls.cpp switch_match).
+Expr TickEncoder::switch_case_matches(int n, int i) {
+  const bt::SwitchPorts& ports = tree_.switches[static_cast<std::size_t>(node(n).params[1])];
+  const bt::SwitchOperand& var = ports.variable;
+  const bt::SwitchOperand& k = ports.cases[static_cast<std::size_t>(i)];
+  using O = bt::SwitchOperand;
+  if (var.kind == O::Absent || k.kind == O::Absent) return t_.truth(false);
+  if (var.kind == O::Literal && k.kind == O::Literal)
+    return t_.truth(bt::switch_texts_match(tree_, var.text, k.text));
+  if (var.kind == O::Literal)
+    return value_in(get(bb_index(k.slot)), bt::values_matching(tree_, var.text));
+  Expr v = get(bb_index(var.slot));
+  if (k.kind == O::Literal) return value_in(v, bt::values_matching(tree_, k.text));
+  Expr c = get(bb_index(k.slot));
+  Expr match = t_.eq(v, c);
+  for (const auto& [a, b] : bt::unequal_matches(tree_))
+    match = t_.disj(match, t_.conj(t_.eq(v, i32(a)), t_.eq(c, i32(b))));
+  return match;
+}
+
+Expr TickEncoder::switch_node(int n, const Expr& g) {
+  const int cases = node(n).params[0];
+  const int size = node(n).child_count;
+  if (size != cases + 1) {
+    fail(g);
+    return status(Status::Failure);
+  }
+  Expr index = i32(cases);
+  for (int i = cases - 1; i >= 0; --i) index = t_.ite(switch_case_matches(n, i), i32(i), index);
+  Expr running = mem(n, 0);  // the running child + 1
+  for (int j = 0; j < size; ++j) {
+    Expr other = t_.conj(t_.eq(running, i32(j + 1)), t_.neg(t_.eq(index, i32(j))));
+    reset(child(n, j), t_.conj(g, other));
+  }
+  Expr s = status(Status::Failure);
+  for (int j = 0; j < size; ++j) {
+    Expr pick = t_.eq(index, i32(j));
+    s = t_.ite(pick, execute(child(n, j), t_.conj(g, pick)), s);
+  }
+  Expr skipped = t_.conj(g, is(s, Status::Skipped));
+  Expr still = t_.conj(g, is(s, Status::Running));
+  Expr finished = t_.conj(g, t_.neg(t_.disj(is(s, Status::Skipped), is(s, Status::Running))));
+  set_mem(n, 0, 0, skipped);
+  set_mem(n, 0, t_.fold(index + i32(1)), still);
+  reset_children(n, finished);
+  set_mem(n, 0, 0, finished);
+  return s;
+}
+
+// TryCatch (without catch_on_halt: encodable() refuses it).
+Expr TickEncoder::try_catch(int n, const Expr& prev, const Expr& g) {
+  const int size = node(n).child_count;
+  if (size < 2) {
+    fail(g);
+    return status(Status::Failure);
+  }
+  const int tries = size - 1;
+  Expr fresh = t_.conj(g, inactive(prev));
+  set_mem(n, 1, 0, fresh);
+  set_mem(n, 2, 0, fresh);
+  set_status(n, Status::Running, g);
+  Expr result = status(Status::Failure);
+  Expr catching = t_.conj(g, t_.neg(t_.eq(mem(n, 2), i32(0))));
+  Expr looping = t_.conj(g, t_.neg(catching));
+  for (int i = 0; i < tries; ++i) {
+    Expr here = t_.conj(looping, t_.eq(mem(n, 0), i32(i)));
+    Expr s = execute(child(n, i), here);
+    ret(result, t_.conj(here, is(s, Status::Running)), status(Status::Running));
+    Expr failed = t_.conj(here, is(s, Status::Failure));
+    reset_children(n, failed);
+    set_mem(n, 0, 0, failed);
+    set_mem(n, 2, 1, failed);
+    catching = t_.disj(catching, failed);
+    Expr succeeded = t_.conj(here, is(s, Status::Success));
+    Expr skipped = t_.conj(here, is(s, Status::Skipped));
+    set_mem(n, 0, i + 1, t_.disj(succeeded, skipped));
+    set_mem(n, 1, t_.fold(mem(n, 1) + i32(1)), skipped);
+    looping = t_.disj(t_.conj(looping, t_.neg(here)), t_.disj(succeeded, skipped));
+  }
+  Expr all_skipped = t_.eq(mem(n, 1), i32(tries));
+  reset_children(n, looping);
+  set_mem(n, 0, 0, looping);
+  set_mem(n, 1, 0, looping);
+  ret(result, looping, t_.ite(all_skipped, status(Status::Skipped), status(Status::Success)));
+  Expr s = execute(child(n, tries), catching);
+  ret(result, t_.conj(catching, is(s, Status::Running)), status(Status::Running));
+  Expr finished = t_.conj(catching, t_.neg(is(s, Status::Running)));
+  reset_children(n, finished);
+  set_mem(n, 0, 0, finished);
+  set_mem(n, 2, 0, finished);
+  ret(result, finished, status(Status::Failure));
+  return result;
+}
+
 Expr TickEncoder::tick_control(int n, const Expr& prev, const Expr& g) {
   switch (node(n).kind) {
     case NodeKind::Sequence:
-      return sequence(n, prev, g, false);
+      return sequence(n, prev, g, false, false);
     case NodeKind::SequenceWithMemory:
-      return sequence(n, prev, g, true);
+      return sequence(n, prev, g, true, false);
     case NodeKind::Fallback:
-      return fallback(n, prev, g);
+      return fallback(n, prev, g, false);
+    case NodeKind::AsyncSequence:
+      return sequence(n, prev, g, false, true);
+    case NodeKind::AsyncFallback:
+      return fallback(n, prev, g, true);
+    case NodeKind::Switch2:
+    case NodeKind::Switch3:
+    case NodeKind::Switch4:
+    case NodeKind::Switch5:
+    case NodeKind::Switch6:
+      return switch_node(n, g);
+    case NodeKind::TryCatch:
+      return try_catch(n, prev, g);
     case NodeKind::ReactiveSequence:
       return reactive(n, g, true);
     case NodeKind::ReactiveFallback:

@@ -97,6 +97,14 @@ Expr TickEncoder::invert_or_force(int n, const Expr& g) {
     case NodeKind::Sleep:
     case NodeKind::Action:
     case NodeKind::Condition:
+    case NodeKind::AsyncSequence:
+    case NodeKind::AsyncFallback:
+    case NodeKind::Switch2:
+    case NodeKind::Switch3:
+    case NodeKind::Switch4:
+    case NodeKind::Switch5:
+    case NodeKind::Switch6:
+    case NodeKind::TryCatch:
     case NodeKind::OpaqueControl:
       break;
   }
@@ -303,6 +311,14 @@ Expr TickEncoder::tick_decorator(int n, const Expr& prev, const Expr& g) {
     case NodeKind::Sleep:
     case NodeKind::Action:
     case NodeKind::Condition:
+    case NodeKind::AsyncSequence:
+    case NodeKind::AsyncFallback:
+    case NodeKind::Switch2:
+    case NodeKind::Switch3:
+    case NodeKind::Switch4:
+    case NodeKind::Switch5:
+    case NodeKind::Switch6:
+    case NodeKind::TryCatch:
     case NodeKind::OpaqueControl:
       break;
   }

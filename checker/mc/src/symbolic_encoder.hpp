@@ -122,8 +122,12 @@ class TickEncoder {
   Expr tick_sleep(int n, const Expr& g);
   Expr tick_control(int n, const Expr& prev, const Expr& g);
   Expr tick_decorator(int n, const Expr& prev, const Expr& g);
-  Expr sequence(int n, const Expr& prev, const Expr& g, bool memory);
-  Expr fallback(int n, const Expr& prev, const Expr& g);
+  Expr sequence(int n, const Expr& prev, const Expr& g, bool memory, bool async);
+  Expr fallback(int n, const Expr& prev, const Expr& g, bool async);
+  Expr value_in(const Expr& v, const std::vector<std::int32_t>& values) const;
+  Expr switch_case_matches(int n, int i);
+  Expr switch_node(int n, const Expr& g);
+  Expr try_catch(int n, const Expr& prev, const Expr& g);
   Expr reactive(int n, const Expr& g, bool sequence);
   Expr parallel(int n, const Expr& g);
   Expr parallel_all(int n, const Expr& g);

@@ -192,6 +192,14 @@ bool encodable(NodeKind kind) {
     case NodeKind::Sleep:
     case NodeKind::Action:
     case NodeKind::Condition:
+    case NodeKind::AsyncSequence:
+    case NodeKind::AsyncFallback:
+    case NodeKind::Switch2:
+    case NodeKind::Switch3:
+    case NodeKind::Switch4:
+    case NodeKind::Switch5:
+    case NodeKind::Switch6:
+    case NodeKind::TryCatch:
     case NodeKind::OpaqueControl:
       return true;
   }
@@ -212,6 +220,12 @@ TickEncoder::TickEncoder(z3::context& ctx, const bt::Tree& tree, int atom_count,
     if (!encodable(n.kind)) {
       unsupported_ = "node kind " + std::string(bt::kind_info(n.kind).name) + " ('" + n.path +
                      "') has no symbolic encoding yet; use --engine explicit";
+      break;
+    }
+    if (n.kind == NodeKind::TryCatch && n.params[0]) {
+      unsupported_ = "node kind TryCatch ('" + n.path +
+                     "') with catch_on_halt=\"true\" ticks its catch child while halting; the "
+                     "symbolic engines do not encode it; use --engine explicit";
       break;
     }
     bool loop = n.kind == NodeKind::Repeat || n.kind == NodeKind::RetryUntilSuccessful;
@@ -660,6 +674,14 @@ Expr TickEncoder::tick_leaf(int n, const Expr& prev, const Expr& g) {
     case NodeKind::SingleTrigger:
     case NodeKind::Action:
     case NodeKind::Condition:
+    case NodeKind::AsyncSequence:
+    case NodeKind::AsyncFallback:
+    case NodeKind::Switch2:
+    case NodeKind::Switch3:
+    case NodeKind::Switch4:
+    case NodeKind::Switch5:
+    case NodeKind::Switch6:
+    case NodeKind::TryCatch:
     case NodeKind::OpaqueControl:
       break;
   }

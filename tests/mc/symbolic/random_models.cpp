@@ -147,6 +147,14 @@ class TreeWriter {
       case K::RunOnce:
       case K::AlwaysSuccess:
       case K::AlwaysFailure:
+      case K::AsyncSequence:
+      case K::AsyncFallback:
+      case K::TryCatch:
+      case K::Switch2:
+      case K::Switch3:
+      case K::Switch4:
+      case K::Switch5:
+      case K::Switch6:
         return 1;
       case K::PipelineSequence:
       case K::RecoveryNode:
@@ -237,6 +245,18 @@ class TreeWriter {
       case K::IfThenElse:
       case K::WhileDoElse:
         return wrap(bt::kind_info(kind).name, "", depth, 2 + pick(rng_, 2));
+      case K::AsyncSequence:
+      case K::AsyncFallback:
+        return wrap(bt::kind_info(kind).name, "", depth, many());
+      case K::TryCatch:  // catch_on_halt="true": the symbolic engines and Promela refuse it
+        return wrap("TryCatch", chance(rng_, 50) ? " catch_on_halt=\"false\"" : "", depth,
+                    1 + many());
+      case K::Switch2:
+      case K::Switch3:
+      case K::Switch4:
+      case K::Switch5:
+      case K::Switch6:
+        return switch_node(kind, depth);
       case K::RecoveryNode:
         return wrap("RecoveryNode", " number_of_retries=\"" + std::to_string(pick(rng_, 3)) + "\"",
                     depth, 2);
@@ -299,6 +319,19 @@ class TreeWriter {
   }
 
   int cycles() { return s_.bounded ? pick(rng_, 3) : pick(rng_, 4) - 1; }
+
+  // A Switch over x (or a literal), with cases that match by text, integer or real, or never;
+  // now and then a case is missing or reads y.
+  std::string switch_node(bt::NodeKind kind, int depth) {
+    static const char* cases[] = {"0", "1", "2", "1.0", "one", "{y}"};
+    const int n = bt::switch_cases(kind);
+    std::string attrs = chance(rng_, 85) ? " variable=\"{x}\"" : " variable=\"1\"";
+    for (int i = 1; i <= n; ++i) {
+      if (chance(rng_, 10)) continue;
+      attrs += " case_" + std::to_string(i) + "=\"" + cases[pick(rng_, 6)] + "\"";
+    }
+    return wrap(bt::kind_info(kind).name, attrs, depth, n + 1);
+  }
 
   std::mt19937& rng_;
   const ModelShape& s_;

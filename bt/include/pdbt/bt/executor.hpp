@@ -106,6 +106,8 @@ class Executor {
   TreeState step(const TreeState& state, const TickInput& input, TickResult& out) const;
   /// Halts the whole tree (BT.CPP's haltTree): every RUNNING node is halted, statuses become
   /// IDLE. Memory nodes keep what BT.CPP keeps (SequenceWithMemory's index, RunOnce's flag).
+  /// A TryCatch with catch_on_halt ticks its catch child here without an oracle: a leaf of it
+  /// that needs one returns FAILURE.
   void halt_all(TreeState& state) const;
 
   const Tree& tree() const { return *tree_; }
@@ -130,6 +132,8 @@ struct OracleChoice {
 /// Calls `visit(next_state, result, choices)` once for every distinct sequence of oracle answers
 /// of one tick from `state` (depth-first, answers ordered RUNNING < SUCCESS < FAILURE and
 /// closed < open). Returns the number of successors; stops early when `visit` returns false.
+/// A tree with a TryCatch whose catch_on_halt is true can ask while halting, inside a kind's
+/// tick(): its successors are enumerated by replaying the tick once per answer sequence.
 std::size_t for_each_successor(const Executor& executor, const TreeState& state,
                                const logic::Valuation* facts,
                                const std::vector<logic::ActionStatus>* statuses,

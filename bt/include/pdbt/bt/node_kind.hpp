@@ -22,10 +22,18 @@ enum class NodeKind : std::uint8_t {
   ReactiveSequence,    // re-ticks every child from the first on every tick
   Fallback,            // v3 alias: Selector is not BT.CPP; Fallback only
   ReactiveFallback,
-  Parallel,     // success_count / failure_count, negative counts relative to children
-  ParallelAll,  // max_failures
-  IfThenElse,   // 2 or 3 children
-  WhileDoElse,  // 2 or 3 children, condition re-checked every tick
+  Parallel,       // success_count / failure_count, negative counts relative to children
+  ParallelAll,    // max_failures
+  IfThenElse,     // 2 or 3 children
+  WhileDoElse,    // 2 or 3 children, condition re-checked every tick
+  AsyncSequence,  // Sequence that yields RUNNING after a child that succeeded within the tick
+  AsyncFallback,  // Fallback that yields RUNNING after a child that failed within the tick
+  Switch2,        // variable, case_1..case_N: ticks the matching child, the last is the default
+  Switch3,
+  Switch4,
+  Switch5,
+  Switch6,
+  TryCatch,  // children 0..N-2 as a sequence; the last child runs after a failure (catch_on_halt)
   // Nav2 controls.
   PipelineSequence,  // re-ticks completed children while a later one runs
   RecoveryNode,      // child 0 action, child 1 recovery; number_of_retries
@@ -79,6 +87,14 @@ inline constexpr std::array kAllNodeKinds = {
     NodeKind::ParallelAll,
     NodeKind::IfThenElse,
     NodeKind::WhileDoElse,
+    NodeKind::AsyncSequence,
+    NodeKind::AsyncFallback,
+    NodeKind::Switch2,
+    NodeKind::Switch3,
+    NodeKind::Switch4,
+    NodeKind::Switch5,
+    NodeKind::Switch6,
+    NodeKind::TryCatch,
     NodeKind::PipelineSequence,
     NodeKind::RecoveryNode,
     NodeKind::RoundRobin,
@@ -127,6 +143,14 @@ constexpr bool is_node_kind(NodeKind kind) {
     case NodeKind::ParallelAll:
     case NodeKind::IfThenElse:
     case NodeKind::WhileDoElse:
+    case NodeKind::AsyncSequence:
+    case NodeKind::AsyncFallback:
+    case NodeKind::Switch2:
+    case NodeKind::Switch3:
+    case NodeKind::Switch4:
+    case NodeKind::Switch5:
+    case NodeKind::Switch6:
+    case NodeKind::TryCatch:
     case NodeKind::PipelineSequence:
     case NodeKind::RecoveryNode:
     case NodeKind::RoundRobin:
@@ -195,6 +219,8 @@ std::optional<NodeKind> builtin_kind(std::string_view tag, int format);
 const std::vector<std::string>& builtin_names();
 /// True for the Nav2 kinds, whose gate input is chosen per tick.
 bool is_nav2_gated(NodeKind kind);
+/// The number of cases of Switch2..Switch6 (2..6); 0 for every other kind.
+int switch_cases(NodeKind kind);
 /// True for the kinds whose params[0] is a script index (-1: none): Script's and
 /// ScriptCondition's code, Precondition's `if`.
 bool has_script_param(NodeKind kind);

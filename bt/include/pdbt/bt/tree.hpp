@@ -74,6 +74,20 @@ struct Node {
   const Port* port(const std::string& port_name) const;
 };
 
+/// One port a Switch compares: absent (the default child / the case is skipped, as when
+/// BT.CPP's getInput fails), a literal text, or a blackboard slot.
+struct SwitchOperand {
+  enum Kind : std::uint8_t { Absent, Literal, Slot } kind = Absent;
+  std::string text;  // Literal: as written
+  int slot = -1;     // Slot
+};
+
+/// The `variable` and `case_1..case_N` ports of a Switch node (Node::params[1] indexes them).
+struct SwitchPorts {
+  SwitchOperand variable;
+  std::vector<SwitchOperand> cases;
+};
+
 struct Tree {
   int format = 4;
   int tick_period_ms = 100;
@@ -82,8 +96,11 @@ struct Tree {
   std::vector<std::string> keys;       // blackboard slot names ("MoveRobot#1/target")
   std::vector<std::int32_t> key_init;  // initial value of every slot
   std::vector<Script> scripts;
-  std::vector<std::string> strings;  // interned string literals; value = kStringBase + index
-  int status_words = 0;              // = nodes.size()
+  std::vector<std::string> strings;   // interned string literals; value = kStringBase + index
+  std::vector<SwitchPorts> switches;  // per Switch node, in the order they were built
+  /// The enum constants of the build (BuildOptions::enums): Switch compares names by value.
+  std::vector<std::pair<std::string, std::int32_t>> enums;
+  int status_words = 0;  // = nodes.size()
   int memory_words = 0;
   int gate_count = 0;  // Nav2 gated decorators (inputs chosen per tick)
 

@@ -1,0 +1,52 @@
+// What the Promela export refuses rather than approximate: a located error naming the node
+// and why.
+#include <gtest/gtest.h>
+
+#include "pdbt/bt/property.hpp"
+#include "pdbt/bt/xml.hpp"
+#include "pdbt/mc/promela.hpp"
+
+namespace pdbt::promela_test {
+namespace {
+
+TEST(PromelaExport, RefusesTryCatchThatTicksItsCatchChildWhileHalting) {
+  auto doc = bt::load_xml_text(
+      "<root BTCPP_format=\"4\"><BehaviorTree ID=\"T\">\n"
+      "<ReactiveSequence><AlwaysSuccess/><TryCatch catch_on_halt=\"true\"><A/><B/></TryCatch>"
+      "</ReactiveSequence></BehaviorTree></root>",
+      "halt.xml");
+  ASSERT_TRUE(doc.ok());
+  auto tree = bt::build_tree(*doc.value);
+  ASSERT_TRUE(tree.ok());
+  logic::PolicySet policies;
+  bt::PropertySet properties;
+  mc::McSpec spec;
+  spec.tree = &*tree.value;
+  spec.policies = &policies;
+  spec.properties = &properties;
+  auto pml = mc::to_promela(spec, "halt");
+  ASSERT_FALSE(pml.ok());
+  ASSERT_FALSE(pml.diagnostics.empty());
+  const std::string text = logic::format(pml.diagnostics[0]);
+  EXPECT_NE(text.find("halt.xml:2:"), std::string::npos) << text;
+  EXPECT_NE(text.find("promela export: node 'T/ReactiveSequence/TryCatch'"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("catch_on_halt"), std::string::npos) << text;
+}
+
+TEST(PromelaExport, WritesTryCatchWithoutCatchOnHalt) {
+  auto doc = bt::load_xml_text(
+      "<root BTCPP_format=\"4\"><BehaviorTree ID=\"T\"><TryCatch><A/><B/></TryCatch>"
+      "</BehaviorTree></root>",
+      "plain.xml");
+  ASSERT_TRUE(doc.ok());
+  auto tree = bt::build_tree(*doc.value);
+  ASSERT_TRUE(tree.ok());
+  logic::PolicySet policies;
+  bt::PropertySet properties;
+  mc::McSpec spec{&*tree.value, &policies, &properties, {}, false};
+  EXPECT_TRUE(mc::to_promela(spec, "plain").ok());
+}
+
+}  // namespace
+}  // namespace pdbt::promela_test

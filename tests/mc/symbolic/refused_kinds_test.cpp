@@ -1,0 +1,41 @@
+// What the Z3 tick encoding refuses rather than approximate: the kind, the node and the engine.
+#include <gtest/gtest.h>
+
+#include "pdbt/bt/xml.hpp"
+#include "symbolic_probe.hpp"
+
+namespace pdbt::symbolic_test {
+namespace {
+
+bt::Tree tree_of(const std::string& body) {
+  auto doc = bt::load_xml_text(
+      "<root BTCPP_format=\"4\"><BehaviorTree ID=\"T\">" + body + "</BehaviorTree></root>",
+      "t.xml");
+  EXPECT_TRUE(doc.ok());
+  auto tree = bt::build_tree(*doc.value);
+  EXPECT_TRUE(tree.ok());
+  return tree.ok() ? *tree.value : bt::Tree{};
+}
+
+TEST(SymbolicEncoding, RefusesTryCatchThatTicksItsCatchChildWhileHalting) {
+  bt::Tree tree = tree_of(
+      "<ReactiveSequence><AlwaysSuccess/><TryCatch catch_on_halt=\"true\"><A/><B/></TryCatch>"
+      "</ReactiveSequence>");
+  logic::PolicySet policies;
+  mc::SymbolicTickProbe probe(tree, policies);
+  const std::string& why = probe.unsupported();
+  EXPECT_NE(why.find("node kind TryCatch ('T/ReactiveSequence/TryCatch')"), std::string::npos)
+      << why;
+  EXPECT_NE(why.find("symbolic engines"), std::string::npos) << why;
+  EXPECT_NE(why.find("catch_on_halt"), std::string::npos) << why;
+}
+
+TEST(SymbolicEncoding, EncodesTryCatchWithoutCatchOnHalt) {
+  bt::Tree tree = tree_of("<TryCatch catch_on_halt=\"false\"><A/><B/></TryCatch>");
+  logic::PolicySet policies;
+  mc::SymbolicTickProbe probe(tree, policies);
+  EXPECT_EQ(probe.unsupported(), "");
+}
+
+}  // namespace
+}  // namespace pdbt::symbolic_test
