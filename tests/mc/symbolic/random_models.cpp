@@ -175,8 +175,9 @@ class TreeWriter {
       case K::BlackboardCheck:
       case K::Script:
       case K::ScriptCondition:
-      case K::SetBlackboard:
         return s_.scripts ? 1 : 0;
+      case K::SetBlackboard:  // no script: also what changes a Switch's variable without them
+        return 1;
       case K::Action:
         return 3;
       case K::Condition:
@@ -304,8 +305,7 @@ class TreeWriter {
       case K::ScriptCondition:
         return leaf("ScriptCondition", " code=\"" + script_test() + "\"");
       case K::SetBlackboard:
-        return leaf("SetBlackboard",
-                    " output_key=\"x\" value=\"" + std::to_string(pick(rng_, 3)) + "\"");
+        return leaf("SetBlackboard", " output_key=\"x\" value=\"" + set_value() + "\"");
       case K::Sleep:
         return leaf("Sleep", " msec=\"" + std::to_string(100 * pick(rng_, 3)) + "\"");
       case K::Condition:
@@ -316,6 +316,14 @@ class TreeWriter {
         break;
     }
     return leaf("Action ID=\"Act\"", "");
+  }
+
+  // A number; without scripts (which would compute with it) also a string, which a Switch
+  // compares as text, integer or real ("1.0" matches the case "1").
+  std::string set_value() {
+    static const char* strings[] = {"one", "1.0"};
+    if (!s_.scripts && chance(rng_, 40)) return strings[pick(rng_, 2)];
+    return std::to_string(pick(rng_, 3));
   }
 
   int cycles() { return s_.bounded ? pick(rng_, 3) : pick(rng_, 4) - 1; }
