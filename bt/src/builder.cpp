@@ -75,6 +75,10 @@ std::int32_t Builder::literal_value(const std::string& text) {
     if (used == text.size()) return static_cast<std::int32_t>(v);
   } catch (...) {
   }
+  return intern(text);
+}
+
+std::int32_t Builder::intern(const std::string& text) {
   auto& strings = tree_->strings;
   auto it = std::find(strings.begin(), strings.end(), text);
   if (it == strings.end()) {
@@ -103,6 +107,7 @@ int Builder::slot_of(Scope& scope, const std::string& key) {
     b.slot = static_cast<int>(tree_->keys.size());
     tree_->keys.push_back(scope.prefix + key);
     tree_->key_init.push_back(literal_value(b.value));
+    literal_slots_[b.slot] = b.value;
   }
   return b.slot;
 }
@@ -145,16 +150,7 @@ int Builder::compile(Scope& scope, const std::string& text, const logic::SourceL
     out = {ScriptSymbol::Key, slot_of(scope, std::string(name))};
     return true;
   };
-  env.intern = [&](std::string_view literal) {
-    std::string s(literal);
-    auto& strings = tree_->strings;
-    auto it = std::find(strings.begin(), strings.end(), s);
-    if (it == strings.end()) {
-      strings.push_back(s);
-      return Tree::kStringBase + static_cast<std::int32_t>(strings.size() - 1);
-    }
-    return Tree::kStringBase + static_cast<std::int32_t>(it - strings.begin());
-  };
+  env.intern = [&](std::string_view literal) { return intern(std::string(literal)); };
   auto result = compile_script(text, at, env);
   diags_.insert(diags_.end(), result.diagnostics.begin(), result.diagnostics.end());
   if (!result.ok()) return -1;
@@ -419,6 +415,7 @@ bool Builder::build(Tree& tree) {
     if (is_nav2_gated(n.kind)) n.params[0] = tree.gate_count++;
   }
   tree.memory_words = memory - tree.status_words;
+  type_slots();
   return true;
 }
 

@@ -39,6 +39,8 @@ class Builder {
   Binding& lookup(Scope& scope, const std::string& key);
   int slot_of(Scope& scope, const std::string& key);
   std::int32_t literal_value(const std::string& text);
+  /// The handle of `text` in Tree::strings (interned once).
+  std::int32_t intern(const std::string& text);
   int compile(Scope& scope, const std::string& text, const logic::SourceLocation& at);
   Port resolve_port(Scope& scope, const std::string& name, const std::string& raw);
 
@@ -51,6 +53,7 @@ class Builder {
   void read_attributes(const Element& e, Scope& scope, Node& node);
   int expand_subtree(const Element& e, Scope& scope, int self, int depth);
   void remap_subtree(const Element& e, Scope& parent, Scope& child);
+  void type_slots();
 
   const Document& doc_;
   const BuildOptions& options_;
@@ -64,7 +67,8 @@ class Builder {
   // Paths are joined once at the end: renaming a copied subtree's paths per repeat was
   // quadratic in the depth.
   std::vector<std::string> segments_;
-  bool too_large_reported_ = false;  // the node cap was hit (reported once)
+  bool too_large_reported_ = false;           // the node cap was hit (reported once)
+  std::map<int, std::string> literal_slots_;  // slots made for literal remappings: the text
 };
 
 /// Parses the kind's parameters from its ports into node.params (errors through the builder).

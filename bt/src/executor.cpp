@@ -17,8 +17,10 @@ std::size_t TreeState::hash() const {
 TreeState initial_state(const Tree& tree) {
   TreeState s;
   s.words.assign(tree.state_words(), 0);
-  std::copy(tree.key_init.begin(), tree.key_init.end(),
-            s.words.begin() + tree.status_words + tree.memory_words);
+  auto blackboard = s.words.begin() + tree.status_words + tree.memory_words;
+  std::copy(tree.key_init.begin(), tree.key_init.end(), blackboard);
+  std::copy(tree.type_init.begin(), tree.type_init.end(),
+            blackboard + static_cast<std::ptrdiff_t>(tree.keys.size()));
   return s;
 }
 
@@ -32,10 +34,59 @@ Status Context::fail(int n, const char* message) {
   return Status::Failure;
 }
 
+ScriptBlackboard Context::script_blackboard() {
+  ScriptBlackboard b;
+  b.words = blackboard();
+  b.type_words = blackboard() + tree->keys.size();
+  b.typed = &tree->key_typed;
+  b.strings = &tree->strings;
+  b.keys = &tree->keys;
+  b.enums = &tree->enums;
+  return b;
+}
+
+// BT.CPP wraps a script's throw as "Error in script [text]\n<reason>"; pdbt adds the node.
+void Context::script_error(int script, const std::string& reason) {
+  const Script& s = tree->scripts[static_cast<std::size_t>(script)];
+  const int n = s.owner >= 0 ? s.owner : (stack_->empty() ? 0 : stack_->back().node);
+  std::string message =
+      "script error in " + node(n).path + ": Error in script [" + s.text + "]\n" + reason;
+  fail(n, message.c_str());
+}
+
 std::int32_t Context::run(int script) {
   static const logic::Valuation kNoFacts;
-  return run_script(tree->scripts[static_cast<std::size_t>(script)], blackboard(),
-                    in->facts ? *in->facts : kNoFacts);
+  ScriptOutcome r = run_script(tree->scripts[static_cast<std::size_t>(script)], script_blackboard(),
+                               in->facts ? *in->facts : kNoFacts);
+  if (r.error.empty() && script_truth(r.value, r.error)) return 1;
+  if (!r.error.empty()) script_error(script, r.error);
+  return 0;
+}
+
+void Context::exec(int script) {
+  static const logic::Valuation kNoFacts;
+  ScriptOutcome r = run_script(tree->scripts[static_cast<std::size_t>(script)], script_blackboard(),
+                               in->facts ? *in->facts : kNoFacts);
+  if (!r.error.empty()) script_error(script, r.error);
+}
+
+// An untyped target keeps pdbt's 32-bit word (the literal's number or string handle); a typed
+// one takes the value with its type, as BT.CPP's Blackboard::set of an Any replaces it.
+Status Context::set_blackboard(int n) {
+  const Node& nd = node(n);
+  std::int32_t* bb = blackboard();
+  if (tree->key_typed[static_cast<std::size_t>(nd.params[0])] < 0) {
+    bb[nd.params[0]] = nd.params[1] ? bb[nd.params[2]] : nd.params[2];
+    return Status::Success;
+  }
+  ScriptBlackboard entries = script_blackboard();
+  ScriptValue v = nd.params[1] ? entries.get(nd.params[2]) : ScriptValue::string(nd.params[2]);
+  if (v.type == ScriptType::Absent)
+    return fail(n,
+                ("SetBlackboard " + nd.path + ": Can't find the port referred by [value]").c_str());
+  if (v.type == ScriptType::Empty) return Status::Failure;
+  entries.put(nd.params[0], v);
+  return Status::Success;
 }
 
 Step Context::ask_leaf(Frame& f, StatusMask allowed, std::uint8_t resume) {
@@ -75,9 +126,9 @@ std::optional<Status> Context::check_pre(int n, Status prev) {
 void Context::check_post(int n, Status s) {
   const auto& post = node(n).post;
   if ((post[kOnSuccess] & post[kOnFailure] & post[kPost]) == -1) return;  // no script
-  if (s == Status::Success && post[kOnSuccess] >= 0) run(post[kOnSuccess]);
-  if (s == Status::Failure && post[kOnFailure] >= 0) run(post[kOnFailure]);
-  if (post[kPost] >= 0) run(post[kPost]);
+  if (s == Status::Success && post[kOnSuccess] >= 0) exec(post[kOnSuccess]);
+  if (s == Status::Failure && post[kOnFailure] >= 0) exec(post[kOnFailure]);
+  if (post[kPost] >= 0) exec(post[kPost]);
 }
 
 Step Context::tick_kind(Frame& f) {
@@ -174,7 +225,7 @@ void Context::halt_node(int n) {
   reset_children(n);
   halt_memory(*this, n);
   set_status(n, Status::Idle);
-  if (nd.post[kOnHalted] >= 0) run(nd.post[kOnHalted]);
+  if (nd.post[kOnHalted] >= 0) exec(nd.post[kOnHalted]);
 }
 
 void begin_tick(const Tree& t, int action_count, const TickInput& input, TickResult& out) {

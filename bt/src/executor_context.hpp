@@ -121,7 +121,13 @@ class Context {
     return tree->child_ids[static_cast<std::size_t>(node(n).first_child + i)];
   }
   bool yields() const { return tree->format >= 4; }  // v4 wake-up: loops yield between iterations
+  /// Runs a condition script (ScriptCondition, Precondition, _skipIf, ...): 1 when its value
+  /// is true (BT.CPP's cast<bool>). A script that throws is a tick error of its node: 0.
   std::int32_t run(int script);
+  /// Runs a script for its effects (Script, _onSuccess, ...); a throw is a tick error.
+  void exec(int script);
+  /// SetBlackboard's tick() on node n.
+  Status set_blackboard(int n);
   Status fail(int n, const char* message);
   bool aborted() const { return aborted_; }
 
@@ -140,6 +146,8 @@ class Context {
   void finish(Status s);
   std::optional<Status> check_pre(int n, Status prev);
   void check_post(int n, Status s);
+  ScriptBlackboard script_blackboard();
+  void script_error(int script, const std::string& reason);
   std::vector<Frame>* stack_;
   Question question_;
   bool asking_ = false;

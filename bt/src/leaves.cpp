@@ -74,14 +74,13 @@ Step tick_leaf(Context& c, Frame& f) {
     case NodeKind::AlwaysFailure:
       return done(Status::Failure);
     case NodeKind::Script:
-      if (nd.params[0] >= 0) c.run(nd.params[0]);
+      if (nd.params[0] >= 0) c.exec(nd.params[0]);
       return done(Status::Success);
     case NodeKind::ScriptCondition:
       return done(nd.params[0] >= 0 && c.run(nd.params[0]) != 0 ? Status::Success
                                                                 : Status::Failure);
     case NodeKind::SetBlackboard:
-      c.blackboard()[nd.params[0]] = nd.params[1] ? c.blackboard()[nd.params[2]] : nd.params[2];
-      return done(Status::Success);
+      return done(c.set_blackboard(n));
     case NodeKind::Sleep:
       return done(tick_sleep(c, n));
     case NodeKind::Sequence:

@@ -91,7 +91,8 @@ std::string explain(const Property& property, const TickView& view, const Proper
   switch (property.form) {
     case PropertyForm::Always: {
       if (property.builtin == BuiltinProperty::TickTerminates) {
-        return "the tick did not end: a Repeat/Retry loop ran without returning RUNNING";
+        return "the tick did not end normally: a Repeat/Retry loop ran without returning "
+               "RUNNING, or a script threw (the tick's error says which)";
       }
       std::string why;
       false_conjuncts(property.formula, property.formula.root, view, scope, why);

@@ -1,19 +1,21 @@
-// Compiler and interpreter of the script subset (script.hpp).
+// Compiler of BT.CPP's script language to pdbt's stack code (script.hpp); script_eval.cpp runs it.
 #include "pdbt/bt/script.hpp"
 
 #include <cctype>
-#include <limits>
+#include <charconv>
+#include <system_error>
 
 #include "pdbt/bt/diagnostic_codes.hpp"
 namespace pdbt::bt {
 namespace {
 
-enum class Tok { End, Int, Str, Ident, Op, Bad };
+enum class Tok { End, Int, Real, Str, Ident, Op, Bad };
 
 struct Token {
   Tok kind = Tok::End;
   std::string text;
   std::int64_t value = 0;
+  double real = 0;
 };
 
 class Compiler {
@@ -39,7 +41,7 @@ class Compiler {
         fail("expected ';' or the end of the script, found '" + tok_.text + "'");
       }
     }
-    if (first) emit(ScriptOpCode::Const, 0);
+    if (first) emit_const(ScriptValue::integer(0));
     if (ok_ && script_.max_stack > 48) fail("expression nested too deeply");
     if (!ok_) {
       result.diagnostics.push_back({logic::Severity::Error, start_, error_, {}, error_code_});
@@ -80,30 +82,54 @@ class Compiler {
     tok_ = {Tok::Bad, std::string(1, c), 0};
     ++pos_;
   }
+  // BT.CPP's number tokens: 0x1F, 42, 3.14, 1e3, 2.5e-1; an integer beyond int64 is an error
+  // there too (from_chars fails), and a dot not followed by a digit is malformed.
   void lex_number() {
     std::size_t start = pos_;
-    while (pos_ < text_.size() && std::isalnum(static_cast<unsigned char>(text_[pos_]))) ++pos_;
-    if (pos_ < text_.size() && text_[pos_] == '.') {
-      while (pos_ < text_.size() &&
-             (std::isalnum(static_cast<unsigned char>(text_[pos_])) || text_[pos_] == '.'))
-        ++pos_;
-      tok_ = {Tok::Bad, std::string(text_.substr(start, pos_ - start)), 0};
-      return fail("floating-point literal '" + tok_.text + "' is outside pdbt's integer subset");
+    auto digit = [&](std::size_t i) {
+      return i < text_.size() && std::isdigit(static_cast<unsigned char>(text_[i]));
+    };
+    auto ident_char = [&](std::size_t i) {
+      return i < text_.size() &&
+             (std::isalnum(static_cast<unsigned char>(text_[i])) || text_[i] == '_');
+    };
+    bool hex = text_.substr(pos_, 2) == "0x" || text_.substr(pos_, 2) == "0X";
+    bool real = false;
+    if (hex) {
+      pos_ += 2;
+      while (pos_ < text_.size() && std::isxdigit(static_cast<unsigned char>(text_[pos_]))) ++pos_;
+    } else {
+      while (digit(pos_)) ++pos_;
+      if (pos_ < text_.size() && text_[pos_] == '.' && digit(pos_ + 1)) {
+        real = true;
+        for (++pos_; digit(pos_);) ++pos_;
+      }
+      if (pos_ < text_.size() && (text_[pos_] == 'e' || text_[pos_] == 'E')) {
+        std::size_t e = pos_ + 1;
+        if (e < text_.size() && (text_[e] == '+' || text_[e] == '-')) ++e;
+        if (digit(e)) {
+          real = true;
+          for (pos_ = e; digit(pos_);) ++pos_;
+        }
+      }
     }
+    bool garbage = ident_char(pos_) ||
+                   (pos_ < text_.size() && text_[pos_] == '.' && text_.substr(pos_, 2) != "..");
+    while (ident_char(pos_) || (pos_ < text_.size() && text_[pos_] == '.')) ++pos_;
     std::string digits(text_.substr(start, pos_ - start));
-    std::int64_t v = 0;
-    bool hex = digits.size() > 2 && digits[0] == '0' && (digits[1] == 'x' || digits[1] == 'X');
-    for (std::size_t i = hex ? 2 : 0; i < digits.size(); ++i) {
-      int d = std::isdigit(static_cast<unsigned char>(digits[i])) ? digits[i] - '0'
-              : hex && std::isxdigit(static_cast<unsigned char>(digits[i]))
-                  ? std::tolower(digits[i]) - 'a' + 10
-                  : -1;
-      if (d < 0) return fail("malformed number '" + digits + "'");
-      v = v * (hex ? 16 : 10) + d;
-      if (v > std::numeric_limits<std::int32_t>::max())
-        return fail("integer '" + digits + "' out of range");
+    if (garbage || (hex && digits.size() == 2)) return fail("malformed number '" + digits + "'");
+    if (real) {
+      double v = 0;
+      auto r = std::from_chars(digits.data(), digits.data() + digits.size(), v);
+      if (r.ec != std::errc()) return fail("malformed number '" + digits + "'");
+      tok_ = {Tok::Real, digits, 0, v};
+      return;
     }
-    tok_ = {Tok::Int, digits, v};
+    std::int64_t v = 0;
+    const char* first = digits.data() + (hex ? 2 : 0);
+    auto r = std::from_chars(first, digits.data() + digits.size(), v, hex ? 16 : 10);
+    if (r.ec != std::errc()) return fail("integer '" + digits + "' out of range (64-bit)");
+    tok_ = {Tok::Int, digits, v, 0};
   }
   void lex_ident() {
     std::size_t start = pos_++;
@@ -122,29 +148,36 @@ class Compiler {
 
   void emit(ScriptOpCode code, std::int32_t arg = 0) {
     script_.code.push_back({code, arg});
+    using Op = ScriptOpCode;
     switch (code) {
-      case ScriptOpCode::Const:
-      case ScriptOpCode::Load:
-      case ScriptOpCode::LoadFact:
+      case Op::Const:
+      case Op::Load:
+      case Op::LoadFact:
         ++depth_;
         break;
-      case ScriptOpCode::Pop:
-      case ScriptOpCode::Add:
-      case ScriptOpCode::Sub:
-      case ScriptOpCode::Mul:
-      case ScriptOpCode::Div:
-      case ScriptOpCode::Eq:
-      case ScriptOpCode::Ne:
-      case ScriptOpCode::Lt:
-      case ScriptOpCode::Le:
-      case ScriptOpCode::Gt:
-      case ScriptOpCode::Ge:
+      case Op::Pop:
+      case Op::Add:
+      case Op::Sub:
+      case Op::Mul:
+      case Op::Div:
+      case Op::And:
+      case Op::Or:
+      case Op::Eq:
+      case Op::Ne:
+      case Op::Lt:
+      case Op::Le:
+      case Op::Gt:
+      case Op::Ge:
         --depth_;
         break;
       default:
         break;
     }
     if (depth_ > script_.max_stack) script_.max_stack = depth_;
+  }
+  void emit_const(const ScriptValue& v) {
+    script_.constants.push_back(v);
+    emit(ScriptOpCode::Const, static_cast<std::int32_t>(script_.constants.size() - 1));
   }
 
   void statement() {
@@ -163,6 +196,7 @@ class Compiler {
     expression();
   }
 
+  // BT.CPP checks (or creates) the entry before it evaluates the right side.
   void assignment(const std::string& name, std::string_view op) {
     ScriptSymbol sym;
     std::string why;
@@ -170,32 +204,31 @@ class Compiler {
     if (sym.kind != ScriptSymbol::Key)
       return fail("cannot assign to '" + name + "': it is not a blackboard key");
     advance();
-    if (op != ":=" && op != "=") emit(ScriptOpCode::Load, sym.value);
+    emit(op == ":=" ? ScriptOpCode::Declare : ScriptOpCode::Require, sym.value);
     expression();
-    if (op == "+=") emit(ScriptOpCode::Add);
-    if (op == "-=") emit(ScriptOpCode::Sub);
-    if (op == "*=") emit(ScriptOpCode::Mul);
-    if (op == "/=") emit(ScriptOpCode::Div);
-    emit(ScriptOpCode::Store, sym.value);
+    using Op = ScriptOpCode;
+    Op store = op == "+="   ? Op::AddStore
+               : op == "-=" ? Op::SubStore
+               : op == "*=" ? Op::MulStore
+               : op == "/=" ? Op::DivStore
+                            : Op::Store;
+    emit(store, sym.value);
     script_.writes.push_back(sym.value);
   }
 
   void expression() { logical_or(); }
 
   template <class Next>
-  void short_circuit(const char* op, ScriptOpCode jump, Next next) {
+  void left_assoc(const char* op, ScriptOpCode code, Next next) {
     (this->*next)();
     while (ok_ && is_op(op)) {
       advance();
-      std::size_t at = script_.code.size();
-      emit(jump);
-      --depth_;  // the jump pops when it falls through
       (this->*next)();
-      script_.code[at].arg = static_cast<std::int32_t>(script_.code.size());
+      emit(code);
     }
   }
-  void logical_or() { short_circuit("||", ScriptOpCode::OrJump, &Compiler::logical_and); }
-  void logical_and() { short_circuit("&&", ScriptOpCode::AndJump, &Compiler::comparison); }
+  void logical_or() { left_assoc("||", ScriptOpCode::Or, &Compiler::logical_and); }
+  void logical_and() { left_assoc("&&", ScriptOpCode::And, &Compiler::comparison); }
 
   void comparison() {
     additive();
@@ -251,11 +284,15 @@ class Compiler {
     if (!ok_) return;
     switch (tok_.kind) {
       case Tok::Int:
-        emit(ScriptOpCode::Const, static_cast<std::int32_t>(tok_.value));
+        emit_const(ScriptValue::integer(tok_.value));
+        advance();
+        return;
+      case Tok::Real:
+        emit_const(ScriptValue::real(tok_.real));
         advance();
         return;
       case Tok::Str:
-        emit(ScriptOpCode::Const, env_.intern(tok_.text));
+        emit_const(ScriptValue::string(env_.intern(tok_.text)));
         advance();
         return;
       case Tok::Ident:
@@ -286,13 +323,15 @@ class Compiler {
     advance();
     if (is_op("("))
       return fail("function call '" + name + "(...)' is outside pdbt's script subset");
-    if (name == "true" || name == "false") return emit(ScriptOpCode::Const, name == "true" ? 1 : 0);
+    // BT.CPP's true/false and enum names are doubles.
+    if (name == "true" || name == "false")
+      return emit_const(ScriptValue::real(name == "true" ? 1.0 : 0.0));
     ScriptSymbol sym;
     std::string why;
     if (!env_.resolve(name, sym, why)) return fail(why);
     switch (sym.kind) {
       case ScriptSymbol::Constant:
-        emit(ScriptOpCode::Const, sym.value);
+        emit_const(ScriptValue::real(sym.value));
         break;
       case ScriptSymbol::Fact:
         emit(ScriptOpCode::LoadFact, sym.value);
@@ -322,75 +361,6 @@ class Compiler {
 logic::Result<Script> compile_script(std::string_view text, const logic::SourceLocation& start,
                                      const ScriptEnvironment& env) {
   return Compiler(text, start, env).run();
-}
-
-std::int32_t run_script(const Script& script, std::int32_t* blackboard,
-                        const std::vector<bool>& facts) {
-  constexpr int kMaxStack = 64;
-  std::int32_t stack[kMaxStack];
-  int sp = 0;
-  const auto& code = script.code;
-  for (std::size_t pc = 0; pc < code.size(); ++pc) {
-    const ScriptOp op = code[pc];
-    switch (op.code) {
-      case ScriptOpCode::Const:
-        stack[sp++] = op.arg;
-        break;
-      case ScriptOpCode::Load:
-        stack[sp++] = blackboard[op.arg];
-        break;
-      case ScriptOpCode::LoadFact:
-        stack[sp++] = static_cast<std::size_t>(op.arg) < facts.size() &&
-                      facts[static_cast<std::size_t>(op.arg)];
-        break;
-      case ScriptOpCode::Store:
-        blackboard[op.arg] = stack[sp - 1];
-        break;
-      case ScriptOpCode::Pop:
-        --sp;
-        break;
-      case ScriptOpCode::Not:
-        stack[sp - 1] = !stack[sp - 1];
-        break;
-      case ScriptOpCode::Neg:
-        stack[sp - 1] = static_cast<std::int32_t>(0u - static_cast<std::uint32_t>(stack[sp - 1]));
-        break;
-#define PDBT_BINARY(CODE, EXPR)                      \
-  case ScriptOpCode::CODE: {                         \
-    std::int32_t b = stack[--sp];                    \
-    std::int32_t a = stack[sp - 1];                  \
-    stack[sp - 1] = static_cast<std::int32_t>(EXPR); \
-    break;                                           \
-  }
-        PDBT_BINARY(Add, static_cast<std::uint32_t>(a) + static_cast<std::uint32_t>(b))
-        PDBT_BINARY(Sub, static_cast<std::uint32_t>(a) - static_cast<std::uint32_t>(b))
-        PDBT_BINARY(Mul, static_cast<std::int64_t>(a) * b)
-        PDBT_BINARY(
-            Div, b == 0 || (a == std::numeric_limits<std::int32_t>::min() && b == -1) ? 0 : a / b)
-        PDBT_BINARY(Eq, a == b)
-        PDBT_BINARY(Ne, a != b)
-        PDBT_BINARY(Lt, a < b)
-        PDBT_BINARY(Le, a <= b)
-        PDBT_BINARY(Gt, a > b)
-        PDBT_BINARY(Ge, a >= b)
-#undef PDBT_BINARY
-      case ScriptOpCode::AndJump:
-        if (stack[sp - 1] == 0) {
-          pc = static_cast<std::size_t>(op.arg) - 1;
-        } else {
-          --sp;
-        }
-        break;
-      case ScriptOpCode::OrJump:
-        if (stack[sp - 1] != 0) {
-          pc = static_cast<std::size_t>(op.arg) - 1;
-        } else {
-          --sp;
-        }
-        break;
-    }
-  }
-  return sp > 0 ? stack[sp - 1] : 0;
 }
 
 }  // namespace pdbt::bt

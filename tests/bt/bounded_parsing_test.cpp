@@ -66,6 +66,14 @@ TEST(ScriptNesting, ParenthesesUpToTheLimitCompile) {
   EXPECT_TRUE(tree.ok());
 }
 
+// The value of a script that reads no blackboard entry (a double: ! and - yield doubles).
+double real_value(const Script& script) {
+  ScriptOutcome r = run_script(script, {}, {});
+  EXPECT_EQ(r.error, "");
+  EXPECT_EQ(r.value.type, ScriptType::Real);
+  return r.value.d;
+}
+
 TEST(ScriptNesting, ARunOfPrefixOperatorsIsReadInALoop) {
   ScriptEnvironment env;
   env.resolve = [](std::string_view, ScriptSymbol&, std::string& why) {
@@ -75,16 +83,16 @@ TEST(ScriptNesting, ARunOfPrefixOperatorsIsReadInALoop) {
   env.intern = [](std::string_view) { return 0; };
   auto even = compile_script(repeat("!", 20'000) + "5", {"t.xml", 1, 1}, env);
   ASSERT_TRUE(even.ok());
-  EXPECT_EQ(run_script(*even.value, nullptr, {}), 1);  // !!5 is 1
+  EXPECT_EQ(real_value(*even.value), 1.0);  // !!5 is 1
   auto odd = compile_script(repeat("!", 19'999) + "5", {"t.xml", 1, 1}, env);
   ASSERT_TRUE(odd.ok());
-  EXPECT_EQ(run_script(*odd.value, nullptr, {}), 0);
+  EXPECT_EQ(real_value(*odd.value), 0.0);
   auto mixed = compile_script("-!-3", {"t.xml", 1, 1}, env);
   ASSERT_TRUE(mixed.ok());
-  EXPECT_EQ(run_script(*mixed.value, nullptr, {}), 0);  // -(!(-3)) = -(0)
+  EXPECT_EQ(real_value(*mixed.value), 0.0);  // -(!(-3)) = -(0)
   auto negated = compile_script("!-0", {"t.xml", 1, 1}, env);
   ASSERT_TRUE(negated.ok());
-  EXPECT_EQ(run_script(*negated.value, nullptr, {}), 1);
+  EXPECT_EQ(real_value(*negated.value), 1.0);
 }
 
 namespace {

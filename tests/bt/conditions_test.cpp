@@ -91,16 +91,16 @@ TEST(Scripts, RawAmpersandsInAttributesLoad) {
   EXPECT_EQ(h.tick(), S);
 }
 
-TEST(Scripts, FloatingPointIsALocatedError) {
+TEST(Scripts, MalformedNumberIsALocatedError) {
   auto doc = load_xml_text(
       "<root BTCPP_format=\"4\"><BehaviorTree ID=\"T\">\n<Script code=\"x := "
-      "3.14\"/></BehaviorTree></root>",
+      "3.x\"/></BehaviorTree></root>",
       "f.xml");
   ASSERT_TRUE(doc.ok());
   auto tree = build_tree(*doc.value);
   ASSERT_FALSE(tree.ok());
   EXPECT_EQ(tree.diagnostics[0].location.line, 2);
-  EXPECT_NE(tree.diagnostics[0].message.find("floating-point"), std::string::npos);
+  EXPECT_NE(tree.diagnostics[0].message.find("malformed number '3.x'"), std::string::npos);
 }
 
 TEST(Scripts, FactsAreReadableAsAtoms) {

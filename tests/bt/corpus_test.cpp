@@ -32,8 +32,6 @@ const std::map<std::string, std::string> kExpected = {
     {"py_trees_parser/test1.xml", "3:1: expected <root> as the top element"},
     {"py_trees_parser/test6.xml", "3:1: expected <root> as the top element"},
     {"py_trees_parser/test_idioms.xml", "1:1: expected <root> as the top element"},
-    {"btcpp/extracted_from_examples/t09_scripting.xml",
-     "5:13: script ' A:=THE_ANSWER; B:=3.14; color:=RED ': floating-point literal"},
 };
 
 std::vector<std::string> corpus_files() {

@@ -181,7 +181,7 @@ TEST(SubTree, IsTransparentAndRemapsLiteralPorts) {
 TEST(SubTree, BlackboardRemappingAndAutoremap) {
   auto tree = tree_from(R"(<root BTCPP_format="4">
     <BehaviorTree ID="Main"><Sequence>
-      <SubTree ID="W" out="{result}"/><SubTree ID="W2" _autoremap="true"/><SubTree ID="W2"/></Sequence></BehaviorTree>
+      <SubTree ID="W" out="{result}"/><SubTree ID="W2" _autoremap="true"/></Sequence></BehaviorTree>
     <BehaviorTree ID="W"><Script code="out := 7"/></BehaviorTree>
     <BehaviorTree ID="W2"><Script code="result += 1"/></BehaviorTree></root>)");
   Executor ex(tree);
@@ -191,8 +191,22 @@ TEST(SubTree, BlackboardRemappingAndAutoremap) {
   ASSERT_TRUE(r.ok()) << r.error;
   auto slot = tree.find_key("result");
   ASSERT_TRUE(slot.has_value());
-  // W wrote 7 through the remapping; the autoremapped W2 added 1; the private W2 did not.
+  // W wrote 7 through the remapping; the autoremapped W2 added 1.
   EXPECT_EQ(st.words[tree.status_words + tree.memory_words + static_cast<std::size_t>(*slot)], 8);
+}
+
+TEST(SubTree, APrivateScopeDoesNotSeeTheParentsEntries) {
+  auto tree = tree_from(R"(<root BTCPP_format="4">
+    <BehaviorTree ID="Main"><Sequence>
+      <Script code="result := 7"/><SubTree ID="W2"/></Sequence></BehaviorTree>
+    <BehaviorTree ID="W2"><Script code="result += 1"/></BehaviorTree></root>)");
+  Executor ex(tree);
+  TreeState st = initial_state(tree);
+  TickResult r;
+  ex.tick(st, {}, r);
+  // BT.CPP throws: `+=` needs an entry, and the subtree's own blackboard has none.
+  EXPECT_NE(r.error.find("The blackboard entry [result] doesn't exist"), std::string::npos)
+      << r.error;
 }
 
 TEST(SubTree, V3RemappingValuesAreParentKeys) {

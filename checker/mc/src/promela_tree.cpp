@@ -95,12 +95,18 @@ std::vector<logic::Diagnostic> TreeWriter::check() const {
         {logic::Severity::Error, n.location, "promela export: node '" + n.path + "': " + why, {},
          codes::kPromelaUnsupported});
   };
+  // BT.CPP's typed script values (doubles, 64-bit integers, entry types, throws) have no
+  // Promela encoding.
+  auto refuse_script = [&](const bt::Node& n, int s) {
+    refuse(n, "script '" + tree_.scripts[static_cast<std::size_t>(s)].text +
+                  "' is not translated to Promela (BT.CPP's typed script values)");
+  };
   for (const bt::Node& n : tree_.nodes) {
-    bool scripted = std::any_of(n.pre.begin(), n.pre.end(), [](int s) { return s >= 0; }) ||
-                    std::any_of(n.post.begin(), n.post.end(), [](int s) { return s >= 0; });
-    if (scripted) refuse(n, "pre/post-condition scripts are not translated to Promela");
-    if (bt::has_script_param(n.kind) && n.params[0] >= 0)
-      refuse(n, "scripts are not translated to Promela");
+    for (int s : n.pre)
+      if (s >= 0) refuse_script(n, s);
+    for (int s : n.post)
+      if (s >= 0) refuse_script(n, s);
+    if (bt::has_script_param(n.kind) && n.params[0] >= 0) refuse_script(n, n.params[0]);
     if ((n.kind == NodeKind::Repeat || n.kind == NodeKind::RetryUntilSuccessful) &&
         n.params[0] < 0 && n.child_count == 1)
       refuse(n,

@@ -146,6 +146,20 @@ std::vector<unsigned> word_widths(const bt::Tree& tree, std::string& unsupported
   return widths;
 }
 
+namespace {
+// The symbolic engines' refusal of the first script of a tree, located at its node.
+std::string script_refusal(const bt::Tree& tree) {
+  if (tree.scripts.empty()) return {};
+  const bt::Script& s = tree.scripts.front();
+  std::string at = s.location.file + ":" + std::to_string(s.location.line) + ":" +
+                   std::to_string(s.location.column);
+  std::string node = s.owner >= 0 ? " of '" + tree.nodes[std::size_t(s.owner)].path + "'" : "";
+  return at + ": script '" + s.text + "'" + node +
+         ": the symbolic engine does not encode BT.CPP's typed script values (real "
+         "arithmetic, 64-bit integers, entry types and script errors); use --engine explicit";
+}
+}  // namespace
+
 // --- Encoder ---------------------------------------------------------------------------------
 
 namespace {
@@ -207,6 +221,7 @@ TickEncoder::TickEncoder(z3::context& ctx, const bt::Tree& tree, int atom_count,
       action_count_(action_count),
       error_(ctx.bool_val(false)) {
   widths_ = word_widths(tree, unsupported_);
+  if (unsupported_.empty()) unsupported_ = script_refusal(tree);
   for (const bt::Node& n : tree.nodes) {
     if (!unsupported_.empty()) break;
     if (!encodable(n.kind)) {
@@ -448,110 +463,11 @@ Expr TickEncoder::gate_open(int n, const Expr& g) {
 
 // --- Scripts ---------------------------------------------------------------------------------
 
-namespace {
-struct ScriptRun {
-  const Terms& t;
-  const std::vector<bt::ScriptOp>& code;
-  const std::vector<Expr>& facts;
-  std::function<Expr(int)> load;
-  std::function<void(int, const Expr&, const Expr&)> store;
-
-  Expr boolean(const Expr& c) const { return t.ite(c, t.bv(1, 32), t.bv(0, 32)); }
-
-  // Runs code[begin, end) on `stack`; forward jumps of && / || become if-then-else terms.
-  void range(std::size_t begin, std::size_t end, std::vector<Expr>& stack, const Expr& g) const {
-    using Op = bt::ScriptOpCode;
-    for (std::size_t pc = begin; pc < end; ++pc) {
-      const bt::ScriptOp op = code[pc];
-      switch (op.code) {
-        case Op::Const:
-          stack.push_back(t.bv(op.arg, 32));
-          break;
-        case Op::Load:
-          stack.push_back(load(op.arg));
-          break;
-        case Op::LoadFact: {
-          auto a = static_cast<std::size_t>(op.arg);
-          stack.push_back(a < facts.size() ? boolean(facts[a]) : t.bv(0, 32));
-          break;
-        }
-        case Op::Store:
-          store(op.arg, stack.back(), g);
-          break;
-        case Op::Pop:
-          stack.pop_back();
-          break;
-        case Op::Not:
-          stack.back() = boolean(t.eq(stack.back(), t.bv(0, 32)));
-          break;
-        case Op::Neg:
-          stack.back() = t.fold(-stack.back());
-          break;
-        case Op::AndJump:
-        case Op::OrJump: {
-          Expr c = stack.back();
-          stack.pop_back();
-          auto target = static_cast<std::size_t>(op.arg);
-          Expr zero = t.eq(c, t.bv(0, 32));
-          bool is_and = op.code == Op::AndJump;
-          range(pc + 1, target, stack, t.conj(g, is_and ? t.neg(zero) : zero));
-          Expr r = stack.back();
-          stack.pop_back();
-          stack.push_back(t.ite(is_and ? zero : t.neg(zero), c, r));
-          pc = target - 1;
-          break;
-        }
-        default: {
-          Expr b = stack.back();
-          stack.pop_back();
-          Expr a = stack.back();
-          stack.back() = binary(op.code, a, b);
-        }
-      }
-    }
-  }
-
-  Expr binary(bt::ScriptOpCode opcode, const Expr& a, const Expr& b) const {
-    using Op = bt::ScriptOpCode;
-    switch (opcode) {
-      case Op::Add:
-        return t.fold(a + b);
-      case Op::Sub:
-        return t.fold(a - b);
-      case Op::Mul:
-        return t.fold(a * b);
-      case Op::Div: {
-        Expr undefined = t.disj(t.eq(b, t.bv(0, 32)),
-                                t.conj(t.eq(a, t.bv(INT32_MIN, 32)), t.eq(b, t.bv(-1, 32))));
-        return t.ite(undefined, t.bv(0, 32), t.fold(a / b));
-      }
-      case Op::Eq:
-        return boolean(t.eq(a, b));
-      case Op::Ne:
-        return boolean(t.neg(t.eq(a, b)));
-      case Op::Lt:
-        return boolean(t.fold(a < b));
-      case Op::Le:
-        return boolean(t.fold(a <= b));
-      case Op::Gt:
-        return boolean(t.fold(a > b));
-      case Op::Ge:
-        return boolean(t.fold(a >= b));
-      default:
-        return a;
-    }
-  }
-};
-}  // namespace
-
-Expr TickEncoder::run_script(int script, const Expr& g) {
-  const bt::Script& s = tree_.scripts[static_cast<std::size_t>(script)];
-  ScriptRun run{
-      t_, s.code, in_->facts, [this](int slot) { return get(bb_index(slot)); },
-      [this](int slot, const Expr& v, const Expr& guard) { put(bb_index(slot), v, guard); }};
-  std::vector<Expr> stack;
-  run.range(0, s.code.size(), stack, g);
-  return stack.empty() ? i32(0) : stack.back();
+// Trees with scripts are refused when the encoder is made (script_refusal): BT.CPP's typed
+// script values (doubles, 64-bit integers, entry types and their throws) have no encoding
+// here, so no script is ever encoded and no tick reaches this.
+Expr TickEncoder::run_script(int, const Expr&) {
+  return i32(0);
 }
 
 // --- Leaves ----------------------------------------------------------------------------------

@@ -45,6 +45,7 @@ int check_model(std::mt19937& rng, const RandomModel& m, int walk) {
 TEST(SymbolicTick, EqualsExecutorOnGeneratedTrees) {
   std::mt19937 rng(20261214);
   ModelShape shape;
+  shape.scripts = false;  // refused (RefusesTreesWithScriptsNamingTheFirstScript)
   int compared = 0;
   for (int i = 0; i < 160 && !HasFailure(); ++i) {
     RandomModel m;
@@ -69,6 +70,33 @@ TEST(SymbolicTick, EqualsExecutorOnDeepTreesWithoutScripts) {
     compared += check_model(rng, m, 6);
   }
   EXPECT_GT(compared, 200);
+}
+
+// BT.CPP's typed script values have no symbolic encoding: a tree with a script is refused,
+// located at the script, naming it and the engine to use instead.
+TEST(SymbolicTick, RefusesTreesWithScriptsNamingTheFirstScript) {
+  std::mt19937 rng(20261214);
+  ModelShape shape;
+  int refused = 0;
+  for (int i = 0; i < 40 && !HasFailure(); ++i) {
+    RandomModel m;
+    std::string why;
+    ASSERT_TRUE(random_model(rng, shape, m, why)) << why;
+    mc::SymbolicTickProbe probe(m.tree, *m.policies);
+    if (m.tree.scripts.empty()) {
+      EXPECT_EQ(probe.unsupported(), "") << m.xml;
+      continue;
+    }
+    const std::string& message = probe.unsupported();
+    EXPECT_NE(message.find("script '" + m.tree.scripts[0].text + "'"), std::string::npos)
+        << message;
+    EXPECT_NE(message.find("--engine explicit"), std::string::npos) << message;
+    EXPECT_NE(message.find(":" + std::to_string(m.tree.scripts[0].location.line) + ":"),
+              std::string::npos)
+        << message;
+    ++refused;
+  }
+  EXPECT_GT(refused, 10);
 }
 
 }  // namespace

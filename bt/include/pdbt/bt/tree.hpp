@@ -81,9 +81,16 @@ struct Tree {
   std::vector<int> child_ids;          // children of every node, contiguous per node
   std::vector<std::string> keys;       // blackboard slot names ("MoveRobot#1/target")
   std::vector<std::int32_t> key_init;  // initial value of every slot
+  /// Per slot: the index of its two type words (script.hpp, ScriptBlackboard), -1 for an
+  /// untyped slot. Slots that scripts read or write are typed, except mission variables.
+  std::vector<int> key_typed;
+  std::vector<std::int32_t> type_init;  // initial type words, two per typed slot
   std::vector<Script> scripts;
   std::vector<std::string> strings;  // interned string literals; value = kStringBase + index
-  int status_words = 0;              // = nodes.size()
+  /// The mission's enum names and values (BuildOptions::enums): scripts parse a string that
+  /// names one as its value, as BT.CPP's StringToDouble does.
+  std::vector<std::pair<std::string, std::int32_t>> enums;
+  int status_words = 0;  // = nodes.size()
   int memory_words = 0;
   int gate_count = 0;  // Nav2 gated decorators (inputs chosen per tick)
 
@@ -93,8 +100,10 @@ struct Tree {
     const Node& n = nodes[static_cast<std::size_t>(node)];
     return {child_ids.data() + n.first_child, static_cast<std::size_t>(n.child_count)};
   }
-  /// Words of TreeState: statuses, then node memory, then blackboard.
-  std::size_t state_words() const { return std::size_t(status_words + memory_words) + keys.size(); }
+  /// Words of TreeState: statuses, then node memory, then blackboard, then type words.
+  std::size_t state_words() const {
+    return std::size_t(status_words + memory_words) + keys.size() + type_init.size();
+  }
   std::optional<int> find_path(const std::string& path) const;
   std::optional<int> find_key(const std::string& key) const;
 };
