@@ -54,20 +54,24 @@ void Context::script_error(int script, const std::string& reason) {
   fail(n, message.c_str());
 }
 
-std::int32_t Context::run(int script) {
+ScriptOutcome Context::evaluate(int script) {
   static const logic::Valuation kNoFacts;
   ScriptOutcome r = run_script(tree->scripts[static_cast<std::size_t>(script)], script_blackboard(),
                                in->facts ? *in->facts : kNoFacts);
-  if (r.error.empty() && script_truth(r.value, r.error)) return 1;
+  if (!r.error.empty()) script_error(script, r.error);
+  return r;
+}
+
+std::int32_t Context::run(int script) {
+  ScriptOutcome r = evaluate(script);
+  if (!r.error.empty()) return 0;
+  if (script_truth(r.value, r.error)) return 1;
   if (!r.error.empty()) script_error(script, r.error);
   return 0;
 }
 
 void Context::exec(int script) {
-  static const logic::Valuation kNoFacts;
-  ScriptOutcome r = run_script(tree->scripts[static_cast<std::size_t>(script)], script_blackboard(),
-                               in->facts ? *in->facts : kNoFacts);
-  if (!r.error.empty()) script_error(script, r.error);
+  evaluate(script);
 }
 
 // An untyped target keeps pdbt's 32-bit word (the literal's number or string handle); a typed

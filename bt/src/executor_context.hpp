@@ -147,6 +147,7 @@ class Context {
   std::optional<Status> check_pre(int n, Status prev);
   void check_post(int n, Status s);
   ScriptBlackboard script_blackboard();
+  ScriptOutcome evaluate(int script);  // a throw becomes the tick's error
   void script_error(int script, const std::string& reason);
   std::vector<Frame>* stack_;
   Question question_;
