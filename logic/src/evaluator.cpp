@@ -1,5 +1,8 @@
 #include "pdbt/logic/evaluator.hpp"
 
+#include <cstdint>
+#include <unordered_set>
+
 namespace pdbt::logic {
 
 const char* to_string(ActionStatus status) {
@@ -96,14 +99,16 @@ Evaluation Evaluator::evaluate(const Valuation& values) const {
   for (std::size_t x = 0; x < set.actions.size(); ++x) {
     result.status[x] = status_of(set, static_cast<int>(x), live);
   }
+  // A pair of policies may clash on several literals; it is listed once, in first-seen order.
+  // A hash set, not a scan of the list: with n clashing policies the list has n^2/2 pairs.
+  std::unordered_set<std::uint64_t> listed;
   for (const auto& a : live) {
     for (const auto& b : live) {
       if (a.policy > b.policy || a.level != b.level) continue;
       if (!clashes(set, a.literal, b.literal)) continue;
-      std::pair<int, int> pair{a.policy, b.policy};
-      bool known = false;
-      for (const auto& seen : result.unresolved) known = known || seen == pair;
-      if (!known) result.unresolved.push_back(pair);
+      const std::uint64_t key =
+          (std::uint64_t(std::uint32_t(a.policy)) << 32) | std::uint32_t(b.policy);
+      if (listed.insert(key).second) result.unresolved.emplace_back(a.policy, b.policy);
     }
   }
   return result;

@@ -134,3 +134,17 @@ TEST(Evaluator, HouseSearchBoobytrapForbidsMoveAndSearchAndObligesCommunication)
   EXPECT_EQ(status(set, e, "communicate"), ActionStatus::Obliged);
   EXPECT_TRUE(e.unresolved.empty());
 }
+
+// n/2 obligations and n/2 prohibitions of one action, all firing, give (n/2)^2 unresolved
+// pairs, each listed once. Listing them scanned the list for every pair (cubic): 1,500 such
+// policies, as the diff's re-check meets them, took minutes.
+TEST(Evaluator, ManyPairwiseClashingPoliciesAreEachListedOnceAndQuickly) {
+  const int n = 1500;
+  std::string text = "atoms { a } actions { move }\n";
+  for (int p = 0; p < n; ++p)
+    text += "policy P" + std::to_string(p) + ": a -> " + (p % 2 ? "F" : "O") + " move;\n";
+  PolicySet set = parse_ok(text);
+  Evaluation e = Evaluator(set).evaluate(valuation(set, {"a"}));
+  EXPECT_EQ(e.unresolved.size(), static_cast<std::size_t>(n / 2) * (n / 2));
+  EXPECT_EQ(e.unresolved.front(), (std::pair<int, int>{0, 1}));
+}
