@@ -14,6 +14,9 @@ option(PDBT_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" OFF)
 option(PDBT_BUILD_FUZZ "Build the libFuzzer harnesses (needs clang)" OFF)
 option(PDBT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
+if(PDBT_BUILD_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "PDBT_BUILD_FUZZ needs clang (libFuzzer): configure with CXX=clang++")
+endif()
 include(cmake/Dependencies.cmake)
 include(cmake/Warnings.cmake)
 

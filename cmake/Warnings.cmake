@@ -19,4 +19,11 @@ function(pdbt_library layer)
   if(PDBT_SANITIZE)
     target_link_options(pdbt_${layer} INTERFACE -fsanitize=address,undefined)
   endif()
+  if(PDBT_BUILD_FUZZ)
+    # Coverage feedback and sanitizers inside the libraries, where the parsers are; only the
+    # harnesses link libFuzzer's main (fuzz/CMakeLists.txt).
+    target_compile_options(pdbt_${layer} PRIVATE -fsanitize=fuzzer-no-link,address,undefined
+                                                 -fno-omit-frame-pointer)
+    target_link_options(pdbt_${layer} INTERFACE -fsanitize=address,undefined)
+  endif()
 endfunction()
