@@ -59,6 +59,19 @@ std::string at_text(const Token& t) {
   return std::to_string(t.line) + ":" + std::to_string(t.column);
 }
 
+/// A name the policy language reads back: identifiers joined by '.' (`Bomb.aboutToExplode`),
+/// none a keyword; sanitize_name leaves exactly those unchanged.
+bool is_policy_name(const std::string& name) {
+  if (name.empty()) return false;
+  for (std::size_t begin = 0; begin <= name.size();) {
+    std::size_t end = std::min(name.find('.', begin), name.size());
+    const std::string part = name.substr(begin, end - begin);
+    if (part.empty() || sanitize_name(part) != part) return false;
+    begin = end + 1;
+  }
+  return true;
+}
+
 /// The vocabulary being built: the ontology plus what the rules add. Shared by all rules.
 class Vocabulary {
  public:
@@ -95,8 +108,7 @@ class Vocabulary {
     report(codes::kDrlAddedToOntology, Severity::Warning, at,
            "action '" + name + "' (from " + drl_class + ") is not an action of the ontology; added",
            closest_name(name, set_.action_names()));
-    set_.actions.push_back({name, where(at)});
-    return static_cast<int>(set_.actions.size()) - 1;
+    return add_action(name, at);
   }
 
   /// The decision class's literal, or nothing when the class is not a policy decision.
@@ -205,8 +217,7 @@ class Vocabulary {
     report(codes::kDrlAddedToOntology, Severity::Warning, at,
            "action '" + name + "' is not an action of the ontology; added",
            closest_name(name, set_.action_names()));
-    set_.actions.push_back({name, where(at)});
-    return static_cast<int>(set_.actions.size()) - 1;
+    return add_action(name, at);
   }
 
  private:
@@ -214,7 +225,21 @@ class Vocabulary {
     auto it = mapping_.classes.find(drl_class);
     return it != mapping_.classes.end() ? it->second : drl_class;
   }
+  // What the rules add must be writable as policy text (`pdbt import drl` writes it).
+  void check_policy_name(const std::string& name, const Token& at) {
+    if (is_policy_name(name)) return;
+    report(codes::kDrlBadName, Severity::Error, at,
+           "'" + name +
+               "' cannot be a name of the policy language (ASCII letters, digits and '_', "
+               "not a keyword)");
+  }
+  int add_action(const std::string& name, const Token& at) {
+    check_policy_name(name, at);
+    set_.actions.push_back({name, where(at)});
+    return static_cast<int>(set_.actions.size()) - 1;
+  }
   int add_atom(const std::string& name, AtomKind kind, const Token& at) {
+    check_policy_name(name, at);
     set_.atoms.push_back({name, kind, where(at)});
     return static_cast<int>(set_.atoms.size()) - 1;
   }
@@ -479,7 +504,8 @@ std::optional<int> salience_of(const Rule& rule, Vocabulary& v) {
 }
 
 std::string salience_level_name(int salience) {
-  return salience < 0 ? "salience_minus" + std::to_string(-salience)
+  // In 64 bits: the salience may be INT_MIN, whose negation an int cannot hold.
+  return salience < 0 ? "salience_minus" + std::to_string(-static_cast<long long>(salience))
                       : "salience_" + std::to_string(salience);
 }
 

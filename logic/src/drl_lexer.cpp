@@ -128,7 +128,7 @@ class Lexer {
     char quote = peek();
     token.kind = TokenKind::String;
     advance();
-    while (pos_ < text_.size() && peek() != quote && peek() != '\n') {
+    while (pos_ < text_.size() && peek() != quote && !is_line_end(peek())) {
       if (peek() == '\\' && pos_ + 1 < text_.size()) advance();
       token.text += peek();
       advance();

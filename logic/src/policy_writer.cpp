@@ -5,6 +5,7 @@
 #include <cctype>
 #include <set>
 #include <sstream>
+#include <string_view>
 
 namespace pdbt::logic {
 namespace {
@@ -31,11 +32,16 @@ void write_ontology(std::ostringstream& out, const PolicySet& set) {
   out << "}\n";
 }
 
+// Every line of `text` as a `//` line. Lines end where the policy lexer ends them ("\n", "\r\n"
+// and a lone "\r"): text from an input (a DRL rule name) must not end the comment early.
 void write_comment(std::ostringstream& out, const std::string& text) {
-  std::istringstream lines(text);
-  std::string line;
-  while (std::getline(lines, line)) {
-    out << (line.rfind("//", 0) == 0 ? "" : "// ") << line << "\n";
+  std::size_t begin = 0;
+  while (begin < text.size()) {
+    std::size_t end = text.find_first_of("\r\n", begin);
+    if (end == std::string::npos) end = text.size();
+    const std::string_view line(text.data() + begin, end - begin);
+    out << (line.starts_with("//") ? "" : "// ") << line << "\n";
+    begin = end + (text.compare(end, 2, "\r\n") == 0 ? 2 : 1);
   }
 }
 

@@ -35,6 +35,7 @@ inline constexpr char kDrlTooDeep[] = "drl/too-deep";
 inline constexpr char kDrlNeedsOntology[] = "drl/needs-ontology";
 inline constexpr char kDrlUnknownName[] = "drl/unknown-name";
 inline constexpr char kDrlAddedToOntology[] = "drl/added-to-ontology";
+inline constexpr char kDrlBadName[] = "drl/bad-name";
 inline constexpr char kDrlVariable[] = "drl/variable";
 inline constexpr char kDrlNotUnderstood[] = "drl/not-understood";
 inline constexpr char kDrlIgnored[] = "drl/ignored";
