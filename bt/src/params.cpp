@@ -60,7 +60,7 @@ struct ParamReader {
     if (!literal(p, text)) return;
     try {
       double ms = std::stod(text) * (seconds ? 1000.0 : 1.0);
-      if (ms < 0 || ms > 1e9) throw std::out_of_range(text);
+      if (!(ms >= 0 && ms <= 1e9)) throw std::out_of_range(text);  // NaN fails both
       int period = node_period();
       node.params[static_cast<std::size_t>(index)] =
           static_cast<std::int32_t>(std::ceil(ms / period - 1e-9));

@@ -1,6 +1,7 @@
 // Evaluation, built-ins and compilation of mission properties (property.hpp).
 #include "pdbt/bt/property.hpp"
 
+#include <cctype>
 #include <set>
 
 #include "pdbt/bt/diagnostic_codes.hpp"
@@ -127,6 +128,47 @@ const char* to_string(BuiltinProperty builtin) {
   return "?";
 }
 
+namespace {
+
+// A word the property lexer reads as one name (property_lexer.cpp): letters, digits, '_',
+// and '.' before a letter; not an operator word.
+bool is_name_token(const std::string& word) {
+  auto start = [](char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; };
+  if (word.empty() || !start(word[0])) return false;
+  for (std::size_t i = 1; i < word.size(); ++i) {
+    const char c = word[i];
+    const bool dot = c == '.' && i + 1 < word.size() && start(word[i + 1]);
+    if (!dot && !std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
+  }
+  return word != "not" && word != "and" && word != "or" && word != "true" && word != "false";
+}
+
+// How status() names node `index` so that the parser (resolve_node) finds it again: `root`, or
+// its name attribute, or its ID, whichever resolves to it first; else its path.
+std::string node_reference(const Tree& tree, int index) {
+  if (index == 0) return "root";
+  const Node& target = tree.nodes[static_cast<std::size_t>(index)];
+  for (const auto& match : {&Node::name, &Node::id}) {
+    const std::string& candidate = target.*match;
+    if (!is_name_token(candidate) || candidate == "root") continue;
+    // The parser tries name attributes, then IDs, then paths, and takes the first unique match.
+    int resolved = -1;
+    for (const auto& by : {&Node::name, &Node::id}) {
+      int count = 0;
+      for (std::size_t i = 0; i < tree.nodes.size(); ++i) {
+        if (tree.nodes[i].*by == candidate) resolved = static_cast<int>(i), ++count;
+      }
+      if (count == 1) break;
+      resolved = -1;
+      if (count > 1) break;
+    }
+    if (resolved == index) return candidate;
+  }
+  return target.path;
+}
+
+}  // namespace
+
 std::string to_text(const Formula& formula, int index, const PropertyScope& scope) {
   const FormulaNode& node = formula.nodes[static_cast<std::size_t>(index)];
   auto action = [&] {
@@ -161,9 +203,8 @@ std::string to_text(const Formula& formula, int index, const PropertyScope& scop
     case FormulaOp::Executing:
       return "executing(" + action() + ")";
     case FormulaOp::NodeStatus: {
-      std::string name = scope.tree ? scope.tree->nodes[static_cast<std::size_t>(node.index)].path
-                                    : std::to_string(node.index);
-      if (node.index == 0) name = "root";
+      std::string name =
+          scope.tree ? node_reference(*scope.tree, node.index) : std::to_string(node.index);
       return "status(" + name + ") " + compare_text(node.compare) + " " +
              to_string(static_cast<Status>(node.value));
     }
