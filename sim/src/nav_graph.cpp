@@ -134,7 +134,9 @@ std::optional<Path> NavGraph::plan(int floor, Vec2 from, const std::vector<NavGo
   open.push({heuristic(start), start});
   int reached = -1;
   while (!open.empty()) {
-    auto [f, u] = open.top();
+    // Not a structured binding: clang before 16 cannot capture one in the lambda below.
+    const double f = open.top().first;
+    const int u = open.top().second;
     open.pop();
     if (f > cost[u] + heuristic(u) + 1e-12) continue;
     if (u >= first_goal) {

@@ -38,8 +38,7 @@ struct Reader {
               "expected an object of orders, e.g. {\"operatorSaysMove\": false}");
       return out;
     }
-    for (const auto& [key, value] : v.json().items()) {
-      JsonValue item = *v.member(key.c_str());
+    for (const auto& [key, item] : v.members()) {
       if (!policies.find_atom(key)) {
         item.error(codes::kSimUnknownName,
                    "'" + key + "' is not an atom of the policy set" +
@@ -136,8 +135,9 @@ void read_simulation(const Reader& r, const JsonValue& v, SimSettings& out) {
         SkillKind::Wait, SkillKind::AskOperator, SkillKind::Sense, SkillKind::Search}) {
     names.push_back(to_string(k));
   }
-  for (const auto& [id, value] : skills->json().items()) {
-    JsonValue item = *skills->member(id.c_str());
+  for (const auto& member : skills->members()) {
+    const std::string& id = member.first;  // not a structured binding: the lambda captures it
+    const JsonValue& item = member.second;
     bool known_id = std::any_of(r.tree.nodes.begin(), r.tree.nodes.end(),
                                 [&](const bt::Node& n) { return n.id == id; });
     if (!known_id) item.error(codes::kSimUnknownName, "no node of the tree has ID '" + id + "'");

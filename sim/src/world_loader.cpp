@@ -120,8 +120,8 @@ std::map<std::string, bool> read_attributes(const JsonValue& v) {
             "expected an object of boolean attributes, e.g. {\"aboutToExplode\": true}");
     return out;
   }
-  for (const auto& [key, value] : v.json().items()) {
-    if (auto flag = v.member(key.c_str())->as_bool()) out[key] = *flag;
+  for (const auto& [key, value] : v.members()) {
+    if (auto flag = value.as_bool()) out[key] = *flag;
   }
   return out;
 }
@@ -223,9 +223,8 @@ SensorDef read_sensor(const JsonValue& v) {
       d->error(codes::kWorldInvalidValue,
                "expected an object mapping ontology classes to probabilities");
     } else {
-      for (const auto& [key, value] : d->json().items()) {
-        JsonValue p = *d->member(key.c_str());
-        if (auto prob = p.as_number(Range::unit())) s.detection[key] = *prob;
+      for (const auto& [key, value] : d->members()) {
+        if (auto prob = value.as_number(Range::unit())) s.detection[key] = *prob;
       }
     }
   }

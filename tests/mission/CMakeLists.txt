@@ -4,6 +4,7 @@ pdbt_test(pdbt_report_tests SOURCES report_html_test.cpp report_browser_test.cpp
           report_injection_test.cpp
           DEPS pdbt::mission tinyxml2::tinyxml2)
 pdbt_test(mission_tests SOURCES replay_conformance_test.cpp mission_file_test.cpp
+          fuzz_corpus_test.cpp
           DEPS pdbt::mission)
 
 # `pdbt mission` end to end on the house search (a few seconds: 2 simulation runs).
