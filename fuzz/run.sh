@@ -42,6 +42,8 @@ for h in "${harnesses[@]}"; do targets+=("${h}_fuzz"); done
 nice -n 19 cmake --build "$build" -j2 --target "${targets[@]}" >"$build/fuzz-build.log" 2>&1 ||
   { tail -n 30 "$build/fuzz-build.log"; exit 2; }
 
+# UBSan's checks recover by default: halt on the first report, so libFuzzer keeps the input.
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
 found=0
 printf '%-14s %12s %7s %7s  %s\n' harness executions cov ft findings
 for h in "${harnesses[@]}"; do
