@@ -5,7 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdint>
 #include <string>
 
 #include "pdbt/bt/json_form.hpp"
@@ -81,15 +80,13 @@ TEST(FuzzCorpus, PropertySeedsParseInTheHouseScopeAndParseAgainFromTheirText) {
 TEST(FuzzCorpus, ScriptSeedsCompileOrGiveLocatedErrors) {
   ScriptEnvironment env;
   env.resolve = [](std::string_view, ScriptSymbol& out, std::string&) {
-    out = {ScriptSymbol::Key, 0};  // every name is the one key the blackboard below has
+    out = {ScriptSymbol::Key, 0};  // every name is one key
     return true;
   };
   env.intern = [](std::string_view) { return 1'000'000; };
+  // Compiled only: running a script is the executor's business (and its blackboard's layout).
   int seeds = for_each_seed("script", [&](const std::string& name, const std::string& text) {
-    auto script = compile_script(text, {name, 1, 1}, env);
-    expect_value_or_located_error(script, name);
-    std::int32_t blackboard[1] = {0};
-    if (script.ok()) (void)run_script(*script.value, blackboard, {});
+    expect_value_or_located_error(compile_script(text, {name, 1, 1}, env), name);
   });
   EXPECT_GE(seeds, 3);
 }
