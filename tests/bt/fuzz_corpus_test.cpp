@@ -44,7 +44,9 @@ TEST(FuzzCorpus, BtJsonSeedsLoadAndRoundTrip) {
   int seeds = for_each_seed("bt_json", [](const std::string& name, const std::string& text) {
     auto doc = load_json_text(text, name);
     expect_value_or_located_error(doc, name);
-    if (doc.ok()) EXPECT_TRUE(load_json_text(to_json(*doc.value).dump(), name).ok()) << name;
+    if (doc.ok()) {
+      EXPECT_TRUE(load_json_text(to_json(*doc.value).dump(), name).ok()) << name;
+    }
   });
   EXPECT_GE(seeds, 2);
 }
@@ -53,7 +55,9 @@ TEST(FuzzCorpus, TraceSeedsReadAndReadAgainAfterWriting) {
   int seeds = for_each_seed("trace", [](const std::string& name, const std::string& text) {
     auto trace = read_trace(text, name);
     expect_value_or_located_error(trace, name);
-    if (trace.ok()) EXPECT_TRUE(read_trace(to_json(*trace.value).dump(), name).ok()) << name;
+    if (trace.ok()) {
+      EXPECT_TRUE(read_trace(to_json(*trace.value).dump(), name).ok()) << name;
+    }
   });
   EXPECT_GE(seeds, 2);
 }
