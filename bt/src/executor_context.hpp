@@ -99,6 +99,9 @@ class Context {
 
   /// TreeNode::haltNode: halt() of the kind, then the _onHalted script.
   void halt_node(int n);
+  /// Ticks node `n` to its return from inside a halt (TryCatch's catch_on_halt), asking the
+  /// input's oracle directly: a halt runs within a kind's tick() and cannot stop at a question.
+  Status tick_while_halting(int n);
   /// ControlNode::haltChild / DecoratorNode::resetChild: halt if RUNNING, then IDLE.
   void reset(int n) {
     if (status(n) == Status::Running) halt_node(n);
@@ -121,7 +124,13 @@ class Context {
     return tree->child_ids[static_cast<std::size_t>(node(n).first_child + i)];
   }
   bool yields() const { return tree->format >= 4; }  // v4 wake-up: loops yield between iterations
+  /// Runs a condition script (ScriptCondition, Precondition, _skipIf, ...): 1 when its value
+  /// is true (BT.CPP's cast<bool>). A script that throws is a tick error of its node: 0.
   std::int32_t run(int script);
+  /// Runs a script for its effects (Script, _onSuccess, ...); a throw is a tick error.
+  void exec(int script);
+  /// SetBlackboard's tick() on node n.
+  Status set_blackboard(int n);
   Status fail(int n, const char* message);
   bool aborted() const { return aborted_; }
 
@@ -140,6 +149,9 @@ class Context {
   void finish(Status s);
   std::optional<Status> check_pre(int n, Status prev);
   void check_post(int n, Status s);
+  ScriptBlackboard script_blackboard();
+  ScriptOutcome evaluate(int script);  // a throw becomes the tick's error
+  void script_error(int script, const std::string& reason);
   std::vector<Frame>* stack_;
   Question question_;
   bool asking_ = false;
@@ -159,5 +171,8 @@ Step tick_decorator(Context& c, Frame& f);
 Step tick_leaf(Context& c, Frame& f);
 /// Kind-specific memory reset of halt() (children are reset by the caller).
 void halt_memory(Context& c, int n);
+/// TryCatch::halt with catch_on_halt: halts the try children and ticks the catch child once
+/// (halting it if it is RUNNING), when the node was in its try children. No-op otherwise.
+void catch_while_halting(Context& c, int n);
 
 }  // namespace pdbt::bt::detail

@@ -21,43 +21,16 @@ const std::filesystem::path kCases = PDBT_SOURCE_DIR "/../shared/conformance/btc
 // lacks a built-in, (b) pdbt's semantics differ. Every case a key covers must differ.
 const std::map<std::string, std::string>& expected_failures() {
   static const std::map<std::string, std::string> list = {
-      {"hand/switch2", "(a) no node kind Switch2"},
       {"hand/explicit_form_in_reactive",
        "(b) load: BT.CPP 4.10 checks a ReactiveSequence's children by tag and refuses <Condition "
        "ID=...>; pdbt loads the explicit form there as BT.CPP does elsewhere"},
       {"edge/runonce_bb",
        "(a) pdbt needs a literal then_skip; BT.CPP reads {t} from the blackboard"},
-      {"scripts/big_mul",
-       "(a) pdbt's script values are 32-bit: it rejects the literal 10000000000"},
-      {"scripts/assign_undefined",
-       "(b) `=` to an entry that does not exist: BT.CPP throws, pdbt creates it"},
-      {"scripts/undefined_read", "(b) reading an entry never written: BT.CPP throws, pdbt reads 0"},
-      {"scripts/compound_div",
-       "(b) `/` is real division in BT.CPP: storing 0.5 into an integer entry throws"},
-      {"scripts/div_zero", "(b) 1 / 0 is inf in BT.CPP, 0 in pdbt"},
-      {"scripts/int_div", "(b) 5 / 2 is 2.5 in BT.CPP, 2 in pdbt"},
-      {"scripts/int_div_b", "(b) 5 / 2 is 2.5 in BT.CPP, 2 in pdbt"},
-      {"scripts/int_overflowish", "(b) BT.CPP's integers are 64-bit, pdbt's wrap at 32 bits"},
-      {"scripts/int_as_bool",
-       "(b) a condition worth 2: BT.CPP throws (no implicit cast to bool), pdbt takes it as true"},
-      {"scripts/reassign_type",
-       "(b) a BT.CPP entry keeps its first type (a string into an int entry throws); pdbt's "
-       "entries are untyped"},
-      {"scripts/setblackboard_then_add",
-       "(b) SetBlackboard stores a string in BT.CPP, so `k += 1` throws; pdbt stores 3"},
-      {"builtins/AsyncFallback", "(a) no node kind AsyncFallback"},
-      {"builtins/AsyncSequence", "(a) no node kind AsyncSequence"},
       {"builtins/LoopBool", "(a) no node kind LoopBool"},
       {"builtins/LoopDouble", "(a) no node kind LoopDouble"},
       {"builtins/LoopInt", "(a) no node kind LoopInt"},
       {"builtins/LoopString", "(a) no node kind LoopString"},
       {"builtins/SkipUnlessUpdated", "(a) no node kind SkipUnlessUpdated"},
-      {"builtins/Switch2", "(a) no node kind Switch2"},
-      {"builtins/Switch3", "(a) no node kind Switch3"},
-      {"builtins/Switch4", "(a) no node kind Switch4"},
-      {"builtins/Switch5", "(a) no node kind Switch5"},
-      {"builtins/Switch6", "(a) no node kind Switch6"},
-      {"builtins/TryCatch", "(a) no node kind TryCatch"},
       {"builtins/WaitValueUpdate", "(a) no node kind WaitValueUpdate"},
       {"builtins/UnsetBlackboard",
        "(a) no leaf kind UnsetBlackboard: it loads as an opaque action"},
@@ -67,8 +40,6 @@ const std::map<std::string, std::string>& expected_failures() {
        "(a) no leaf kind WasEntryUpdated: it loads as an opaque action"},
       {"builtins/WasEntryUpdated__random0.s0",
        "(a) no leaf kind WasEntryUpdated: it loads as an opaque action"},
-      {"tickonce/AsyncFallback", "(a) no node kind AsyncFallback"},
-      {"tickonce/AsyncSequence", "(a) no node kind AsyncSequence"},
   };
   return list;
 }

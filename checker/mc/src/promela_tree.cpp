@@ -7,6 +7,7 @@
 #include <cctype>
 #include <map>
 
+#include "pdbt/logic/diagnostic.hpp"
 #include "promela_writer.hpp"
 
 namespace pdbt::mc::promela {
@@ -32,6 +33,13 @@ void Code::close(const std::string& text) {
 int bits_for_value(long long max_value) {
   if (max_value <= 1) return 1;
   return static_cast<int>(std::bit_width(static_cast<unsigned long long>(max_value)));
+}
+
+std::string comment_text(std::string_view text) {
+  std::string out = logic::printable(text);
+  for (std::size_t at = out.find("*/"); at != std::string::npos; at = out.find("*/", at + 3))
+    out.replace(at, 2, "*\\/");
+  return out;
 }
 
 namespace {
@@ -91,21 +99,33 @@ TreeWriter::TreeWriter(const bt::Tree& tree, std::vector<bool> persistent)
 std::vector<logic::Diagnostic> TreeWriter::check() const {
   std::vector<logic::Diagnostic> out;
   auto refuse = [&](const bt::Node& n, const std::string& why) {
-    out.push_back(
-        {logic::Severity::Error, n.location, "promela export: node '" + n.path + "': " + why, {},
-         codes::kPromelaUnsupported});
+    out.push_back({logic::Severity::Error,
+                   n.location,
+                   "promela export: node '" + n.path + "': " + why,
+                   {},
+                   codes::kPromelaUnsupported});
+  };
+  // BT.CPP's typed script values (doubles, 64-bit integers, entry types, throws) have no
+  // Promela encoding.
+  auto refuse_script = [&](const bt::Node& n, int s) {
+    refuse(n, "script '" + tree_.scripts[static_cast<std::size_t>(s)].text +
+                  "' is not translated to Promela (BT.CPP's typed script values)");
   };
   for (const bt::Node& n : tree_.nodes) {
-    bool scripted = std::any_of(n.pre.begin(), n.pre.end(), [](int s) { return s >= 0; }) ||
-                    std::any_of(n.post.begin(), n.post.end(), [](int s) { return s >= 0; });
-    if (scripted) refuse(n, "pre/post-condition scripts are not translated to Promela");
-    if (bt::has_script_param(n.kind) && n.params[0] >= 0)
-      refuse(n, "scripts are not translated to Promela");
+    for (int s : n.pre)
+      if (s >= 0) refuse_script(n, s);
+    for (int s : n.post)
+      if (s >= 0) refuse_script(n, s);
+    if (bt::has_script_param(n.kind) && n.params[0] >= 0) refuse_script(n, n.params[0]);
     if ((n.kind == NodeKind::Repeat || n.kind == NodeKind::RetryUntilSuccessful) &&
         n.params[0] < 0 && n.child_count == 1)
       refuse(n,
              "a loop without a bound has a counter that grows forever; give num_cycles / "
              "num_attempts a value >= 0");
+    if (n.kind == NodeKind::TryCatch && n.params[0])
+      refuse(n,
+             "TryCatch with catch_on_halt=\"true\" ticks its catch child while halting; the "
+             "export does not translate it");
   }
   return out;
 }
@@ -208,6 +228,18 @@ void TreeWriter::tick_kind(Code& c, int n) {
         return recovery(c, n);
       case NodeKind::RoundRobin:
         return round_robin(c, n);
+      case NodeKind::AsyncSequence:
+        return ordered(c, n, false, false, true);
+      case NodeKind::AsyncFallback:
+        return ordered(c, n, true, false, true);
+      case NodeKind::Switch2:
+      case NodeKind::Switch3:
+      case NodeKind::Switch4:
+      case NodeKind::Switch5:
+      case NodeKind::Switch6:
+        return switch_node(c, n);
+      case NodeKind::TryCatch:
+        return try_catch(c, n);
       case NodeKind::Inverter:
       case NodeKind::ForceSuccess:
       case NodeKind::ForceFailure:
@@ -297,6 +329,14 @@ void TreeWriter::leaf(Code& c, int n) {
     case NodeKind::SingleTrigger:
     case NodeKind::Action:
     case NodeKind::Condition:
+    case NodeKind::AsyncSequence:
+    case NodeKind::AsyncFallback:
+    case NodeKind::Switch2:
+    case NodeKind::Switch3:
+    case NodeKind::Switch4:
+    case NodeKind::Switch5:
+    case NodeKind::Switch6:
+    case NodeKind::TryCatch:
     case NodeKind::OpaqueControl:
       break;
   }
@@ -418,7 +458,7 @@ std::string TreeWriter::tick() {
   halt_sites_.assign(tree_.nodes.size(), {});
   for (int n = static_cast<int>(tree_.nodes.size()) - 1; n >= 0; --n) {
     Code e;
-    e.line("/* " + node(n).path + " */");
+    e.line("/* " + comment_text(node(n).path) + " */");
     exec(e, n);
     exec_bodies_["exec_" + num(n)] = e.text();
   }
@@ -451,7 +491,8 @@ std::string TreeWriter::declarations() const {
   Code c;
   for (std::size_t n = 0; n < tree_.nodes.size(); ++n) {
     const bt::Node& nd = tree_.nodes[n];
-    c.line("unsigned s_" + num(static_cast<long long>(n)) + " : 2;  /* " + nd.path + " */");
+    c.line("unsigned s_" + num(static_cast<long long>(n)) + " : 2;  /* " + comment_text(nd.path) +
+           " */");
     auto maxima = promela_memory_maxima(nd);
     for (std::size_t j = 0; j < maxima.size(); ++j) {
       int bits = bits_for_value(maxima[j]);
@@ -463,7 +504,7 @@ std::string TreeWriter::declarations() const {
   for (std::size_t k = 0; k < written_slot_.size(); ++k) {
     if (!written_slot_[k]) continue;
     c.line("int b_" + num(static_cast<long long>(k)) + " = " + num(tree_.key_init[k]) + ";  /* " +
-           tree_.keys[k] + " */");
+           comment_text(tree_.keys[k]) + " */");
     c.line("hidden byte pw_" + num(static_cast<long long>(k)) + ";");
     c.line("hidden int pv_" + num(static_cast<long long>(k)) + ";");
   }

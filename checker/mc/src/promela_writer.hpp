@@ -10,6 +10,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "pdbt/bt/tree.hpp"
@@ -59,7 +60,10 @@ class TreeWriter {
   void reset_children(Code& c, int n, int from = 0);
   void leaf(Code& c, int n);
   void bound_leaf(Code& c, int n);
-  void ordered(Code& c, int n, bool fallback, bool memory);
+  void ordered(Code& c, int n, bool fallback, bool memory, bool async = false);
+  std::string switch_case_matches(int n, int i) const;
+  void switch_node(Code& c, int n);
+  void try_catch(Code& c, int n);
   void reactive(Code& c, int n, bool sequence);
   void parallel(Code& c, int n);
   void parallel_all(Code& c, int n);
@@ -94,5 +98,10 @@ class TreeWriter {
 
 /// Bits for values 0..max_value (1 at least).
 int bits_for_value(long long max_value);
+
+/// `text` (a name from the mission) made safe inside a /* */ comment of the model: it cannot
+/// close the comment ("*/" becomes "*\/") and has no control characters (escaped as
+/// logic::printable does), so no name can inject Promela.
+std::string comment_text(std::string_view text);
 
 }  // namespace pdbt::mc::promela

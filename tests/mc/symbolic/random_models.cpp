@@ -147,6 +147,14 @@ class TreeWriter {
       case K::RunOnce:
       case K::AlwaysSuccess:
       case K::AlwaysFailure:
+      case K::AsyncSequence:
+      case K::AsyncFallback:
+      case K::TryCatch:
+      case K::Switch2:
+      case K::Switch3:
+      case K::Switch4:
+      case K::Switch5:
+      case K::Switch6:
         return 1;
       case K::PipelineSequence:
       case K::RecoveryNode:
@@ -167,8 +175,9 @@ class TreeWriter {
       case K::BlackboardCheck:
       case K::Script:
       case K::ScriptCondition:
-      case K::SetBlackboard:
         return s_.scripts ? 1 : 0;
+      case K::SetBlackboard:  // no script: also what changes a Switch's variable without them
+        return 1;
       case K::Action:
         return 3;
       case K::Condition:
@@ -180,14 +189,24 @@ class TreeWriter {
     return 0;
   }
 
+  // Action and Condition leaves stop at max_oracle_leaves: each multiplies the choices of a
+  // tick, and the brute-force references enumerate them all.
+  int drawn_weight(bt::NodeKind kind) const {
+    bool oracle = kind == bt::NodeKind::Action || kind == bt::NodeKind::Condition;
+    return oracle && oracle_leaves_ >= s_.max_oracle_leaves ? 0 : weight(kind);
+  }
+
   bt::NodeKind draw(Pool pool) {
     int total = 0;
-    for (bt::NodeKind k : bt::kAllNodeKinds) total += pool_of(k) == pool ? weight(k) : 0;
+    for (bt::NodeKind k : bt::kAllNodeKinds) total += pool_of(k) == pool ? drawn_weight(k) : 0;
     int r = pick(rng_, total);
     for (bt::NodeKind k : bt::kAllNodeKinds) {
       if (pool_of(k) != pool) continue;
-      r -= weight(k);
-      if (r < 0) return k;
+      r -= drawn_weight(k);
+      if (r < 0) {
+        if (k == bt::NodeKind::Action || k == bt::NodeKind::Condition) ++oracle_leaves_;
+        return k;
+      }
     }
     return bt::NodeKind::Action;  // not reached: r < total
   }
@@ -237,6 +256,18 @@ class TreeWriter {
       case K::IfThenElse:
       case K::WhileDoElse:
         return wrap(bt::kind_info(kind).name, "", depth, 2 + pick(rng_, 2));
+      case K::AsyncSequence:
+      case K::AsyncFallback:
+        return wrap(bt::kind_info(kind).name, "", depth, many());
+      case K::TryCatch:  // catch_on_halt="true": the symbolic engines and Promela refuse it
+        return wrap("TryCatch", chance(rng_, 50) ? " catch_on_halt=\"false\"" : "", depth,
+                    1 + many());
+      case K::Switch2:
+      case K::Switch3:
+      case K::Switch4:
+      case K::Switch5:
+      case K::Switch6:
+        return switch_node(kind, depth);
       case K::RecoveryNode:
         return wrap("RecoveryNode", " number_of_retries=\"" + std::to_string(pick(rng_, 3)) + "\"",
                     depth, 2);
@@ -284,8 +315,7 @@ class TreeWriter {
       case K::ScriptCondition:
         return leaf("ScriptCondition", " code=\"" + script_test() + "\"");
       case K::SetBlackboard:
-        return leaf("SetBlackboard",
-                    " output_key=\"x\" value=\"" + std::to_string(pick(rng_, 3)) + "\"");
+        return leaf("SetBlackboard", " output_key=\"x\" value=\"" + set_value() + "\"");
       case K::Sleep:
         return leaf("Sleep", " msec=\"" + std::to_string(100 * pick(rng_, 3)) + "\"");
       case K::Condition:
@@ -298,11 +328,33 @@ class TreeWriter {
     return leaf("Action ID=\"Act\"", "");
   }
 
+  // A number; without scripts (which would compute with it) also a string, which a Switch
+  // compares as text, integer or real ("1.0" matches the case "1").
+  std::string set_value() {
+    static const char* strings[] = {"one", "1.0"};
+    if (!s_.scripts && chance(rng_, 40)) return strings[pick(rng_, 2)];
+    return std::to_string(pick(rng_, 3));
+  }
+
   int cycles() { return s_.bounded ? pick(rng_, 3) : pick(rng_, 4) - 1; }
+
+  // A Switch over x (or a literal), with cases that match by text, integer or real, or never;
+  // now and then a case is missing or reads y.
+  std::string switch_node(bt::NodeKind kind, int depth) {
+    static const char* cases[] = {"0", "1", "2", "1.0", "one", "{y}"};
+    const int n = bt::switch_cases(kind);
+    std::string attrs = chance(rng_, 85) ? " variable=\"{x}\"" : " variable=\"1\"";
+    for (int i = 1; i <= n; ++i) {
+      if (chance(rng_, 10)) continue;
+      attrs += " case_" + std::to_string(i) + "=\"" + cases[pick(rng_, 6)] + "\"";
+    }
+    return wrap(bt::kind_info(kind).name, attrs, depth, n + 1);
+  }
 
   std::mt19937& rng_;
   const ModelShape& s_;
   int counter_ = 0;
+  int oracle_leaves_ = 0;
 };
 
 void bind_leaves(std::mt19937& rng, const ModelShape& s, bt::Tree& tree) {
@@ -332,6 +384,11 @@ void bind_leaves(std::mt19937& rng, const ModelShape& s, bt::Tree& tree) {
 
 }  // namespace
 
+std::string random_tree_body(std::mt19937& rng, const ModelShape& shape) {
+  TreeWriter writer(rng, shape);
+  return writer.node(0);
+}
+
 bool random_model(std::mt19937& rng, const ModelShape& shape, RandomModel& out, std::string& why) {
   out.policy = policy_text(rng, shape);
   auto set = logic::parse_policy_text(out.policy, "random.policy");
@@ -341,8 +398,7 @@ bool random_model(std::mt19937& rng, const ModelShape& shape, RandomModel& out, 
     return false;
   }
   out.policies = std::make_unique<logic::PolicySet>(*set.value);
-  TreeWriter writer(rng, shape);
-  out.xml = "<root BTCPP_format=\"4\"><BehaviorTree ID=\"T\">" + writer.node(0) +
+  out.xml = "<root BTCPP_format=\"4\"><BehaviorTree ID=\"T\">" + random_tree_body(rng, shape) +
             "</BehaviorTree></root>";
   auto doc = bt::load_xml_text(out.xml, "random.xml");
   if (!doc.ok()) {
