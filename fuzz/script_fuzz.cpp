@@ -36,7 +36,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   auto script = pdbt::bt::compile_script(pdbt::fuzz::as_text(data, size), {"fuzz.xml", 1, 1}, env);
   if (!script.ok()) return 0;
   std::vector<std::int32_t> blackboard(keys.size(), 0);
+  const std::vector<int> untyped(keys.size(), -1);
+  const pdbt::bt::ScriptBlackboard board{blackboard.data(), nullptr, &untyped,
+                                         &strings,          &keys,   nullptr};
   const std::vector<bool> facts(policies.atoms.size(), false);
-  (void)pdbt::bt::run_script(*script.value, blackboard.data(), facts);
+  (void)pdbt::bt::run_script(*script.value, board, facts);
   return 0;
 }
