@@ -2,6 +2,9 @@
 """policy_cells.py N ATOMS: N policies over ATOMS atoms and 50 actions for a before/after timing of
 `pdbt check` (bench/README.md): a zone atom and a sensor atom per policy, obligation or prohibition
 fixed per (zone, action) cell, 0.5% of the policies planted with the opposite modality."""
+import random
+import sys
+
 random.seed(1)
 n=int(sys.argv[1]); atoms=int(sys.argv[2]); actions=50
 zones=atoms//10
