@@ -432,9 +432,17 @@ std::optional<Counterexample> rebuild_pass_trace(const McModel& model,
 
 std::optional<Counterexample> rebuild_trace(const McModel& model,
                                             const std::vector<std::vector<std::int32_t>>& path,
-                                            int property, bt::TickOutcome outcome) {
+                                            int property, bt::TickOutcome outcome,
+                                            std::string* why) {
   Counterexample trace;
   for (std::size_t i = 0; i < path.size(); ++i) {
+    if (model.too_wide(path[i])) {
+      if (why) {
+        *why = "the trace cannot be rebuilt: tick " + std::to_string(i + 1) + " leaves more than " +
+               std::to_string(McModel::kMaxEnumeratedAtoms) + " atoms to the environment";
+      }
+      return std::nullopt;
+    }
     bool found = false;
     const bool final_step = i + 1 == path.size();
     model.for_each_transition(path[i], [&](const McTransition& t) {

@@ -3,6 +3,7 @@
 #include "pdbt/mc/model.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <unordered_set>
 
 #include "pdbt/bt/dynamics.hpp"
@@ -255,8 +256,14 @@ McModel::Environment McModel::environment(bool first, std::uint64_t persistent) 
   return env;
 }
 
+bool McModel::too_wide(const std::vector<std::int32_t>& state) const {
+  const bool first = state[static_cast<std::size_t>(layout_.tick_word)] == 0;
+  return std::popcount(environment(first, persistent_values(state)).open) > kMaxEnumeratedAtoms;
+}
+
 bool McModel::for_each_transition(const std::vector<std::int32_t>& state,
                                   const std::function<bool(const McTransition&)>& visit) const {
+  if (too_wide(state)) return false;
   const McLayout& l = layout_;
   const int tick = state[static_cast<std::size_t>(l.tick_word)];
   const bool first = tick == 0;

@@ -168,8 +168,14 @@ void Engine::decide_by_trace(symbolic::Unrolling& u, std::size_t p, const z3::mo
   PropertyResult& r = result_.properties[p];
   bt::TickOutcome outcome =
       finds_witness(prop) ? bt::TickOutcome::Witnessed : bt::TickOutcome::Violated;
-  auto trace = rebuild_trace(model_, u.path(m), static_cast<int>(p), outcome);
+  std::string why;
+  auto trace = rebuild_trace(model_, u.path(m), static_cast<int>(p), outcome, &why);
   decided_[p] = true;
+  if (!trace && !why.empty()) {
+    r.verdict = Verdict::Unknown;  // found by Z3, but no trace to show: never a bare verdict
+    r.message = (finds_witness(prop) ? "reachable per Z3, but " : "violated per Z3, but ") + why;
+    return;
+  }
   if (!trace || replay_trace(model_, *trace, static_cast<int>(p)) != outcome) {
     r.verdict = Verdict::Unknown;
     r.message =

@@ -144,4 +144,34 @@ TEST(McInterrupt, AnInterruptStopsARunningZ3QueryWithUnknown) {
       << r.properties[0].message;
 }
 
+// A counterexample Z3 finds in a state with 2^40 environment choices is not rebuilt by
+// enumerating them: the property is unknown at once, saying why, never a bare verdict.
+TEST(McLimits, AZ3CounterexampleInATooWideStateIsUnknownNotAnEndlessRebuild) {
+  std::string body = "<Fallback>";
+  std::map<std::string, LeafSpec> leaves;
+  std::map<std::string, Dynamics> dynamics;
+  for (int i = 0; i < kAtoms; ++i) {
+    const std::string a = "a" + std::to_string(i);
+    body += "<X name=\"C" + std::to_string(i) + "\"/>";
+    LeafSpec reads;
+    reads.reads = a;
+    leaves["C" + std::to_string(i)] = reads;
+    dynamics[a] = Dynamics::Free;
+  }
+  TestMission m(wide_policies(), body + "</Fallback>", leaves, dynamics, {always("no-a0", "!a0")},
+                no_builtins(), true);
+  ASSERT_TRUE(m.ok);
+  SymbolicOptions options;
+  options.engine = SymbolicEngine::Bmc;
+  options.depth = 2;
+  auto start = std::chrono::steady_clock::now();
+  McResult r = verify_symbolic(*m.model, options);
+  EXPECT_LT(seconds_since(start), 30.0);
+  ASSERT_EQ(r.properties.size(), 1u);
+  EXPECT_EQ(r.properties[0].verdict, Verdict::Unknown);
+  EXPECT_EQ(r.properties[0].message,
+            "violated per Z3, but the trace cannot be rebuilt: tick 1 leaves more than 24 atoms "
+            "to the environment");
+}
+
 }  // namespace pdbt::mc::test

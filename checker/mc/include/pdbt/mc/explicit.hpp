@@ -32,10 +32,12 @@ McResult check_explicit(const McModel& model, const ExplicitOptions& options = {
 /// Rebuilds the full trace of a path of states (by successive states), ending with the
 /// transition from the last state for which `property` has outcome `outcome`. Exposed for the
 /// other engines, which find paths but not executor details. Returns nullopt if no transition
-/// matches (a bug).
+/// matches (a bug), or if a state of the path is too wide to enumerate (McModel::too_wide);
+/// then `why` (when given) says so.
 std::optional<Counterexample> rebuild_trace(const McModel& model,
                                             const std::vector<std::vector<std::int32_t>>& path,
-                                            int property, bt::TickOutcome outcome);
+                                            int property, bt::TickOutcome outcome,
+                                            std::string* why = nullptr);
 
 /// Replays a trace's recorded environment choices and oracle answers through the bt/ executor
 /// from the initial state, and the monitor alongside; returns the monitor's outcome of

@@ -104,9 +104,15 @@ class McModel {
   /// Calls `visit` for every transition from `state` (every allowed valuation × every oracle
   /// answer sequence; valuations indistinguishable by the tree, the properties, the statuses
   /// and the next state are visited once); stops when `visit` returns false. Returns false when
-  /// stopped. Not reentrant: `visit` must not call it on the same model.
+  /// stopped. Not reentrant: `visit` must not call it on the same model. A state that leaves
+  /// more than kMaxEnumeratedAtoms atoms to the environment (2^n valuations) is not enumerated:
+  /// nothing is visited and it returns false (too_wide() says whether that was the reason).
   bool for_each_transition(const std::vector<std::int32_t>& state,
                            const std::function<bool(const McTransition&)>& visit) const;
+
+  static constexpr int kMaxEnumeratedAtoms = 24;
+  /// Whether `state` leaves more than kMaxEnumeratedAtoms atoms to the environment.
+  bool too_wide(const std::vector<std::int32_t>& state) const;
 
   /// The cached situation of a valuation.
   const Situation& situation(std::uint64_t valuation) const;
