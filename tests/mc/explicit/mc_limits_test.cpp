@@ -20,8 +20,9 @@ std::string wide_policies() {
   return text + " }\nactions { move }\npolicy Gate: a0 -> O move;\n";
 }
 
-// A fallback over one condition per atom: the tree reads every atom.
-TestMission wide_mission() {
+// A fallback over one condition per atom: the tree reads every atom. `property` is checked
+// (by default one that always holds).
+TestMission wide_mission(bt::PropertySource property = always("ok", "true")) {
   std::string body = "<Fallback>";
   std::map<std::string, LeafSpec> leaves;
   std::map<std::string, Dynamics> dynamics;
@@ -33,12 +34,20 @@ TestMission wide_mission() {
     leaves["C" + std::to_string(i)] = reads;
     dynamics[a] = Dynamics::Free;
   }
-  return TestMission(wide_policies(), body + "</Fallback>", leaves, dynamics,
-                     {always("ok", "true")}, no_builtins(), true);
+  return TestMission(wide_policies(), body + "</Fallback>", leaves, dynamics, {property},
+                     no_builtins(), true);
 }
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Sets `stop` from another thread after `ms` milliseconds, as pdbt's SIGINT handler would.
+std::thread interrupt_after(std::atomic<bool>& stop, int ms) {
+  return std::thread([&stop, ms] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(ms));
+    stop = true;
+  });
 }
 }  // namespace
 
@@ -108,10 +117,7 @@ TEST(McInterrupt, AnInterruptStopsTheExplicitSearchInsideOneStateWithUnknown) {
   options.max_states = 0;
   options.max_memory_mb = 0;
   options.deadline.interrupt = &stop;
-  std::thread interrupter([&stop] {
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
-    stop = true;
-  });
+  std::thread interrupter = interrupt_after(stop, 200);
   auto start = std::chrono::steady_clock::now();
   McResult r = check_explicit(*m.model, options);
   interrupter.join();
@@ -130,10 +136,7 @@ TEST(McInterrupt, AnInterruptStopsARunningZ3QueryWithUnknown) {
   options.depth = 100000;
   options.timeout_ms = 0;
   options.deadline.interrupt = &stop;
-  std::thread interrupter([&stop] {
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
-    stop = true;
-  });
+  std::thread interrupter = interrupt_after(stop, 300);
   auto start = std::chrono::steady_clock::now();
   McResult r = verify_symbolic(*m.model, options);
   interrupter.join();
@@ -147,19 +150,7 @@ TEST(McInterrupt, AnInterruptStopsARunningZ3QueryWithUnknown) {
 // A counterexample Z3 finds in a state with 2^40 environment choices is not rebuilt by
 // enumerating them: the property is unknown at once, saying why, never a bare verdict.
 TEST(McLimits, AZ3CounterexampleInATooWideStateIsUnknownNotAnEndlessRebuild) {
-  std::string body = "<Fallback>";
-  std::map<std::string, LeafSpec> leaves;
-  std::map<std::string, Dynamics> dynamics;
-  for (int i = 0; i < kAtoms; ++i) {
-    const std::string a = "a" + std::to_string(i);
-    body += "<X name=\"C" + std::to_string(i) + "\"/>";
-    LeafSpec reads;
-    reads.reads = a;
-    leaves["C" + std::to_string(i)] = reads;
-    dynamics[a] = Dynamics::Free;
-  }
-  TestMission m(wide_policies(), body + "</Fallback>", leaves, dynamics, {always("no-a0", "!a0")},
-                no_builtins(), true);
+  TestMission m = wide_mission(always("no-a0", "!a0"));
   ASSERT_TRUE(m.ok);
   SymbolicOptions options;
   options.engine = SymbolicEngine::Bmc;
