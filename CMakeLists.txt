@@ -8,6 +8,12 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
 endif()
+# GCC 12's -O3 inlining reports false -Wrestrict and -Wmaybe-uninitialized inside std::string
+# (known GCC 12 false positives), which -Werror makes fatal. Release optimises at -O2, as Debian
+# builds its packages, so it is warning-free exactly when the tested RelWithDebInfo build is.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+endif()
 
 option(PDBT_BUILD_TESTS "Build the test suite" ON)
 option(PDBT_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" OFF)

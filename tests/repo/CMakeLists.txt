@@ -31,3 +31,9 @@ add_test(NAME Repo.ReadmeCommandsPassInOrder
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/readme_copy
                  -DSCRIPTS=${CMAKE_CURRENT_SOURCE_DIR} -P
                  ${CMAKE_CURRENT_SOURCE_DIR}/readme_commands.cmake)
+
+# Every configure preset still configures (the Release/bench one included).
+add_test(NAME Repo.EveryPresetConfigures
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/preset_configure -P
+                 ${CMAKE_CURRENT_SOURCE_DIR}/presets_configure.cmake)
