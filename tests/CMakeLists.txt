@@ -2,6 +2,11 @@
 include(GoogleTest)
 set(PDBT_SOURCE_DIR ${PROJECT_SOURCE_DIR})
 set(PDBT_CORPUS_DIR ${PROJECT_SOURCE_DIR}/../shared/corpus)
+# A sanitized Debug build runs several times slower: its time limits scale with it.
+set(PDBT_TEST_TIMEOUT_SCALE 1)
+if(PDBT_SANITIZE)
+  set(PDBT_TEST_TIMEOUT_SCALE 5)
+endif()
 
 # pdbt_test(NAME SOURCES... DEPS ...): one gtest executable, tests discovered by name.
 function(pdbt_test name)
@@ -15,7 +20,8 @@ function(pdbt_test name)
   pdbt_target_defaults(${name})
   # The program first: a build stopped half-way still leaves a usable build/pdbt.
   add_dependencies(${name} pdbt)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  math(EXPR timeout "300 * ${PDBT_TEST_TIMEOUT_SCALE}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${timeout})
 endfunction()
 
 # Every sub-folder with a CMakeLists.txt is a test suite, named after the library it tests.

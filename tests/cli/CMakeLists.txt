@@ -36,7 +36,7 @@ pdbt_golden(check.drl_needs_ontology EXIT 2 STDERR OUTPUT golden/check_drl_needs
 # Every example command line in docs/cli.md exits as the doc says.
 add_test(NAME cli.DocExamplesExitAsDocumented
          COMMAND ${CMAKE_COMMAND} -DPDBT=$<TARGET_FILE:pdbt> -DDOC=${PDBT_SOURCE_DIR}/docs/cli.md
-                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/doc_examples
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/doc_examples -DTIMEOUT_SCALE=${PDBT_TEST_TIMEOUT_SCALE}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/run_doc_examples.cmake
          WORKING_DIRECTORY ${PDBT_SOURCE_DIR})
 

@@ -1,7 +1,11 @@
 # Runs every example command line of docs/cli.md and compares its exit code with the one the
 # doc states. An example is a line `$ pdbt ARGS...   # exit N` inside a fenced code block; it runs
 # from the source folder, with `out/` in its arguments redirected to OUT. Called by ctest with
-# -DPDBT=<pdbt> -DDOC=<docs/cli.md> -DOUT=<folder>.
+# -DPDBT=<pdbt> -DDOC=<docs/cli.md> -DOUT=<folder> [-DTIMEOUT_SCALE=<factor for slow builds>].
+if(NOT TIMEOUT_SCALE)
+  set(TIMEOUT_SCALE 1)
+endif()
+math(EXPR timeout "120 * ${TIMEOUT_SCALE}")
 file(STRINGS ${DOC} lines)
 set(count 0)
 set(failures "")
@@ -14,7 +18,7 @@ foreach(line IN LISTS lines)
   separate_arguments(args UNIX_COMMAND "${command}")
   list(TRANSFORM args REPLACE "^out/" "${OUT}/")
   execute_process(COMMAND ${PDBT} ${args} OUTPUT_QUIET ERROR_VARIABLE err RESULT_VARIABLE rc
-                  TIMEOUT 120)
+                  TIMEOUT ${timeout})
   math(EXPR count "${count} + 1")
   if(NOT rc STREQUAL expected)
     string(APPEND failures "\n  `pdbt ${command}` exited ${rc}, docs/cli.md says ${expected}: ${err}")
