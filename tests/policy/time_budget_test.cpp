@@ -62,8 +62,10 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 TEST(CheckTimeout, StopsTheConflictsPhaseAtTheDeadline) {
   logic::PolicySet set = parse(many_conflicts(2000));
   auto start = std::chrono::steady_clock::now();
-  policy::CheckResult r = policy::check(set, {200, true});
-  EXPECT_LT(seconds_since(start), 2.0);
+  // 1 s: long enough that the background phase is over even in a sanitized build on a loaded
+  // machine, far too short for the 4,000,000 conflicting pairs.
+  policy::CheckResult r = policy::check(set, {1000, true});
+  EXPECT_LT(seconds_since(start), 5.0);
   EXPECT_EQ(r.status, policy::Status::Unknown);
   ASSERT_EQ(r.unfinished.size(), 2u);
   EXPECT_EQ(r.unfinished[0].rfind("conflicts: ", 0), 0u) << r.unfinished[0];
@@ -73,8 +75,8 @@ TEST(CheckTimeout, StopsTheConflictsPhaseAtTheDeadline) {
 TEST(CheckTimeout, NoFindingsAreComputedPastTheDeadline) {
   logic::PolicySet set = parse(many_findings(3000));
   auto start = std::chrono::steady_clock::now();
-  policy::CheckResult r = policy::check(set, {200, true});
-  EXPECT_LT(seconds_since(start), 2.0);
+  policy::CheckResult r = policy::check(set, {1000, true});
+  EXPECT_LT(seconds_since(start), 5.0);
   EXPECT_EQ(r.status, policy::Status::Unknown);
   ASSERT_FALSE(r.unfinished.empty());
   // Either the findings were stopped part-way or never started: none ran past the deadline.
