@@ -15,6 +15,7 @@
 
 #include "pdbt/bt/tree.hpp"
 #include "pdbt/logic/policy_set.hpp"
+#include "pdbt/mc/result.hpp"
 
 namespace pdbt::mc::symbolic {
 
@@ -82,6 +83,11 @@ struct TickOutputs {
   std::vector<OracleVar> oracle;
 };
 
+/// Thrown by the encoding (TickEncoder, Unrolling) when its deadline passes while a tick is
+/// built: a wide tree's tick takes seconds to encode, longer than a short time limit. The
+/// engine catches it and reports what is undecided as unknown.
+struct OutOfTime {};
+
 /// Encodes ticks of one tree. Construction checks that every node can be encoded; encode()
 /// may then be called once per unrolled step (names of fresh variables get `prefix`).
 class TickEncoder {
@@ -91,6 +97,12 @@ class TickEncoder {
   const std::string& unsupported() const { return unsupported_; }
   const std::vector<unsigned>& widths() const { return widths_; }
   const bt::Tree& tree() const { return tree_; }
+  /// encode() throws OutOfTime once `deadline` has passed (checked per node ticked or halted).
+  void stop_at(const Deadline& deadline) { deadline_ = deadline; }
+  /// Throws OutOfTime if the deadline has passed.
+  void check_time() const {
+    if (deadline_.passed()) throw OutOfTime{};
+  }
   TickOutputs encode(const TickInputs& in, const std::string& prefix);
 
  private:
@@ -191,6 +203,7 @@ class TickEncoder {
   int action_count_;
   std::vector<unsigned> widths_;
   std::string unsupported_;
+  Deadline deadline_;
 
   // Per encode() call.
   std::string prefix_;

@@ -78,6 +78,7 @@ class Engine {
     for (std::size_t i = 0; i < props.size(); ++i) result_.properties[i].name = props[i].name;
     decided_.assign(props.size(), false);
     result_.stats.engine = to_string(options.engine);
+    encoder_.stop_at(time_limit());
   }
 
   McResult run();
@@ -85,6 +86,9 @@ class Engine {
   bool stopped_early() const { return timed_out_; }
 
  private:
+  /// The deadline and the budget of timeout_ms from the start, whichever comes first.
+  Deadline time_limit() const;
+  void run_to_depth(int& depth, bool& complete);
   // The answer of one query within the remaining time budget.
   z3::check_result check(z3::solver& s, const std::vector<Expr>& assumptions);
   void decide_by_trace(symbolic::Unrolling& u, std::size_t p, const z3::model& m);
@@ -128,13 +132,17 @@ class Engine {
   Clock::time_point last_progress_ = Clock::now();
 };
 
-z3::check_result Engine::check(z3::solver& s, const std::vector<Expr>& assumptions) {
-  std::int64_t left = options_.deadline.remaining_ms();
+Deadline Engine::time_limit() const {
+  Deadline limit = options_.deadline;
   if (options_.timeout_ms > 0) {
-    auto used = std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - start_);
-    std::int64_t budget = options_.timeout_ms - used.count();
-    left = left < 0 ? budget : std::min(left, budget);
+    auto budget = start_ + std::chrono::milliseconds(options_.timeout_ms);
+    if (!limit.at || budget < *limit.at) limit.at = budget;
   }
+  return limit;
+}
+
+z3::check_result Engine::check(z3::solver& s, const std::vector<Expr>& assumptions) {
+  std::int64_t left = time_limit().remaining_ms();
   if (left >= 0) {
     if (left <= 0) {
       timed_out_ = true;
@@ -354,6 +362,21 @@ McResult Engine::run() {
     give_up(encoder_.unsupported());
     return result_;
   }
+  int depth = 0;
+  bool complete = false;
+  try {
+    run_to_depth(depth, complete);
+  } catch (const symbolic::OutOfTime&) {
+    timed_out_ = true;  // stopped while encoding a tick: `depth` ticks were fully searched
+  }
+  finish(depth, complete);
+  result_.stats.seconds = std::chrono::duration<double>(Clock::now() - start_).count();
+  return result_;
+}
+
+// Houdini and the inductive step at 0 (Kind), then one tick deeper per round until every
+// property is decided, the depth is reached, no run goes on or time is up.
+void Engine::run_to_depth(int& depth, bool& complete) {
   symbolic::Unrolling base(ctx_, base_solver_, model_, encoder_, true, "b_");
   const bool kind = options_.engine == SymbolicEngine::Kind;
   std::unique_ptr<symbolic::Unrolling> step;
@@ -364,8 +387,6 @@ McResult Engine::run() {
     step->extend();
     step_check(*step, 0);
   }
-  int depth = 0;
-  bool complete = false;
   while (!all_decided() && depth < options_.depth && !out_of_time()) {
     if (!base_tick(base, depth + 1)) break;
     ++depth;
@@ -384,9 +405,6 @@ McResult Engine::run() {
       step_check(*step, depth);
     }
   }
-  finish(depth, complete);
-  result_.stats.seconds = std::chrono::duration<double>(Clock::now() - start_).count();
-  return result_;
 }
 
 // Z3 4.8.12 can take minutes to destroy a context whose queries were stopped by a timeout or

@@ -308,6 +308,7 @@ TickOutputs TickEncoder::encode(const TickInputs& in, const std::string& prefix)
 
 Expr TickEncoder::execute(int n, const Expr& g) {
   if (g.is_false()) return status(Status::Failure);  // never reached: any value will do
+  check_time();
   Expr prev = st(n);
   Expr decided = t_.truth(false);
   Expr pre = check_pre(n, prev, g, decided);
@@ -397,6 +398,7 @@ Expr TickEncoder::tick_kind(int n, const Expr& prev, const Expr& g) {
 
 void TickEncoder::halt_node(int n, const Expr& g) {
   if (g.is_false()) return;
+  check_time();
   reset_children(n, g);
   halt_memory(n, g);
   set_status(n, Status::Idle, g);

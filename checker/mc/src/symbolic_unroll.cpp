@@ -177,6 +177,7 @@ void Unrolling::extend() {
   for (int c = 0; c < l.counter_count; ++c)
     counters.push_back(s[static_cast<std::size_t>(l.counter_begin + c)]);
   for (const bt::Property& p : spec.properties->properties) {
+    encoder_.check_time();
     Expr hit = t_.truth(false);
     if (p.form == bt::PropertyForm::Always) {
       hit = t_.neg(formula(t_, p.formula, view));
@@ -212,9 +213,13 @@ void Unrolling::commit(bool distinct) {
   const EncodedTick& tick = ticks_.back();
   solver_.add(t_.neg(tick.last));
   std::vector<Expr> s = fresh_state(name_ + "s" + std::to_string(states_.size()) + "_");
-  for (std::size_t i = 0; i < s.size(); ++i) solver_.add(s[i] == tick.next[i]);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    encoder_.check_time();  // a wide tick's successor words are large terms to assert
+    solver_.add(s[i] == tick.next[i]);
+  }
   if (distinct) {
     for (const auto& earlier : states_) {
+      encoder_.check_time();
       Expr differs = t_.truth(false);
       for (std::size_t i = 0; i < s.size(); ++i) differs = t_.disj(differs, s[i] != earlier[i]);
       solver_.add(differs);

@@ -27,10 +27,12 @@ class Unrolling {
   Unrolling(z3::context& ctx, z3::solver& solver, const McModel& model, TickEncoder& encoder,
             bool from_initial, const char* name);
 
-  /// Encodes the tick from the latest state (tick number ticks()+1 of the unrolling).
+  /// Encodes the tick from the latest state (tick number ticks()+1 of the unrolling). Throws
+  /// OutOfTime when the encoder's deadline passes meanwhile.
   void extend();
   /// Makes the latest tick a continuing one (not the run's last) and its successor the latest
   /// state. With `distinct`, the new state differs from every earlier one (simple path).
+  /// Throws OutOfTime like extend().
   void commit(bool distinct);
   /// Candidate invariants over a state (filtered by the engine with Houdini); each a term.
   std::vector<Expr> candidates(const std::vector<Expr>& s) const;
