@@ -1,5 +1,7 @@
 // Parameters of the built-in kinds, read from their ports with BT.CPP's defaults.
 #include <cmath>
+#include <cstdint>
+#include <limits>
 
 #include "builder.hpp"
 
@@ -41,14 +43,18 @@ struct ParamReader {
     }
     std::string text;
     if (!literal(p, text)) return;
+    // Parameters are 32-bit words: a wider value is refused, never truncated.
+    constexpr long long kMin = std::numeric_limits<std::int32_t>::min();
+    constexpr long long kMax = std::numeric_limits<std::int32_t>::max();
     try {
       std::size_t used = 0;
-      long v = std::stol(text, &used);
-      if (used != text.size()) throw std::invalid_argument(text);
+      long long v = std::stoll(text, &used);
+      if (used != text.size() || v < kMin || v > kMax) throw std::out_of_range(text);
       node.params[static_cast<std::size_t>(index)] = static_cast<std::int32_t>(v);
     } catch (...) {
       b.error(codes::kTreePort, node.location,
-              "'" + node.id + "' port " + p->name + " must be an integer, not '" + text + "'");
+              "'" + node.id + "' port " + p->name + " must be an integer in [" +
+                  std::to_string(kMin) + ", " + std::to_string(kMax) + "], not '" + text + "'");
     }
   }
   void ticks(const char* name, int index, bool seconds = false) {
@@ -59,7 +65,9 @@ struct ParamReader {
     std::string text;
     if (!literal(p, text)) return;
     try {
-      double ms = std::stod(text) * (seconds ? 1000.0 : 1.0);
+      std::size_t used = 0;
+      double ms = std::stod(text, &used) * (seconds ? 1000.0 : 1.0);
+      if (used != text.size()) throw std::invalid_argument(text);  // "5 apples"
       if (!(ms >= 0 && ms <= 1e9)) throw std::out_of_range(text);  // NaN fails both
       int period = node_period();
       node.params[static_cast<std::size_t>(index)] =

@@ -167,6 +167,25 @@ std::string node_reference(const Tree& tree, int index) {
   return target.path;
 }
 
+// How tightly an operator binds in the property grammar (property_parser.cpp): <-> loosest,
+// then ->, |, &, !; everything else is an operand.
+int binding_strength(FormulaOp op) {
+  switch (op) {
+    case FormulaOp::Iff:
+      return 1;
+    case FormulaOp::Implies:
+      return 2;
+    case FormulaOp::Or:
+      return 3;
+    case FormulaOp::And:
+      return 4;
+    case FormulaOp::Not:
+      return 5;
+    default:
+      return 6;
+  }
+}
+
 }  // namespace
 
 std::string to_text(const Formula& formula, int index, const PropertyScope& scope) {
@@ -175,12 +194,16 @@ std::string to_text(const Formula& formula, int index, const PropertyScope& scop
     return scope.policies ? scope.policies->actions[static_cast<std::size_t>(node.index)].name
                           : std::to_string(node.index);
   };
-  auto wrap = [&](int child) {
+  // Parentheses only where the grammar needs them: the text nests no deeper than any text that
+  // parses to this formula, so a formula at the nesting limit reads back. Chains of &, | and <->
+  // are associative and a -> b -> c is (a & b) -> c, so an operand of its parent's operator
+  // (the right one of ->) goes bare.
+  auto wrap = [&](int child, bool bare_if_same) {
     const FormulaNode& c = formula.nodes[static_cast<std::size_t>(child)];
     std::string text = to_text(formula, child, scope);
-    bool compound = c.op == FormulaOp::And || c.op == FormulaOp::Or || c.op == FormulaOp::Implies ||
-                    c.op == FormulaOp::Iff;
-    return compound ? "(" + text + ")" : text;
+    int s = binding_strength(c.op), parent = binding_strength(node.op);
+    bool parens = s < parent || (s == parent && !bare_if_same);
+    return parens ? "(" + text + ")" : text;
   };
   switch (node.op) {
     case FormulaOp::True:
@@ -220,15 +243,15 @@ std::string to_text(const Formula& formula, int index, const PropertyScope& scop
     case FormulaOp::TickEnded:
       return "tick-ended";
     case FormulaOp::Not:
-      return "!" + wrap(node.lhs);
+      return "!" + wrap(node.lhs, false);
     case FormulaOp::And:
-      return wrap(node.lhs) + " & " + wrap(node.rhs);
+      return wrap(node.lhs, true) + " & " + wrap(node.rhs, true);
     case FormulaOp::Or:
-      return wrap(node.lhs) + " | " + wrap(node.rhs);
+      return wrap(node.lhs, true) + " | " + wrap(node.rhs, true);
     case FormulaOp::Implies:
-      return wrap(node.lhs) + " -> " + wrap(node.rhs);
+      return wrap(node.lhs, false) + " -> " + wrap(node.rhs, true);
     case FormulaOp::Iff:
-      return wrap(node.lhs) + " <-> " + wrap(node.rhs);
+      return wrap(node.lhs, true) + " <-> " + wrap(node.rhs, true);
   }
   return "?";
 }

@@ -190,10 +190,38 @@ TEST(FormulaChains, ShortChainsKeepTheGrammarsShape) {
   auto parsed = f.parse("a & b & a");
   ASSERT_TRUE(parsed.ok());
   const Formula& formula = *parsed.value;
-  EXPECT_EQ(to_text(formula, formula.root, f.scope), "(a & b) & a");
+  const FormulaNode& root = formula.nodes[static_cast<std::size_t>(formula.root)];
+  EXPECT_EQ(root.op, FormulaOp::And);
+  EXPECT_EQ(formula.nodes[static_cast<std::size_t>(root.lhs)].op, FormulaOp::And);
+  EXPECT_EQ(to_text(formula, formula.root, f.scope), "a & b & a");
   auto implication = f.parse("a -> b -> a");
   ASSERT_TRUE(implication.ok());
-  EXPECT_EQ(to_text(*implication.value, implication.value->root, f.scope), "(a & b) -> a");
+  const Formula& arrow = *implication.value;
+  const FormulaNode& arrow_root = arrow.nodes[static_cast<std::size_t>(arrow.root)];
+  EXPECT_EQ(arrow_root.op, FormulaOp::Implies);
+  EXPECT_EQ(arrow.nodes[static_cast<std::size_t>(arrow_root.lhs)].op, FormulaOp::And);
+  EXPECT_EQ(to_text(arrow, arrow.root, f.scope), "a & b -> a");
+}
+
+// The writer adds no parentheses the grammar does not need: a formula nested to the limit is
+// written back no deeper, and reads back.
+TEST(FormulaNesting, AFormulaAtTheLimitIsWrittenBackReadably) {
+  FormulaFixture f;
+  for (const char* inner : {"a & b & a", "a -> b -> a", "a <-> b <-> a", "(a -> b) -> a",
+                            "a | b & !a", "(a | b) & a"}) {
+    const int levels = kMaxFormulaNesting - (inner[0] == '(' ? 1 : 0);
+    std::string text = repeat("!(", levels) + inner + repeat(")", levels);
+    auto parsed = f.parse(text);
+    ASSERT_TRUE(parsed.ok()) << inner;
+    const std::string written = to_text(*parsed.value, parsed.value->root, f.scope);
+    auto again = f.parse(written);
+    ASSERT_TRUE(again.ok()) << inner << ": " << again.diagnostics[0].message;
+    EXPECT_EQ(to_text(*again.value, again.value->root, f.scope), written) << inner;
+  }
+  // Chains are balanced trees; written out they are flat again, whatever their length.
+  auto chain = f.parse("a" + repeat(" & b", 10'000));
+  ASSERT_TRUE(chain.ok());
+  EXPECT_EQ(to_text(*chain.value, chain.value->root, f.scope), "a" + repeat(" & b", 10'000));
 }
 
 }  // namespace pdbt::bt

@@ -41,6 +41,11 @@ TEST(DurationPort, InfinityIsALocatedPortError) {
   expect_port_error("<Delay delay_msec=\"inf\"><AlwaysSuccess/></Delay>", "delay_msec");
 }
 
+TEST(DurationPort, TrailingTextIsALocatedPortError) {
+  expect_port_error("<Delay delay_msec=\"5 apples\"><AlwaysSuccess/></Delay>", "delay_msec");
+  expect_port_error("<Sleep msec=\"100ms\"/>", "msec");
+}
+
 TEST(DurationPort, AFiniteDurationIsRoundedUpToTicks) {
   auto tree = build("<Delay delay_msec=\"250\"><AlwaysSuccess/></Delay>");
   ASSERT_TRUE(tree.ok());
