@@ -116,10 +116,13 @@ void read_operator(const Reader& r, const JsonValue& v, OperatorScript& out) {
   }
 }
 
+constexpr double kMinTreeHz = 0.1;
+
 void read_simulation(const Reader& r, const JsonValue& v, SimSettings& out) {
   if (!v.expect_object({"time_limit_s", "tree_hz", "physics_hz", "skills"})) return;
   out.time_limit_s = v.number_or("time_limit_s", out.time_limit_s, Range::positive());
-  out.tree_hz = v.number_or("tree_hz", out.tree_hz, {0.0, 1000.0, true});
+  // At most 1000 ticks and at least one tick per 10 s: the physics steps per tick stay countable.
+  out.tree_hz = v.number_or("tree_hz", out.tree_hz, {kMinTreeHz, 1000.0});
   out.physics_hz = static_cast<int>(v.number_or("physics_hz", out.physics_hz, {1.0, 10000.0}));
   double ratio = out.physics_hz / out.tree_hz;
   if (std::abs(ratio - std::round(ratio)) > 1e-9 || ratio < 1) {
@@ -175,6 +178,12 @@ logic::Result<SimSettings> load_sim_settings(const logic::JsonDocument& mission,
   Reader reader(policies, tree);
   if (auto op = root.member("operator")) read_operator(reader, *op, settings.operator_script);
   if (auto sim = root.member("simulation")) read_simulation(reader, *sim, settings);
+  if (settings.tree_hz < kMinTreeHz) {  // only from tick_period_ms: read_simulation checks its own
+    if (auto period = root.member("tick_period_ms"))
+      period->error(codes::kSimInvalidValue,
+                    "a tick period above 10000 ms cannot be simulated (the tree must tick at "
+                    "least every 10 s); set simulation.tree_hz");
+  }
   result.diagnostics = std::move(context.diagnostics);
   if (!logic::has_errors(result.diagnostics)) result.value = std::move(settings);
   return result;

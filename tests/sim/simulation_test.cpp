@@ -146,6 +146,23 @@ TEST(Simulation, OperatorThatNeverAnswersKeepsTheTreeRunningUntilTheLimit) {
   EXPECT_LT(r.summary.distance_m, 1e-9);
 }
 
+// 1e-300 Hz would ask for 6e301 physics steps per tick (an overflow of the step count).
+TEST(Simulation, ATreeRateOutsideItsRangeIsALocatedError) {
+  for (double hz : {1e-300, 0.05, 2000.0}) {
+    auto path = variant("tree_hz", [hz](nlohmann::json& m) {
+      m["simulation"]["tree_hz"] = hz;
+      m["simulation"]["physics_hz"] = 60;
+    });
+    auto r = load_sim_mission(path);
+    ASSERT_FALSE(r.ok()) << hz;
+    ASSERT_FALSE(r.diagnostics.empty());
+    EXPECT_EQ(r.diagnostics[0].code, "json/number-range") << r.diagnostics[0].message;
+    EXPECT_NE(r.diagnostics[0].message.find("in [0.1, 1000]"), std::string::npos)
+        << r.diagnostics[0].message;
+    EXPECT_GT(r.diagnostics[0].location.line, 1);
+  }
+}
+
 TEST(Simulation, UnknownOrderAtomIsALocatedError) {
   auto path = variant(
       "bad_order", [](nlohmann::json& m) { m["operator"]["initial"]["operatorSaysMov"] = true; });
