@@ -7,6 +7,7 @@
 #include "pdbt/bt/diagnostic_codes.hpp"
 #include "pdbt/logic/input_file.hpp"
 #include "pdbt/logic/json_document.hpp"
+#include "pdbt/logic/memory_cap.hpp"
 #include "pdbt/logic/suggest.hpp"
 
 namespace pdbt::bt {
@@ -260,7 +261,9 @@ logic::Result<std::shared_ptr<const RunScript>> load_run_script_file(const std::
   return load_run_script(*text, path, mission);
 }
 
-void run_mission(const LoadedMission& mission, const RunScript& script, const TickSink& sink) {
+std::string run_mission(const LoadedMission& mission, const RunScript& script, const TickSink& sink,
+                        std::uint64_t max_memory_mb) {
+  logic::MemoryCap cap(max_memory_mb);
   const Tree& tree = mission.tree;
   const auto& policies = mission.policies;
   logic::Evaluator evaluator(policies);
@@ -303,7 +306,10 @@ void run_mission(const LoadedMission& mission, const RunScript& script, const Ti
       if (!mission.mission.repeat) break;
       executor.halt_all(state);
     }
+    if (std::string why = cap.exceeded(); !why.empty() && tick < script.max_ticks)
+      return "stopped at tick " + std::to_string(tick) + " " + why.substr(8);
   }
+  return "";
 }
 
 Trace run_mission(const LoadedMission& mission, const RunScript& script) {

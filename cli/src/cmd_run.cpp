@@ -1,8 +1,9 @@
 // `pdbt run MISSION --script S.json [--format text|json] [--trace-out FILE] [--nodes
-// all|leaves|none]`: runs the policy-gated tree under a script and prints every tick
-// (docs/mission-format.md). Exit 0: the run ended normally; 1: a tick hit a BT.CPP logic error or
-// never ended; 2: input.
+// all|leaves|none] [--max-memory MB]`: runs the policy-gated tree under a script and prints every
+// tick (docs/mission-format.md). Exit 0: the run ended normally; 1: a tick hit a BT.CPP logic
+// error or never ended; 2: input; 3: stopped by --max-memory.
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <fstream>
 #include <iostream>
 #include <optional>
@@ -24,6 +25,7 @@ struct RunArgs {
   std::string format = "text";
   std::string trace_out;
   std::string nodes = "all";
+  std::uint64_t max_memory_mb = 4096;
 };
 
 void print(const std::vector<logic::Diagnostic>& diagnostics) {
@@ -87,26 +89,31 @@ int run(const RunArgs& args) {
   if (args.format == "json") to_stdout.emplace(std::cout);
   bt::Trace header;
   bt::TraceTick last;
-  bt::run_mission(*mission.value, **script.value,
-                  [&](const bt::Trace& trace, const bt::TraceTick& tick) {
-                    if (to_file) to_file->tick(trace, tick);
-                    if (to_stdout) {
-                      to_stdout->tick(trace, tick);
-                    } else {
-                      print_tick(tick, mission.value->tree, args.nodes);
-                    }
-                    if (tick.tick == 1) header = trace;
-                    last = tick;
-                  });
+  auto sink = [&](const bt::Trace& trace, const bt::TraceTick& tick) {
+    if (to_file) to_file->tick(trace, tick);
+    if (to_stdout) {
+      to_stdout->tick(trace, tick);
+    } else {
+      print_tick(tick, mission.value->tree, args.nodes);
+    }
+    if (tick.tick == 1) header = trace;
+    last = tick;
+  };
+  const std::string stopped =
+      bt::run_mission(*mission.value, **script.value, sink, args.max_memory_mb);
   if (to_file) to_file->finish(header);
   if (to_stdout) {
     to_stdout->finish(header);
-  } else {
+  } else if (stopped.empty()) {
     std::cout << "run ended at tick " << last.tick << ": root " << bt::to_string(last.root) << "\n";
   }
   if (trace_file.is_open() && !trace_file.flush()) {
     std::cerr << args.trace_out << ": error: cannot write the trace\n";
     return kExitInput;
+  }
+  if (!stopped.empty()) {
+    std::cerr << "pdbt run: unknown: the run " << stopped << "\n";
+    return kExitUnknown;
   }
   return !last.error.empty() ? kExitFindings : kExitOk;
 }
@@ -128,6 +135,8 @@ const CommandRegistration registration{
       app.add_option("--nodes", args->nodes, "which node returns to print in text")
           ->check(CLI::IsMember({"all", "leaves", "none"}))
           ->capture_default_str();
+      app.add_option("--max-memory", args->max_memory_mb,
+                     "stop with 'unknown' above MB of memory (default 4096; 0: none)");
       add_allow_outside(app);
       return [args] { return run(*args); };
     }};

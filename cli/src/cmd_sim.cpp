@@ -6,6 +6,7 @@
 // `pdbt sim MISSION --replay TRACE [--no-force]`: a counterexample of `pdbt verify` as a
 // scenario; exit 1 when its violation reproduces, 0 when the property held on the trace's
 // ticks, 3 when the world departed from the trace and the property held (inconclusive).
+// `--max-memory MB` (runs and campaigns): a run whose record outgrows it stops; exit 3.
 // `--check-conformance` (any run, campaign or replay): every tick of the runs is checked to be a
 // step of the abstract model; a deviation makes the exit code 1.
 #include <CLI/CLI.hpp>
@@ -74,6 +75,8 @@ const CommandRegistration registration{
                    "replay without forcing leaf outcomes, gates and facts to the trace's");
       app.add_flag("--check-conformance", args->check_conformance,
                    "check that every tick of the runs is a step of the abstract model");
+      app.add_option("--max-memory", args->max_memory_mb,
+                     "stop a run with 'unknown' above MB of memory (default 4096; 0: none)");
       add_allow_outside(app);
       return [args] { return run(*args); };
     }};

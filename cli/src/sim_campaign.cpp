@@ -45,6 +45,13 @@ int report_campaign(const SimArgs& args, const sim::CampaignResult& campaign,
   }
   bool violated = std::any_of(campaign.runs.begin(), campaign.runs.end(),
                               [](const sim::RunSummary& r) { return !r.violated.empty(); });
+  auto capped = std::count_if(campaign.runs.begin(), campaign.runs.end(),
+                              [](const auto& r) { return r.ending == sim::Ending::MemoryLimit; });
+  if (capped > 0 && !violated) {
+    std::cerr << "pdbt sim: unknown: " << capped << " of " << campaign.runs.size()
+              << " runs stopped above --max-memory " << args.max_memory_mb << " MB\n";
+    return kExitUnknown;
+  }
   return with_conformance(violated ? kExitFindings : kExitOk,
                           !conformance || conformance->conforms());
 }
@@ -56,6 +63,7 @@ int campaign(const SimArgs& args, const sim::SimMission& mission) {
   options.first_seed = args.seed;
   options.runs = args.runs;
   options.jobs = std::max(1, args.jobs);
+  options.max_memory_mb = args.max_memory_mb;
   int k = 0, n = 0;
   char slash = 0;
   std::istringstream shard(args.shard);

@@ -25,6 +25,7 @@ struct SimArgs {
   std::string replay;
   bool no_force = false;
   bool check_conformance = false;
+  std::uint64_t max_memory_mb = 4096;  // per process, for runs and campaigns
 };
 
 /// Prints diagnostics to stderr, one per line.

@@ -64,7 +64,9 @@ int with_conformance(int code, bool conforms) {
 }
 
 int single_run(const SimArgs& args, const sim::SimMission& mission) {
-  sim::Simulation simulation(mission.model(), mission.config(args.seed));
+  sim::SimConfig config = mission.config(args.seed);
+  config.max_memory_mb = args.max_memory_mb;
+  sim::Simulation simulation(mission.model(), config);
   sim::SimResult result = simulation.run();
   if (!write_run_files(args, mission, result)) return kExitInput;
   std::optional<mc::ConformanceResult> conformance;
@@ -78,6 +80,10 @@ int single_run(const SimArgs& args, const sim::SimMission& mission) {
     if (conformance) std::cout << conformance_text(*conformance);
   }
   if (result.summary.ending == sim::Ending::Error) return kExitInternal;
+  if (result.summary.ending == sim::Ending::MemoryLimit && !result.summary.any_violation) {
+    std::cerr << "pdbt sim: unknown: the run " << result.summary.error << "\n";
+    return kExitUnknown;
+  }
   int code = result.summary.any_violation ? kExitFindings : kExitOk;
   return with_conformance(code, !conformance || conformance->conforms());
 }

@@ -22,7 +22,8 @@ double round3(double v) {
 }
 
 std::optional<Ending> parse_ending(const std::string& s) {
-  for (Ending e : {Ending::Success, Ending::Failure, Ending::TimeLimit, Ending::Error}) {
+  for (Ending e :
+       {Ending::Success, Ending::Failure, Ending::TimeLimit, Ending::Error, Ending::MemoryLimit}) {
     if (s == to_string(e)) return e;
   }
   return std::nullopt;
@@ -67,6 +68,7 @@ CampaignResult run_campaign(const SimMission& mission, const std::string& missio
     for (std::size_t i; (i = next.fetch_add(1)) < seeds.size();) {
       SimConfig config = mission.config(seeds[i]);
       config.record_trace = static_cast<bool>(options.on_run);
+      config.max_memory_mb = options.max_memory_mb;
       Simulation sim(model, config);
       while (sim.step()) {
       }

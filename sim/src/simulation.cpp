@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "geometry.hpp"
+#include "pdbt/logic/memory_cap.hpp"
 #include "pdbt/sim/spawn.hpp"
 
 namespace pdbt::sim {
@@ -26,6 +27,8 @@ const char* to_string(Ending ending) {
       return "error";
     case Ending::ScenarioEnd:
       return "scenario-end";
+    case Ending::MemoryLimit:
+      return "memory-limit";
   }
   return "?";
 }
@@ -120,6 +123,7 @@ struct Simulation::Impl {
   MotionGateMonitor* gate_monitor = nullptr;
   Scenario* scenario = nullptr;
   std::optional<bt::TraceRecorder> recorder;
+  logic::MemoryCap memory;
   int tick = 0;
   bool move_forbidden = false;
 };
@@ -141,7 +145,8 @@ Simulation::Impl::Impl(const MissionModel& m, const SimConfig& c, SimResult& res
       detection(Rng::stream(c.seed, kDetectionStream)),
       known(world.objects().size(), false),
       last_seen_s(world.objects().size(), -1.0),
-      facts(m.policies->atoms.size(), false) {
+      facts(m.policies->atoms.size(), false),
+      memory(c.max_memory_mb) {
   apply_orders(m.operator_script.initial);
   for (std::size_t i = 0; i < m.tree->nodes.size(); ++i) {
     const bt::Node& n = m.tree->nodes[i];
@@ -332,6 +337,8 @@ bool Simulation::step() {
   bool out_of_time = s.tick / s.config.tree_hz >= s.config.time_limit_s - 1e-9;
   bool last = !tr.ok() || completed || out_of_time;
   bool scenario_over = !last && s.scenario && s.scenario->stop_after(rec.tick);
+  // The record grows with the run: a run that would outgrow the cap stops, saying so.
+  const std::string memory_out = last || scenario_over ? "" : s.memory.exceeded();
   std::vector<bool> executing(tr.executing.begin(), tr.executing.end());
   bt::TickView view;
   view.tick = rec.tick;
@@ -348,7 +355,7 @@ bool Simulation::step() {
   for (auto& m : s.monitors) m->on_tick(context);
   result_.ticks.push_back(std::move(rec));
 
-  if (!last && !scenario_over) {
+  if (!last && !scenario_over && memory_out.empty()) {
     s.run_physics(result_);
     return true;
   }
@@ -357,8 +364,9 @@ bool Simulation::step() {
   sum.ending = !tr.ok()        ? Ending::Error
                : completed     ? (tr.root == Status::Success ? Ending::Success : Ending::Failure)
                : scenario_over ? Ending::ScenarioEnd
-                               : Ending::TimeLimit;
-  sum.error = tr.error;
+               : !memory_out.empty() ? Ending::MemoryLimit
+                                     : Ending::TimeLimit;
+  sum.error = memory_out.empty() ? tr.error : memory_out;
   sum.ticks = s.tick;
   sum.time_s = result_.ticks.back().time_s;
   sum.distance_m = s.robot.odometer_m();

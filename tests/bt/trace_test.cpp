@@ -9,6 +9,7 @@
 #include "pdbt/bt/trace.hpp"
 #include "pdbt/bt/trace_stream.hpp"
 #include "pdbt/bt/trace_text.hpp"
+#include "pdbt/logic/memory_cap.hpp"
 
 namespace pdbt::bt {
 namespace {
@@ -110,6 +111,27 @@ TEST(ScriptedRun, TheStreamedRunGivesEveryTickOnceInOrder) {
   });
   ASSERT_EQ(ticks.size(), collected.ticks.size());
   for (std::size_t i = 0; i < ticks.size(); ++i) EXPECT_EQ(ticks[i], static_cast<int>(i) + 1);
+}
+
+// The house search restarted after every root return for 10^7 ticks, each tick kept by the
+// sink: the run stops at the memory cap with the reason instead of growing until bad_alloc.
+TEST(ScriptedRun, ARunWhoseSinkOutgrowsTheMemoryCapStopsWithTheReason) {
+  LoadedMission endless = house();
+  endless.mission.repeat = true;
+  auto script = load_run_script(R"({"max_ticks": 10000000})", "endless.json", endless);
+  ASSERT_TRUE(script.ok());
+  std::vector<TraceTick> kept;
+  const std::uint64_t cap = (logic::resident_bytes() >> 20) + 16;
+  std::string stopped = run_mission(
+      endless, **script.value, [&](const Trace&, const TraceTick& tick) { kept.push_back(tick); },
+      cap);
+  EXPECT_GT(kept.size(), 64u);
+  EXPECT_LT(kept.size(), 10000000u);
+  EXPECT_EQ(stopped.rfind("stopped at tick " + std::to_string(kept.size()) + " at ", 0), 0u)
+      << stopped;
+  EXPECT_NE(stopped.find(" MB of memory (--max-memory " + std::to_string(cap) + ")"),
+            std::string::npos)
+      << stopped;
 }
 
 TEST(Trace, ReaderRejectsOtherFilesWithALocation) {

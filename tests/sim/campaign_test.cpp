@@ -30,7 +30,7 @@ std::unique_ptr<SimMission> short_house() {
 TEST(Campaign, JobsDoNotChangeTheResults) {
   auto m = short_house();
   ASSERT_TRUE(m);
-  CampaignOptions one{5, 6, 1, 0, 1, {}, {}};
+  CampaignOptions one{5, 6, 1, 0, 1, {}, {}, 0};
   CampaignOptions two = one;
   two.jobs = 2;
   EXPECT_EQ(campaign_json(run_campaign(*m, "h", one)).dump(),
@@ -40,7 +40,7 @@ TEST(Campaign, JobsDoNotChangeTheResults) {
 TEST(Campaign, ShardsMergeIntoTheWholeCampaign) {
   auto m = short_house();
   ASSERT_TRUE(m);
-  CampaignOptions all{1, 5, 2, 0, 1, {}, {}};
+  CampaignOptions all{1, 5, 2, 0, 1, {}, {}, 0};
   CampaignOptions first = all, second = all;
   first.shard_count = second.shard_count = 2;
   second.shard = 1;
@@ -60,7 +60,7 @@ TEST(Campaign, ShardsMergeIntoTheWholeCampaign) {
 TEST(Campaign, RunSeedReproducesTheCampaignRun) {
   auto m = short_house();
   ASSERT_TRUE(m);
-  auto c = run_campaign(*m, "h", CampaignOptions{10, 3, 1, 0, 1, {}, {}});
+  auto c = run_campaign(*m, "h", CampaignOptions{10, 3, 1, 0, 1, {}, {}, 0});
   Simulation sim(m->model(), m->config(12));
   RunSummary alone = summarize(sim.run(), 12);
   EXPECT_EQ(c.runs[2].seed, 12u);

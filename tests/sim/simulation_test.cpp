@@ -6,6 +6,7 @@
 #include <fstream>
 #include <functional>
 
+#include "pdbt/logic/memory_cap.hpp"
 #include "pdbt/sim/report.hpp"
 #include "pdbt/sim/sim_mission.hpp"
 #include "pdbt/sim/simulation.hpp"
@@ -144,6 +145,30 @@ TEST(Simulation, OperatorThatNeverAnswersKeepsTheTreeRunningUntilTheLimit) {
   EXPECT_EQ(r.summary.ending, Ending::TimeLimit);
   EXPECT_EQ(r.summary.ticks, 300);
   EXPECT_LT(r.summary.distance_m, 1e-9);
+}
+
+// A run that would go on for 10^7 s records every tick: it stops at the memory cap, saying why,
+// instead of growing until bad_alloc.
+TEST(Simulation, ARunThatOutgrowsTheMemoryCapStopsWithTheReason) {
+  auto path = variant("endless_operator", [](nlohmann::json& m) {
+    m["operator"]["answers"] = {{{"node", "ReportFrontDoor"}, {"outcome", "never"}}};
+    m["simulation"]["time_limit_s"] = 1e7;
+  });
+  auto m = load(path);
+  ASSERT_TRUE(m);
+  SimConfig c = m->config(1);
+  c.spawn = false;
+  c.max_memory_mb = (logic::resident_bytes() >> 20) + 16;
+  Simulation sim(m->model(), c);
+  SimResult r = sim.run();
+  EXPECT_EQ(r.summary.ending, Ending::MemoryLimit);
+  EXPECT_GT(r.summary.ticks, 64);
+  EXPECT_LT(r.summary.ticks, 100'000'000);
+  EXPECT_EQ(r.summary.error.rfind("stopped at ", 0), 0u) << r.summary.error;
+  EXPECT_NE(
+      r.summary.error.find(" MB of memory (--max-memory " + std::to_string(c.max_memory_mb) + ")"),
+      std::string::npos)
+      << r.summary.error;
 }
 
 // 1e-300 Hz would ask for 6e301 physics steps per tick (an overflow of the step count).

@@ -37,8 +37,11 @@ using TickSink = std::function<void(const Trace& header, const TraceTick& tick)>
 
 /// Runs the mission under the script until the root returns SUCCESS or FAILURE (the mission's
 /// `repeat` restarts the tree instead) or max_ticks. Deterministic. Keeps no tick: memory does
-/// not grow with the run.
-void run_mission(const LoadedMission& mission, const RunScript& script, const TickSink& sink);
+/// not grow with the run, but the sink's may: with `max_memory_mb` (0: none) the run stops
+/// once the process's resident memory exceeds it (logic::MemoryCap). Returns why it stopped
+/// early ("stopped at tick T at N MB of memory (--max-memory M)"), empty when it ran to its end.
+std::string run_mission(const LoadedMission& mission, const RunScript& script, const TickSink& sink,
+                        std::uint64_t max_memory_mb = 0);
 
 /// The same run, collected into one trace.
 Trace run_mission(const LoadedMission& mission, const RunScript& script);

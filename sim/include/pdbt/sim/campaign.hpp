@@ -19,13 +19,14 @@ struct CampaignOptions {
   std::uint64_t first_seed = 1;
   int runs = 100;
   int jobs = 1;
-  int shard = 0;        // this shard, 0-based ...
-  int shard_count = 1;  // ... of this many: runs i with i % shard_count == shard
+  int shard = 0;                    // this shard, 0-based ...
+  int shard_count = 1;              // ... of this many: runs i with i % shard_count == shard
   /// Called from worker threads (serialised) after each run: (done, total).
   std::function<void(int, int)> progress;
   /// When set, every run records its trace and this is called with it from the worker thread
   /// that ran it (concurrently, not serialised): (index in CampaignResult::runs, seed, result).
   std::function<void(std::size_t, std::uint64_t, const SimResult&)> on_run;
+  std::uint64_t max_memory_mb = 0;  // every run's SimConfig::max_memory_mb
 };
 
 struct RunSummary {

@@ -57,6 +57,9 @@ struct SimConfig {
   bool repeat = false;          // tick the tree afresh after SUCCESS/FAILURE until the limit
   bool spawn = true;            // draw the spawn areas' objects from the seed
   bool record_trace = true;     // build the shared trace (campaigns switch it off)
+  /// The record grows with the run: above this many MB of resident memory the run stops
+  /// (Ending::MemoryLimit, the reason in SimSummary::error); 0: no cap.
+  std::uint64_t max_memory_mb = 0;
 };
 
 /// The record of one tree tick.
@@ -85,7 +88,8 @@ struct Deviation {
 };
 
 /// ScenarioEnd: a scenario stopped the run (Scenario::stop_after) before the mission ended.
-enum class Ending { Success, Failure, TimeLimit, Error, ScenarioEnd };
+/// MemoryLimit: SimConfig::max_memory_mb stopped it.
+enum class Ending { Success, Failure, TimeLimit, Error, ScenarioEnd, MemoryLimit };
 const char* to_string(Ending ending);  // "success", "failure", "time-limit", "error", ...
 
 struct SimSummary {
@@ -96,7 +100,7 @@ struct SimSummary {
   double distance_while_forbidden_m = 0.0;
   std::vector<PropertyOutcome> properties;  // every monitored property, in order
   bool any_violation = false;
-  std::string error;  // Ending::Error: what the executor reported
+  std::string error;  // Ending::Error: what the executor reported; MemoryLimit: the cap's reason
 };
 
 struct SimResult {
