@@ -291,61 +291,58 @@ Step pipeline_sequence(Context& c, Frame& f) {
   return done(Status::Success);
 }
 
+// Nav2's RecoveryNode: a `while` loop within one tick. A failed action with retries left runs
+// the recovery at once; a recovery that succeeds counts a retry and runs the action at once.
 Step recovery(Context& c, Frame& f) {
   const int n = f.node;
   std::int32_t* m = c.mem(n);  // [0] current child, [1] retries done
-  if (f.pc == 0) {
-    c.set_status(n, Status::Running);
-    return c.call(f, c.child(n, m[0]), 1);
-  }
   const int retries = c.node(n).params[0];
-  const Status s = c.child_status;
   auto finish = [&](Status result) {
     c.reset_children(n);
     m[0] = 0;
     m[1] = 0;
     return done(result);
   };
-  if (m[0] == 0) {
-    switch (s) {
-      case Status::Skipped:
-        return finish(Status::Skipped);
-      case Status::Success:
-        return finish(Status::Success);
-      case Status::Running:
-        return done(Status::Running);
-      case Status::Failure:
-        if (m[1] < retries) {
-          c.reset(c.child(n, 0));
-          m[0] = 1;
-          return done(Status::Running);
-        }
-        return finish(Status::Failure);
-      case Status::Idle:
-        break;
-    }
-  } else {
-    switch (s) {
-      case Status::Skipped:
-        m[0] = 0;
-        c.reset(c.child(n, 1));
-        return done(Status::Failure);
-      case Status::Running:
-        return done(Status::Running);
-      case Status::Success:
-        c.reset(c.child(n, 1));
-        ++m[1];
-        m[0] = 0;
-        return done(Status::Running);
-      case Status::Failure:
-        return finish(Status::Failure);
-      case Status::Idle:
-        break;
-    }
+  auto loop = [&] {  // the while condition; the index is always a child here
+    if (m[1] > retries) return finish(Status::Failure);
+    return c.call(f, c.child(n, m[0]), 1);
+  };
+  if (f.pc == 0) {
+    c.set_status(n, Status::Running);
+    return loop();
   }
-  return done(c.fail(n, "a child returned IDLE"));
+  const Status s = c.child_status;
+  if (s == Status::Idle) return done(c.fail(n, "a child returned IDLE"));
+  if (s == Status::Running) return done(Status::Running);
+  if (c.aborted()) return done(Status::Failure);
+  if (m[0] == 0) {
+    if (s != Status::Failure) return finish(s);  // SUCCESS, SKIPPED
+    if (m[1] >= retries) return finish(Status::Failure);
+    c.reset(c.child(n, 0));
+    m[0] = 1;
+    return loop();
+  }
+  switch (s) {
+    case Status::Skipped:  // no recovery is possible; not a retry
+      m[0] = 0;
+      c.reset(c.child(n, 1));
+      return done(Status::Failure);
+    case Status::Success:
+      c.reset(c.child(n, 1));
+      ++m[1];
+      m[0] = 0;
+      return loop();
+    case Status::Failure:
+    case Status::Running:
+    case Status::Idle:
+      break;
+  }
+  return finish(Status::Failure);
 }
 
+// Nav2's RoundRobinNode. Without wrap_around (Nav2 main's default) a completed last child ends
+// the loop before its status is looked at: FAILURE (SKIPPED when every child skipped), even
+// after a SUCCESS, as round_robin_node.cpp's `break` does.
 Step round_robin(Context& c, Frame& f) {
   const int n = f.node;
   std::int32_t* m = c.mem(n);  // [0] current child, [1] failed children in a row

@@ -283,16 +283,38 @@ TEST(PipelineSequence, RetickesCompletedChildrenWhileALaterOneRuns) {
   EXPECT_TRUE(h.halted("b"));
 }
 
-TEST(RecoveryNode, RunsRecoveryThenRetriesTheAction) {
+// Nav2's recovery_node.cpp loops in one tick: a failed action runs the recovery at once, and a
+// recovery that succeeds retries the action at once.
+TEST(RecoveryNode, TicksTheRecoveryInTheSameTickAsTheFailedAction) {
   Harness h(
       "<RecoveryNode number_of_retries=\"1\"><A name=\"act\"/><A name=\"fix\"/></RecoveryNode>");
-  h.set("act", F);
-  EXPECT_EQ(h.tick(), R);  // act failed: the recovery runs on the next tick
-  EXPECT_EQ(h.tick(), R);  // fix succeeded: act is retried on the next tick
+  h.set("act", F).set("fix", R);
+  EXPECT_EQ(h.tick(), R);
+  EXPECT_EQ(h.ticks("act"), 1);
   EXPECT_EQ(h.ticks("fix"), 1);
-  EXPECT_EQ(h.tick(), F);  // no retries left
+  h.set("fix", S).set("act", R);
+  EXPECT_EQ(h.tick(), R);  // the recovery succeeded: the action is retried in this tick
+  EXPECT_EQ(h.ticks("fix"), 1);
+  EXPECT_EQ(h.ticks("act"), 1);
+}
+
+TEST(RecoveryNode, RetriesTheActionInTheSameTickAfterTheRecoverySucceeds) {
+  Harness h(
+      "<RecoveryNode number_of_retries=\"2\"><A name=\"act\"/><A name=\"fix\"/></RecoveryNode>");
+  h.set("act", F);
+  EXPECT_EQ(h.tick(), F);  // act, fix, act, fix, act: no retries left
+  EXPECT_EQ(h.ticks("act"), 3);
+  EXPECT_EQ(h.ticks("fix"), 2);
   h.set("act", S);
-  EXPECT_EQ(h.tick(), S);
+  EXPECT_EQ(h.tick(), S);  // the retry count was reset
+  EXPECT_EQ(h.ticks("fix"), 0);
+}
+
+TEST(RecoveryNode, FailsWithoutTickingWhenTheRetriesAreNegative) {
+  Harness h(
+      "<RecoveryNode number_of_retries=\"-1\"><A name=\"act\"/><A name=\"fix\"/></RecoveryNode>");
+  EXPECT_EQ(h.tick(), F);  // the while condition retry_count <= number_of_retries fails at once
+  EXPECT_EQ(h.ticks("act"), 0);
 }
 
 TEST(RoundRobin, StartsAfterTheLastChildTicked) {

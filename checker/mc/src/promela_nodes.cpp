@@ -365,47 +365,45 @@ void TreeWriter::pipeline(Code& c, int n) {
   ret(c, n, "SUCC");
 }
 
+// Nav2's while loop: the recovery runs in the tick the action failed, the action in the tick
+// the recovery succeeded.
 void TreeWriter::recovery(Code& c, int n) {
   const int retries = node(n).params[0];
   const std::string m0 = mem(n, 0), m1 = mem(n, 1), cs = temp("c_", n);
   const std::string c0 = num(child(n, 0)), c1 = num(child(n, 1));
+  const std::string left = m1 + " < " + num(retries);
   c.line("s_" + num(n) + " = RUN;");
-  exec_indexed(c, n, m0, cs);
   auto finish = [&](const std::string& result) {
     reset_children(c, n);
     c.line(m0 + " = 0; " + m1 + " = 0;");
     ret(c, n, result);
   };
+  c.open("do");
+  c.open(":: " + m1 + " <= " + num(retries) + " ->");
+  exec_indexed(c, n, m0, cs);
   c.open("if");
-  c.open(":: " + m0 + " == 0 ->");
-  c.open("if");
-  c.open(":: " + cs + " == SKIP || " + cs + " == SUCC ->");
+  c.line(":: " + cs + " == RUN -> r_" + num(n) + " = RUN; goto x_" + num(n));
+  c.open(":: " + m0 + " == 0 && (" + cs + " == SKIP || " + cs + " == SUCC) ->");
   finish(cs);
   c.close("");
-  c.line(":: " + cs + " == RUN -> r_" + num(n) + " = RUN; goto x_" + num(n));
-  c.open(":: " + cs + " == FAIL && " + m1 + " < " + num(retries) + " ->");
-  c.line("reset_" + c0 + "(); " + m0 + " = 1;");
-  ret(c, n, "RUN");
-  c.close("");
-  c.open(":: " + cs + " == FAIL && !(" + m1 + " < " + num(retries) + ") ->");
+  c.line(":: " + m0 + " == 0 && " + cs + " == FAIL && " + left + " -> reset_" + c0 + "(); " + m0 +
+         " = 1");
+  c.line(":: " + m0 + " == 1 && " + cs + " == SKIP -> " + m0 + " = 0; reset_" + c1 + "(); r_" +
+         num(n) + " = FAIL; goto x_" + num(n));
+  c.line(":: " + m0 + " == 1 && " + cs + " == SUCC -> reset_" + c1 + "(); " + m1 + "++; " + m0 +
+         " = 0");
+  c.open(":: (" + m0 + " == 0 && " + cs + " == FAIL && !(" + left + ")) || (" + m0 + " == 1 && " +
+         cs + " == FAIL) ->");
   finish("FAIL");
-  c.close(":: else -> skip");
-  c.close("fi");
   c.close("");
   c.open(":: else ->");
-  c.open("if");
-  c.line(":: " + cs + " == SKIP -> " + m0 + " = 0; reset_" + c1 + "(); r_" + num(n) +
-         " = FAIL; goto x_" + num(n));
-  c.line(":: " + cs + " == RUN -> r_" + num(n) + " = RUN; goto x_" + num(n));
-  c.line(":: " + cs + " == SUCC -> reset_" + c1 + "(); " + m1 + "++; " + m0 + " = 0; r_" + num(n) +
-         " = RUN; goto x_" + num(n));
-  c.open(":: " + cs + " == FAIL ->");
-  finish("FAIL");
-  c.close(":: else -> skip");
+  fail(c, n);  // a child returned IDLE
+  c.close("");
   c.close("fi");
   c.close("");
-  c.close("fi;");
-  fail(c, n);  // a child returned IDLE
+  c.line(":: else -> break");
+  c.close("od;");
+  finish("FAIL");
 }
 
 void TreeWriter::round_robin(Code& c, int n) {

@@ -279,14 +279,11 @@ Expr TickEncoder::pipeline_sequence(int n, const Expr& g) {
   return result;
 }
 
+// Nav2's while loop, unrolled: from (action, 0 retries) it runs the action, the recovery, ...,
+// the action again: at most 2 * retries + 1 bodies in one tick.
 Expr TickEncoder::recovery(int n, const Expr& g) {
   const int retries = node(n).params[0];
   set_status(n, Status::Running, g);
-  Expr first = t_.eq(mem(n, 0), i32(0));
-  Expr retries_done = mem(n, 1);
-  Expr s0 = execute(child(n, 0), t_.conj(g, first));
-  Expr s1 = execute(child(n, 1), t_.conj(g, t_.neg(first)));
-  Expr s = t_.ite(first, s0, s1);
   Expr result = status(Status::Failure);
   auto finish = [&](const Expr& guard, Status value) {
     reset_children(n, guard);
@@ -294,28 +291,39 @@ Expr TickEncoder::recovery(int n, const Expr& g) {
     set_mem(n, 1, 0, guard);
     ret(result, guard, status(value));
   };
-  Expr a = t_.conj(g, first);
-  finish(t_.conj(a, is(s, Status::Skipped)), Status::Skipped);
-  finish(t_.conj(a, is(s, Status::Success)), Status::Success);
-  ret(result, t_.conj(a, is(s, Status::Running)), status(Status::Running));
-  Expr a_failed = t_.conj(a, is(s, Status::Failure));
-  Expr retry = t_.conj(a_failed, t_.fold(retries_done < i32(retries)));
-  reset(child(n, 0), retry);
-  set_mem(n, 0, 1, retry);
-  ret(result, retry, status(Status::Running));
-  finish(t_.conj(a_failed, t_.neg(retry)), Status::Failure);
-  Expr b = t_.conj(g, t_.neg(first));
-  Expr b_skipped = t_.conj(b, is(s, Status::Skipped));
-  set_mem(n, 0, 0, b_skipped);
-  reset(child(n, 1), b_skipped);
-  ret(result, b_skipped, status(Status::Failure));
-  ret(result, t_.conj(b, is(s, Status::Running)), status(Status::Running));
-  Expr b_succeeded = t_.conj(b, is(s, Status::Success));
-  reset(child(n, 1), b_succeeded);
-  set_mem(n, 1, t_.fold(retries_done + i32(1)), b_succeeded);
-  set_mem(n, 0, 0, b_succeeded);
-  ret(result, b_succeeded, status(Status::Running));
-  finish(t_.conj(b, is(s, Status::Failure)), Status::Failure);
+  const int bodies = 2 * std::max(retries, 0) + 1;
+  Expr alive = g;  // at the while condition
+  for (int body = 0; body < bodies; ++body) {
+    Expr more = t_.fold(mem(n, 1) <= i32(retries));
+    finish(t_.conj(alive, t_.neg(more)), Status::Failure);
+    Expr here = t_.conj(alive, more);
+    Expr first = t_.eq(mem(n, 0), i32(0));
+    Expr retries_done = mem(n, 1);
+    Expr s0 = execute(child(n, 0), t_.conj(here, first));
+    Expr s1 = execute(child(n, 1), t_.conj(here, t_.neg(first)));
+    Expr s = t_.ite(first, s0, s1);
+    ret(result, t_.conj(here, is(s, Status::Running)), status(Status::Running));
+    Expr a = t_.conj(here, first);
+    finish(t_.conj(a, is(s, Status::Skipped)), Status::Skipped);
+    finish(t_.conj(a, is(s, Status::Success)), Status::Success);
+    Expr a_failed = t_.conj(a, is(s, Status::Failure));
+    Expr retry = t_.conj(a_failed, t_.fold(retries_done < i32(retries)));
+    reset(child(n, 0), retry);
+    set_mem(n, 0, 1, retry);
+    finish(t_.conj(a_failed, t_.neg(retry)), Status::Failure);
+    Expr b = t_.conj(here, t_.neg(first));
+    Expr b_skipped = t_.conj(b, is(s, Status::Skipped));
+    set_mem(n, 0, 0, b_skipped);
+    reset(child(n, 1), b_skipped);
+    ret(result, b_skipped, status(Status::Failure));
+    Expr b_succeeded = t_.conj(b, is(s, Status::Success));
+    reset(child(n, 1), b_succeeded);
+    set_mem(n, 1, t_.fold(retries_done + i32(1)), b_succeeded);
+    set_mem(n, 0, 0, b_succeeded);
+    finish(t_.conj(b, is(s, Status::Failure)), Status::Failure);
+    alive = t_.disj(retry, b_succeeded);
+  }
+  fail(alive);  // unreachable by the bound above; an error rather than a silent wrong answer
   return result;
 }
 
