@@ -194,11 +194,13 @@ Step gated_restart(Context& c, Frame& f) {
 // pc 1: the gate answered; pc 2: the child returned.
 Step path_longer(Context& c, Frame& f) {
   const int n = f.node;
-  std::int32_t* m = c.mem(n);  // [0] not the first tick
+  // [0] not the first tick. Nav2 sets its first_time_ flag at construction only: a re-entry
+  // from IDLE and a halt keep it. Its re-arming on a goal change returns SUCCESS without
+  // ticking the child, as a closed gate does, so the free gate covers it.
+  std::int32_t* m = c.mem(n);
   const int child = c.child(n, 0);
   if (f.pc == 2) return done(c.child_status);
   if (f.pc == 0) {
-    if (!is_active(f.prev)) m[0] = 0;
     c.set_status(n, Status::Running);
     if (m[0] && c.status(child) == Status::Running) return c.call(f, child, 2);
     if (m[0] && c.can_ask()) return c.ask_gate(f, 1);

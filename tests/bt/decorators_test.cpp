@@ -238,5 +238,23 @@ TEST(RateController, TicksChildOnlyWhenTheGateOpensAfterCompletion) {
   EXPECT_EQ(h.ticks("plan"), 1);
 }
 
+// Nav2's first_time_ is set at construction only: completing and re-entering from IDLE does not
+// make the next tick a first tick again.
+TEST(PathLongerOnApproach, KeepsItsFirstTimeFlagWhenReenteredFromIdle) {
+  Harness h(
+      "<PathLongerOnApproach name=\"longer\" path=\"{p}\" prox_len=\"3\" length_factor=\"2\">"
+      "<A name=\"replan\"/></PathLongerOnApproach>");
+  EXPECT_EQ(h.tick(), S);  // the first tick never ticks the child
+  EXPECT_EQ(h.ticks("replan"), 0);
+  h.set("replan", F);
+  EXPECT_EQ(h.tick(), F);  // the gate is open: the child runs
+  EXPECT_EQ(h.ticks("replan"), 1);
+  EXPECT_EQ(h.tick(), F);  // re-entered from FAILURE: still not a first tick
+  EXPECT_EQ(h.ticks("replan"), 1);
+  h.oracle.gate["longer"] = false;
+  EXPECT_EQ(h.tick(), S);
+  EXPECT_EQ(h.ticks("replan"), 0);
+}
+
 }  // namespace
 }  // namespace pdbt::bt::test

@@ -498,7 +498,6 @@ void TreeWriter::gated(Code& c, int n) {
 void TreeWriter::path_longer(Code& c, int n) {
   const int k = child(n, 0);
   const std::string m0 = mem(n, 0), s = "s_" + num(n), open = temp("k_", n);
-  c.line("if :: " + s + " == IDLE -> " + m0 + " = 0 :: else -> skip fi;");
   c.line(s + " = RUN;");
   c.line(open + " = 0;");
   c.line("if :: " + m0 + " && s_" + num(k) + " == RUN -> " + open + " = 1 :: " + m0 + " && s_" +

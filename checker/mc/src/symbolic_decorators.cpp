@@ -221,9 +221,8 @@ Expr TickEncoder::gated_restart(int n, const Expr& prev, const Expr& g) {
   return t_.ite(tick_child, passed, status(Status::Running));
 }
 
-Expr TickEncoder::path_longer(int n, const Expr& prev, const Expr& g) {
+Expr TickEncoder::path_longer(int n, const Expr& g) {
   const int c = child(n, 0);
-  set_mem(n, 0, 0, t_.conj(g, inactive(prev)));
   set_status(n, Status::Running, g);
   Expr seen = t_.neg(t_.eq(mem(n, 0), i32(0)));
   Expr child_running = is(st(c), Status::Running);
@@ -286,7 +285,7 @@ Expr TickEncoder::tick_decorator(int n, const Expr& prev, const Expr& g) {
     case NodeKind::GoalUpdatedController:
       return gated_restart(n, prev, g);
     case NodeKind::PathLongerOnApproach:
-      return path_longer(n, prev, g);
+      return path_longer(n, g);
     case NodeKind::SingleTrigger:
       return single_trigger(n, g);
     case NodeKind::BlackboardCheck:

@@ -146,7 +146,7 @@ class TickEncoder {
   Expr precondition(int n, const Expr& g);
   Expr subtree(int n, const Expr& prev, const Expr& g);
   Expr gated_restart(int n, const Expr& prev, const Expr& g);
-  Expr path_longer(int n, const Expr& prev, const Expr& g);
+  Expr path_longer(int n, const Expr& g);
   Expr single_trigger(int n, const Expr& g);
   Expr blackboard_check(int n, const Expr& g);
 
