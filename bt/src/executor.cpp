@@ -321,12 +321,13 @@ TreeState Executor::step(const TreeState& state, const TickInput& input, TickRes
   return next;
 }
 
-void Executor::halt_all(TreeState& state) const {
+void Executor::halt_all(TreeState& state, Oracle* oracle) const {
   if (tree_->nodes.empty()) return;
   TickResult scratch;
   scratch.returned.assign(tree_->nodes.size(), Status::Idle);
   TickInput none;
-  std::vector<detail::Frame> frames;        // halting asks nothing: no frame is pushed
+  none.oracle = oracle;
+  std::vector<detail::Frame> frames;        // halting pushes no frame on this stack
   std::vector<detail::PendingVar> pending;  // a catch child ticked while halting may succeed
   detail::Context c(*tree_, state, none, scratch, frames);
   c.pending = &pending;

@@ -301,7 +301,7 @@ void run_mission(const LoadedMission& mission, const RunScript& script, const Ti
     if (!result.ok()) break;
     if (is_completed(result.root)) {
       if (!mission.mission.repeat) break;
-      executor.halt_all(state);
+      executor.halt_all(state, &oracle);
     }
   }
 }

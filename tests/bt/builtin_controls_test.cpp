@@ -197,5 +197,26 @@ TEST(TryCatch, SuccessorsIncludeEveryOutcomeOfTheCatchChildTickedWhileHalting) {
   EXPECT_EQ(count, 11u);
 }
 
+// Halting the whole tree (a repeated mission's restart) ticks the catch child with the run's
+// oracle, as halting inside a tick does.
+TEST(TryCatch, HaltingTheTreeAsksTheOracleForTheCatchChild) {
+  struct Counting : TableOracle {
+    int asks = 0;
+    Status leaf_outcome(int node, StatusMask allowed) override {
+      ++asks;
+      return TableOracle::leaf_outcome(node, allowed);
+    }
+  };
+  Harness h("<TryCatch catch_on_halt=\"true\"><A name=\"a\"/><A name=\"k\"/></TryCatch>");
+  h.set("a", R);
+  EXPECT_EQ(h.tick(), R);
+  Counting oracle;
+  oracle.tree = &h.tree;
+  h.executor.halt_all(h.state, &oracle);
+  EXPECT_EQ(oracle.asks, 1);  // k's outcome; without the oracle k would fail unasked
+  EXPECT_EQ(h.stored("a"), Status::Idle);
+  EXPECT_EQ(h.stored("k"), Status::Idle);
+}
+
 }  // namespace
 }  // namespace pdbt::bt::test

@@ -106,9 +106,9 @@ class Executor {
   TreeState step(const TreeState& state, const TickInput& input, TickResult& out) const;
   /// Halts the whole tree (BT.CPP's haltTree): every RUNNING node is halted, statuses become
   /// IDLE. Memory nodes keep what BT.CPP keeps (SequenceWithMemory's index, RunOnce's flag).
-  /// A TryCatch with catch_on_halt ticks its catch child here without an oracle: a leaf of it
-  /// that needs one returns FAILURE.
-  void halt_all(TreeState& state) const;
+  /// A TryCatch with catch_on_halt ticks its catch child here, asking `oracle` as a tick does;
+  /// without one (nullptr), a leaf of it that needs an answer returns FAILURE.
+  void halt_all(TreeState& state, Oracle* oracle = nullptr) const;
 
   const Tree& tree() const { return *tree_; }
   int action_count() const { return action_count_; }
