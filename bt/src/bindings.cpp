@@ -215,6 +215,7 @@ logic::Result<LoadedMission> load_mission(std::shared_ptr<const logic::JsonDocum
   lm.document = std::move(*doc.value);
   BuildOptions options;
   options.tick_period_ms = m.tick_period_ms;
+  options.nav2 = m.nav2;
   options.symbols = &lm.policies;
   for (const auto& v : m.variables) {
     options.root_keys.emplace_back(v.name, v.initial);

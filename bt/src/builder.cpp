@@ -386,6 +386,7 @@ bool Builder::build(Tree& tree) {
   tree_ = &tree;
   tree.format = doc_.format;
   tree.tick_period_ms = options_.tick_period_ms;
+  tree.nav2 = options_.nav2;
   tree.enums = options_.enums;
   for (const auto& [key, init] : options_.root_keys) {
     Binding b;

@@ -347,13 +347,27 @@ Step round_robin(Context& c, Frame& f) {
   const int n = f.node;
   std::int32_t* m = c.mem(n);  // [0] current child, [1] failed children in a row
   const int size = count(c, n);
+  const bool wraps = c.node(n).params[0] != 0;
+  auto leave = [&] {
+    c.reset_children(n);
+    m[0] = 0;
+    m[1] = 0;
+    return done(f.skipped == size ? Status::Skipped : Status::Failure);
+  };
   if (f.pc == 0) {
     c.set_status(n, Status::Running);
     f.skipped = 0;
   } else {
     const int child = c.child(n, m[0]);
     const Status s = c.child_status;
-    if (s != Status::Running && ++m[0] == size) m[0] = 0;
+    if (s == Status::Idle) return done(c.fail(child, "a child returned IDLE"));
+    if (s != Status::Running && ++m[0] == size) {
+      if (!wraps) {
+        f.skipped += s == Status::Skipped;
+        return leave();
+      }
+      m[0] = 0;
+    }
     switch (s) {
       case Status::Success:
         m[1] = 0;
@@ -373,10 +387,7 @@ Step round_robin(Context& c, Frame& f) {
     if (c.aborted()) return done(Status::Failure);
   }
   if (m[1] + f.skipped < size) return c.call(f, c.child(n, m[0]), 1);
-  c.reset_children(n);
-  m[0] = 0;
-  m[1] = 0;
-  return done(f.skipped == size ? Status::Skipped : Status::Failure);
+  return leave();
 }
 
 // SwitchNode<N>: the index of the first case the variable matches, N (the default) if none.

@@ -161,6 +161,18 @@ struct ParamReader {
       node.params[2] = b.literal_value(value->value);
     }
   }
+  // RoundRobin's params[0]: 1 when it wraps to the first child after the last. Nav2 main has
+  // the port (default false); humble and jazzy always wrap and have no ports at all, so BT.CPP
+  // refuses the attribute ("Possible typo?").
+  void wrap_around() {
+    if (b.tree_->nav2 == Nav2Distribution::Main) return boolean("wrap_around", 0, false);
+    node.params[0] = 1;
+    if (find({"wrap_around"}))
+      b.error(codes::kTreePort, node.location,
+              "'RoundRobin' has no port wrap_around in Nav2 " +
+                  std::string(to_string(b.tree_->nav2)) + " (Nav2 main has it)",
+              "set \"nav2\": \"main\" in the mission, or remove the attribute");
+  }
 };
 
 }  // namespace
@@ -183,6 +195,9 @@ void parse_params(Builder& b, Scope& scope, Node& node) {
       break;
     case NodeKind::RecoveryNode:
       r.integer({"number_of_retries"}, 0, 1);
+      break;
+    case NodeKind::RoundRobin:
+      r.wrap_around();
       break;
     case NodeKind::RunOnce:
       r.boolean("then_skip", 0, true);
@@ -230,7 +245,6 @@ void parse_params(Builder& b, Scope& scope, Node& node) {
     case NodeKind::IfThenElse:
     case NodeKind::WhileDoElse:
     case NodeKind::PipelineSequence:
-    case NodeKind::RoundRobin:
     case NodeKind::Inverter:
     case NodeKind::ForceSuccess:
     case NodeKind::ForceFailure:

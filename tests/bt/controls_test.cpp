@@ -329,5 +329,39 @@ TEST(RoundRobin, StartsAfterTheLastChildTicked) {
   EXPECT_EQ(h.ticks("a"), 1);
 }
 
+BuildOptions nav2(Nav2Distribution d) {
+  BuildOptions o;
+  o.nav2 = d;
+  return o;
+}
+
+// Nav2 main without wrap_around: the last child's completion ends the node before its status is
+// looked at (round_robin_node.cpp's `break`), so even its SUCCESS is a FAILURE.
+TEST(RoundRobin, WithoutWrapAroundFailsAfterTheLastChild) {
+  Harness h(three_leaves("RoundRobin"), 4, nav2(Nav2Distribution::Main));
+  h.set("a", F).set("b", F).set("c", S);
+  EXPECT_EQ(h.tick(), F);
+  EXPECT_EQ(h.ticks("a"), 1);
+  EXPECT_EQ(h.ticks("c"), 1);
+  EXPECT_EQ(h.stored("c"), Status::Idle);  // halt() resets every child
+  h.set("a", S);
+  EXPECT_EQ(h.tick(), S);  // and starts again from the first child
+  EXPECT_EQ(h.ticks("a"), 1);
+}
+
+TEST(RoundRobin, WithWrapAroundWrapsLikeJazzy) {
+  Harness h("<RoundRobin wrap_around=\"true\"><A name=\"a\"/><A name=\"b\"/></RoundRobin>", 4,
+            nav2(Nav2Distribution::Main));
+  EXPECT_EQ(h.tick(), S);
+  EXPECT_EQ(h.tick(), S);  // b
+  h.set("a", F).set("b", F);
+  EXPECT_EQ(h.tick(), F);  // a, b: the failures count, wrapping from b to a
+  EXPECT_EQ(h.ticks("a"), 1);
+  EXPECT_EQ(h.ticks("b"), 1);
+  h.set("b", S);
+  EXPECT_EQ(h.tick(), S);
+  EXPECT_EQ(h.ticks("a"), 1);  // from the first child again, then b
+}
+
 }  // namespace
 }  // namespace pdbt::bt::test

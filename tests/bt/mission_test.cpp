@@ -131,6 +131,37 @@ TEST(Mission, UnknownDynamicsAndOutcomesAreErrors) {
   EXPECT_EQ(o.diagnostics[0].suggestion, "SUCCESS");
 }
 
+TEST(Mission, Nav2DefaultsToJazzy) {
+  auto m = load_mission_text(R"({ "tree": "t.xml" })", "m.json");
+  ASSERT_TRUE(m.ok());
+  EXPECT_EQ(m.value->nav2, Nav2Distribution::Jazzy);
+  auto e = load_mission_text(R"({ "tree": "t.xml", "nav2": "main" })", "m.json");
+  ASSERT_TRUE(e.ok());
+  EXPECT_EQ(e.value->nav2, Nav2Distribution::Main);
+}
+
+TEST(Mission, UnknownNav2IsALocatedError) {
+  auto n = load_mission_text("{ \"tree\": \"t.xml\",\n  \"nav2\": \"iron\" }", "m.json");
+  ASSERT_FALSE(n.ok());
+  const std::string text = logic::format(n.diagnostics[0]);
+  EXPECT_EQ(text.rfind("m.json:2:11: error: unknown Nav2 distribution 'iron'", 0), 0u) << text;
+}
+
+TEST(Mission, TheTreeIsBuiltForTheMissionsNav2) {
+  MissionDir d;
+  d.write("t.xml",
+          "<root BTCPP_format=\"4\"><BehaviorTree ID=\"M\"><RoundRobin wrap_around=\"true\">"
+          "<Go/></RoundRobin></BehaviorTree></root>");
+  auto m = load_mission(d.write("m.json", R"({ "tree": "t.xml", "nav2": "main" })"));
+  ASSERT_TRUE(m.ok()) << first_error(m.diagnostics);
+  EXPECT_EQ(m.value->tree.nav2, Nav2Distribution::Main);
+  auto jazzy = load_mission(d.write("j.json", R"({ "tree": "t.xml" })"));
+  ASSERT_FALSE(jazzy.ok());
+  EXPECT_NE(first_error(jazzy.diagnostics).find("no port wrap_around in Nav2 jazzy"),
+            std::string::npos)
+      << first_error(jazzy.diagnostics);
+}
+
 TEST(Mission, UnknownActionInABindingIsLocatedAtItsValue) {
   MissionDir d;
   auto m = load_mission(d.write("m.json",

@@ -414,8 +414,12 @@ void TreeWriter::round_robin(Code& c, int n) {
   c.open("do");
   c.open(":: " + m1 + " + " + skipped + " < " + num(size) + " ->");
   exec_indexed(c, n, m0, cs);
-  c.line("if :: " + cs + " != RUN -> " + m0 + "++; if :: " + m0 + " == " + num(size) + " -> " + m0 +
-         " = 0 :: else -> skip fi :: else -> skip fi;");
+  // Without wrap_around, a completed last child leaves the loop before its status is read.
+  const std::string at_end = node(n).params[0] != 0 ? m0 + " = 0"
+                                                    : "if :: " + cs + " == SKIP -> " + skipped +
+                                                          "++ :: else -> skip fi; break";
+  c.line("if :: " + cs + " != RUN -> " + m0 + "++; if :: " + m0 + " == " + num(size) + " -> " +
+         at_end + " :: else -> skip fi :: else -> skip fi;");
   c.open("if");
   c.open(":: " + cs + " == SUCC ->");
   c.line(m1 + " = 0;");

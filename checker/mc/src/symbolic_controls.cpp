@@ -327,19 +327,22 @@ Expr TickEncoder::recovery(int n, const Expr& g) {
   return result;
 }
 
+// Without wrap_around, a completed last child leaves the loop before the switch.
 Expr TickEncoder::round_robin(int n, const Expr& g) {
   const int size = node(n).child_count;
+  const bool wraps = node(n).params[0] != 0;
   set_status(n, Status::Running, g);
   Expr result = status(Status::Failure);
   Expr skipped = i32(0);
-  Expr alive = g;                        // inside the loop, before its condition is checked
-  auto leave = [&](const Expr& guard) {  // the loop condition failed
+  Expr alive = g;  // inside the loop, before its condition is checked
+  auto leave_with = [&](const Expr& guard, const Expr& skips) {
     reset_children(n, guard);
     set_mem(n, 0, 0, guard);
     set_mem(n, 1, 0, guard);
     ret(result, guard,
-        t_.ite(t_.eq(skipped, i32(size)), status(Status::Skipped), status(Status::Failure)));
+        t_.ite(t_.eq(skips, i32(size)), status(Status::Skipped), status(Status::Failure)));
   };
+  auto leave = [&](const Expr& guard) { leave_with(guard, skipped); };  // the condition failed
   for (int iteration = 0; iteration < size; ++iteration) {
     Expr more = t_.fold(mem(n, 1) + skipped < i32(size));
     leave(t_.conj(alive, t_.neg(more)));
@@ -352,6 +355,14 @@ Expr TickEncoder::round_robin(int n, const Expr& g) {
     }
     Expr moved = t_.conj(here, t_.neg(is(s, Status::Running)));
     Expr next = t_.fold(current + i32(1));
+    Expr at_end = t_.truth(false);
+    if (!wraps) {
+      at_end = t_.conj(moved, t_.eq(next, i32(size)));
+      Expr skip = t_.conj(at_end, is(s, Status::Skipped));
+      leave_with(at_end, t_.ite(skip, t_.fold(skipped + i32(1)), skipped));
+      moved = t_.conj(moved, t_.neg(at_end));
+      here = t_.conj(here, t_.neg(at_end));
+    }
     set_mem(n, 0, t_.ite(t_.eq(next, i32(size)), i32(0), next), moved);
     Expr succeeded = t_.conj(here, is(s, Status::Success));
     set_mem(n, 1, 0, succeeded);

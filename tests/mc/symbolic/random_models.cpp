@@ -239,8 +239,9 @@ class TreeWriter {
       case K::Fallback:
       case K::ReactiveFallback:
       case K::PipelineSequence:
-      case K::RoundRobin:
         return wrap(bt::kind_info(kind).name, "", depth, many());
+      case K::RoundRobin:  // the trees are built for Nav2 main, which has the port
+        return wrap("RoundRobin", chance(rng_, 50) ? " wrap_around=\"true\"" : "", depth, many());
       case K::Parallel: {
         int n = 1 + pick(rng_, 3);
         std::string attrs = " success_count=\"" +
@@ -408,6 +409,7 @@ bool random_model(std::mt19937& rng, const ModelShape& shape, RandomModel& out, 
   }
   bt::BuildOptions options;
   options.symbols = out.policies.get();
+  options.nav2 = bt::Nav2Distribution::Main;  // RoundRobin with and without wrap_around
   auto tree = bt::build_tree(*doc.value, options);
   if (!tree.ok()) {
     why = "tree does not build:\n" + out.xml;

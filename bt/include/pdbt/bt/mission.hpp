@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "pdbt/bt/document.hpp"
+#include "pdbt/bt/nav2_distribution.hpp"
 #include "pdbt/bt/property.hpp"
 #include "pdbt/bt/status.hpp"
 #include "pdbt/bt/tree.hpp"
@@ -69,6 +70,7 @@ struct Mission {
   std::string tree;
   std::string world;
   int tick_period_ms = 100;
+  Nav2Distribution nav2 = Nav2Distribution::Jazzy;
   std::vector<BindingSpec> bindings;
   std::vector<std::pair<std::string, Dynamics>> environment;  // atom name -> dynamics
   std::vector<logic::SourceLocation> environment_locations;

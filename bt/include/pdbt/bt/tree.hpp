@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "pdbt/bt/document.hpp"
+#include "pdbt/bt/nav2_distribution.hpp"
 #include "pdbt/bt/node_kind.hpp"
 #include "pdbt/bt/script.hpp"
 #include "pdbt/bt/status.hpp"
@@ -91,6 +92,7 @@ struct SwitchPorts {
 struct Tree {
   int format = 4;
   int tick_period_ms = 100;
+  Nav2Distribution nav2 = Nav2Distribution::Jazzy;
   std::vector<Node> nodes;             // pre-order, nodes[0] is the root
   std::vector<int> child_ids;          // children of every node, contiguous per node
   std::vector<std::string> keys;       // blackboard slot names ("MoveRobot#1/target")
@@ -125,6 +127,7 @@ struct Tree {
 
 struct BuildOptions {
   int tick_period_ms = 100;  // Delay/Timeout/Sleep milliseconds become ceil(ms / period) ticks
+  Nav2Distribution nav2 = Nav2Distribution::Jazzy;  // the ports and behaviour of Nav2's nodes
   /// Policy atoms that scripts may read as facts; nullptr: none.
   const logic::PolicySet* symbols = nullptr;
   /// Enum constants scripts may use (the mission's variable values).
