@@ -216,6 +216,7 @@ logic::Result<LoadedMission> load_mission(std::shared_ptr<const logic::JsonDocum
   BuildOptions options;
   options.tick_period_ms = m.tick_period_ms;
   options.nav2 = m.nav2;
+  options.tick_mode = m.tick_mode;
   options.symbols = &lm.policies;
   for (const auto& v : m.variables) {
     options.root_keys.emplace_back(v.name, v.initial);

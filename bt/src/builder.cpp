@@ -418,6 +418,7 @@ bool Builder::build(Tree& tree) {
   }
   tree.memory_words = memory - tree.status_words;
   type_slots();
+  set_tick_mode(tree, options_.tick_mode);
   return true;
 }
 

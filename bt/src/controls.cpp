@@ -47,6 +47,7 @@ Step ordered(Context& c, Frame& f, Status proceed, bool memory, bool async = fal
     if (s == Status::Skipped) {
       ++m[1];
     } else if ((memory || async) && c.yields() && f.before == Status::Idle && m[0] < size) {
+      c.wake_up();
       return done(Status::Running);
     }
     if (c.aborted()) return done(Status::Failure);

@@ -26,7 +26,10 @@ Step loop(Context& c, Frame& f, bool repeat) {
       const bool do_loop = m[0] < limit || limit == -1;
       c.reset(child);
       // v4 wake-up: a child that completed within this tick makes the loop yield.
-      if (c.yields() && f.before == Status::Idle && do_loop) return done(Status::Running);
+      if (c.yields() && f.before == Status::Idle && do_loop) {
+        c.wake_up();
+        return done(Status::Running);
+      }
       if (c.aborted()) return done(Status::Failure);
     } else if (s == done_on) {
       m[0] = 0;
@@ -97,7 +100,8 @@ Step run_once(Context& c, Frame& f) {
 }
 
 // The timer of Delay/Timeout/Sleep: [0] started, [1] ticks elapsed since the start (saturating).
-// Returns true on the tick the timer reaches `ticks`.
+// Returns true on the tick the timer reaches `ticks`. The inner ticks of tickOnce happen at the
+// same instant as the first: the timer does not advance in them.
 bool advance_timer(Context& c, int n, int ticks) {
   std::int32_t* m = c.mem(n);
   if (!m[0]) {
@@ -106,7 +110,7 @@ bool advance_timer(Context& c, int n, int ticks) {
     c.set_status(n, Status::Running);
     return ticks == 0;
   }
-  if (m[1] < ticks) return ++m[1] == ticks;
+  if (m[1] < ticks && !c.reticking()) return ++m[1] == ticks;
   return false;
 }
 
@@ -126,7 +130,7 @@ Step delay(Context& c, Frame& f) {
   std::int32_t* m = c.mem(n);
   if (f.pc == 1) return child_completed(c, f, &m[0]);
   const int ticks = c.node(n).params[0];
-  advance_timer(c, n, ticks);
+  if (advance_timer(c, n, ticks)) c.wake_up();  // delay_node.cpp's timer callback
   if (m[1] < ticks) return done(Status::Running);
   return c.call(f, c.child(n, 0), 1);
 }
@@ -139,6 +143,7 @@ Step timeout(Context& c, Frame& f) {
   const int child = c.child(n, 0);
   // The timer fires once, `ticks` ticks after the start, and halts the child if it is RUNNING.
   if (advance_timer(c, n, ticks) && ticks > 0 && c.status(child) == Status::Running) {
+    c.wake_up();  // timeout_node.cpp's timer callback
     c.reset(child);
     m[0] = 0;
     return done(Status::Failure);
@@ -311,7 +316,7 @@ Step tick_decorator(Context& c, Frame& f) {
 
 Status tick_sleep(Context& c, int n) {  // a leaf: no frame needed
   const int ticks = c.node(n).params[0];
-  advance_timer(c, n, ticks);
+  if (advance_timer(c, n, ticks) && ticks > 0) c.wake_up();  // sleep_node.cpp's timer callback
   if (c.mem(n)[1] < ticks) return Status::Running;
   c.mem(n)[0] = 0;
   return Status::Success;

@@ -154,6 +154,7 @@ void Context::start(int root, bool asks) {
   asks_ = asks;
   asking_ = false;
   returns_ = 0;
+  inner_ticks_ = 0;
   aborted_ = false;
   child_status = Status::Idle;
   stack_->clear();
@@ -197,10 +198,29 @@ void Context::finish(Status s) {
   }
   out->events.push_back({n, s});
   out->returned[static_cast<std::size_t>(n)] = s;
+  if (n == 0 && !nested_) out->root_ticks.push_back(s);
   child_status = s;
 }
 
+// BT.CPP's tickRoot(ONCE_UNLESS_WOKEN_UP): `while (status == RUNNING && wake_up_->waitFor(0))
+// status = rootNode()->executeTick();`. A throw (a tick error) ends tickOnce.
+bool Context::tick_again() {
+  if (!tree->wake_words || nested_ || aborted_ || !out->error.empty()) return false;
+  std::int32_t& signal = w[tree->state_words() - 1];
+  if (child_status != Status::Running || !signal) return false;
+  signal = 0;
+  ++inner_ticks_;
+  stack_->push_back(Frame{0});
+  return true;
+}
+
 void Context::advance() {
+  do {
+    run_frames();
+  } while (!asking_ && tick_again());
+}
+
+void Context::run_frames() {
   while (!asking_ && !stack_->empty()) {
     Frame& f = stack_->back();
     if (f.pc == Frame::kEnter) {
@@ -238,8 +258,10 @@ Status Context::tick_while_halting(int n) {
   std::vector<Frame>* outer = stack_;
   const Status outer_child = child_status;
   const bool outer_asks = asks_;
+  const bool outer_nested = nested_;
   stack_ = &frames;
   asks_ = in->oracle != nullptr;
+  nested_ = true;
   for (advance(); asking_; advance()) {
     if (question_.gate) {
       answer_gate(in->oracle->gate_open(question_.node));
@@ -251,12 +273,14 @@ Status Context::tick_while_halting(int n) {
   stack_ = outer;
   child_status = outer_child;
   asks_ = outer_asks;
+  nested_ = outer_nested;
   return s;
 }
 
 void begin_tick(const Tree& t, int action_count, const TickInput& input, TickResult& out) {
   out.root = Status::Idle;
   out.events.clear();
+  out.root_ticks.clear();
   out.returned.assign(t.nodes.size(), Status::Idle);
   out.halted.clear();
   out.gated.clear();

@@ -72,7 +72,8 @@ class Context {
   /// Starts a tick of `root`; `asks`: questions stop the machine (else leaves that need the
   /// oracle fail and gates are open, as without an oracle).
   void start(int root, bool asks);
-  /// Runs until the tick ends or a question is pending.
+  /// Runs until the tick ends or a question is pending. In tick mode once the tick ends only
+  /// when the root's executeTick did not return RUNNING with the wake-up signal pending.
   void advance();
   bool asking() const { return asking_; }
   const Question& question() const { return question_; }
@@ -124,6 +125,13 @@ class Context {
     return tree->child_ids[static_cast<std::size_t>(node(n).first_child + i)];
   }
   bool yields() const { return tree->format >= 4; }  // v4 wake-up: loops yield between iterations
+  /// TreeNode::emitWakeUpSignal: the signal stays pending until tickOnce looks at it (kept
+  /// in the state only in tick mode once, the only mode that reads it).
+  void wake_up() {
+    if (tree->wake_words) w[tree->state_words() - 1] = 1;
+  }
+  /// An inner executeTick of tickOnce: no time passed since the first, timers do not advance.
+  bool reticking() const { return inner_ticks_ > 0; }
   /// Runs a condition script (ScriptCondition, Precondition, _skipIf, ...): 1 when its value
   /// is true (BT.CPP's cast<bool>). A script that throws is a tick error of its node: 0.
   std::int32_t run(int script);
@@ -145,6 +153,7 @@ class Context {
 
  private:
   Step tick_kind(Frame& f);
+  void run_frames();  // the frames of one executeTick of the root, until done or a question
   void enter(Frame& f);
   void finish(Status s);
   std::optional<Status> check_pre(int n, Status prev);
@@ -152,7 +161,10 @@ class Context {
   ScriptBlackboard script_blackboard();
   ScriptOutcome evaluate(int script);  // a throw becomes the tick's error
   void script_error(int script, const std::string& reason);
+  bool tick_again();  // Tree::tickRoot's inner loop: consumes the signal, restarts the root
   std::vector<Frame>* stack_;
+  int inner_ticks_ = 0;
+  bool nested_ = false;  // inside tick_while_halting: its stack is not the root's
   Question question_;
   bool asking_ = false;
   bool asks_ = false;

@@ -126,7 +126,10 @@ class Linter {
         c = kids;
         c.run |= tree_.format >= 4;
         break;
-      case NodeKind::RecoveryNode:
+      case NodeKind::RecoveryNode:  // loops within the tick: RUNNING only from a child
+        c = kids;
+        c.fail = kids.fail || kids.skip || nd.params[0] < 0;
+        break;
       case NodeKind::RateController:
       case NodeKind::DistanceController:
       case NodeKind::SpeedController:
@@ -184,6 +187,11 @@ class Linter {
     if (tree_.format < 4) {
       add(codes::kLintEndlessLoop, logic::Severity::Error, nd.location,
           "'" + nd.id + "' with -1 over a child that never returns RUNNING: the tick never ends");
+    } else if (tree_.tick_mode == TickMode::Once) {
+      add(codes::kLintEndlessLoop, logic::Severity::Error, nd.location,
+          "'" + nd.id +
+              "' with -1 over a child that never returns RUNNING: it yields after every cycle and "
+              "tickOnce ticks again at once, so the tick never ends (tick mode once)");
     } else {
       add(codes::kLintEndlessLoop, logic::Severity::Warning, nd.location,
           "'" + nd.id +

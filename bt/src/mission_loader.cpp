@@ -17,10 +17,19 @@ namespace {
 using nlohmann::json;
 
 // The top-level keys this layer reads; the other layers declare theirs (mission_keys()).
-const std::vector<std::string> kTopKeys = {"policies",       "tree",       "world",
-                                           "tick_period_ms", "nav2",       "bindings",
-                                           "environment",    "variables",  "obligation_deadline",
-                                           "repeat",         "properties", "builtin_properties",
+const std::vector<std::string> kTopKeys = {"policies",
+                                           "tree",
+                                           "world",
+                                           "tick_period_ms",
+                                           "tick_mode",
+                                           "nav2",
+                                           "bindings",
+                                           "environment",
+                                           "variables",
+                                           "obligation_deadline",
+                                           "repeat",
+                                           "properties",
+                                           "builtin_properties",
                                            "description"};
 const std::vector<std::string> kBindingKeys = {"performs", "outcomes", "effects",
                                                "reads",    "gated",    "description"};
@@ -279,14 +288,23 @@ void read_builtins(Reader& r, const json& j, const std::string& ptr, Mission& m)
   }
 }
 
-// "nav2": "humble" | "jazzy" | "main".
-void read_nav2(Reader& r, const json& value, const std::string& kp, Mission& m) {
+// "tick_mode": "once" | "exactly_once"; "nav2": "humble" | "jazzy" | "main".
+void read_choice(Reader& r, const std::string& key, const json& value, const std::string& kp,
+                 Mission& m) {
   std::string text;
   if (!r.string(value, kp, text)) return;
-  if (auto d = parse_nav2_distribution(text)) return void(m.nav2 = *d);
-  std::vector<std::string> names(kNav2DistributionNames.begin(), kNav2DistributionNames.end());
+  const bool mode = key == "tick_mode";
+  std::vector<std::string> names;
+  if (mode) {
+    if (auto t = parse_tick_mode(text)) return void(m.tick_mode = *t);
+    names.assign(kTickModeNames.begin(), kTickModeNames.end());
+  } else {
+    if (auto d = parse_nav2_distribution(text)) return void(m.nav2 = *d);
+    names.assign(kNav2DistributionNames.begin(), kNav2DistributionNames.end());
+  }
   r.error(codes::kMissionUnknownName, kp,
-          "unknown Nav2 distribution '" + text + "' (humble, jazzy or main)",
+          "unknown " + std::string(mode ? "tick mode" : "Nav2 distribution") + " '" + text + "' (" +
+              (mode ? "once or exactly_once" : "humble, jazzy or main") + ")",
           logic::closest_name(text, names));
 }
 
@@ -310,8 +328,8 @@ void read_top(Reader& r, const json& j, Mission& m) {
       }
     } else if (key == "tick_period_ms") {
       r.integer(value, kp, m.tick_period_ms, 1);
-    } else if (key == "nav2") {
-      read_nav2(r, value, kp, m);
+    } else if (key == "tick_mode" || key == "nav2") {
+      read_choice(r, key, value, kp, m);
     } else if (key == "obligation_deadline") {
       if (r.integer(value, kp, m.obligation_deadline, 0))
         m.builtins.obligation_deadline = m.obligation_deadline;

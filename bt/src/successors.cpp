@@ -69,6 +69,7 @@ struct Branch {
   void copy_result(const TickResult& r) {
     result.root = r.root;
     result.events.assign(r.events.begin(), r.events.end());
+    result.root_ticks.assign(r.root_ticks.begin(), r.root_ticks.end());
     result.returned.assign(r.returned.begin(), r.returned.end());
     result.halted.assign(r.halted.begin(), r.halted.end());
     result.gated.assign(r.gated.begin(), r.gated.end());

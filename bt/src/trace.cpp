@@ -47,6 +47,11 @@ json to_json(const TraceTick& t) {
   out["statuses"] = pairs_object(t.statuses);
   out["conflicts"] = conflicts;
   out["root"] = to_string(t.root);
+  if (!t.root_ticks.empty()) {
+    json inner = json::array();
+    for (Status s : t.root_ticks) inner.push_back(to_string(s));
+    out["root_ticks"] = inner;
+  }
   out["nodes"] = nodes;
   out["executed"] = actions_json(t.executed, false);
   out["gated"] = actions_json(t.gated, true);
@@ -141,6 +146,15 @@ struct Reader {
     }
     return true;
   }
+  bool root_ticks(const json& j, const std::string& p, TraceTick& t) {
+    if (!j.is_array()) return fail(codes::kTraceShape, p, "\"root_ticks\" lists statuses");
+    for (std::size_t i = 0; i < j.size(); ++i) {
+      auto s = j[i].is_string() ? parse_status(j[i].get<std::string>()) : std::nullopt;
+      if (!s) return fail(codes::kTraceShape, p + "/" + std::to_string(i), "unknown status");
+      t.root_ticks.push_back(*s);
+    }
+    return true;
+  }
   bool tick(const json& j, const std::string& p, TraceTick& t) {
     if (!j.is_object() || !j.contains("tick") || !j["tick"].is_number_integer())
       return fail(codes::kTraceShape, p, "a tick needs an integer \"tick\"");
@@ -150,6 +164,8 @@ struct Reader {
     auto status = parse_status(v.string_or("root", "IDLE"));
     if (!status) return fail(codes::kTraceShape, p + "/root", "unknown status");
     t.root = *status;
+    if (j.contains("root_ticks") && !root_ticks(j["root_ticks"], p + "/root_ticks", t))
+      return false;
     if (!lists(j, p, t) || !nodes(j, p, t)) return false;
     if (auto conflicts = v.member("conflicts")) {
       for (const auto& c : conflicts->elements()) {
@@ -271,6 +287,7 @@ TraceTick& TraceRecorder::record(int tick, const logic::Valuation& facts,
     t.conflicts.emplace_back(policies.policies[static_cast<std::size_t>(p)].name,
                              policies.policies[static_cast<std::size_t>(q)].name);
   t.root = result.root;
+  if (result.root_ticks.size() > 1) t.root_ticks = result.root_ticks;
   auto path = [&](int id) { return tree.nodes[static_cast<std::size_t>(id)].path; };
   for (const auto& e : result.events) t.nodes.push_back({e.node, path(e.node), e.status});
   auto action_of = [&](int id) {

@@ -55,7 +55,13 @@ std::string trace_text(const Trace& trace) {
   std::ostringstream out;
   std::vector<std::string> facts, orders;
   for (const auto& t : trace.ticks) {
-    out << "    tick " << t.tick << ": root " << to_string(t.root) << "\n";
+    out << "    tick " << t.tick << ": root " << to_string(t.root);
+    if (!t.root_ticks.empty()) {  // tickOnce ticked the root again after a wake-up
+      out << " (root ticks:";
+      for (Status s : t.root_ticks) out << " " << to_string(s);
+      out << ")";
+    }
+    out << "\n";
     out << "      facts:" << changes(facts, t.facts) << "   orders:" << changes(orders, t.orders)
         << "\n";
     facts = t.facts;

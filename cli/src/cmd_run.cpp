@@ -1,7 +1,7 @@
 // `pdbt run MISSION --script S.json [--format text|json] [--trace-out FILE] [--nodes
-// all|leaves|none]`: runs the policy-gated tree under a script and prints every tick
-// (docs/mission-format.md). Exit 0: the run ended normally; 1: a tick hit a BT.CPP logic error or
-// never ended; 2: input.
+// all|leaves|none] [--tick-mode once|exactly_once]`: runs the policy-gated tree under a script and
+// prints every tick (docs/mission-format.md). Exit 0: the run ended normally; 1: a tick hit a
+// BT.CPP logic error or never ended; 2: input.
 #include <CLI/CLI.hpp>
 #include <fstream>
 #include <iostream>
@@ -14,6 +14,7 @@
 #include "pdbt/bt/trace.hpp"
 #include "pdbt/bt/trace_stream.hpp"
 #include "pdbt/mission/mission_file.hpp"
+#include "tick_mode_option.hpp"
 
 namespace pdbt::cli {
 namespace {
@@ -24,6 +25,7 @@ struct RunArgs {
   std::string format = "text";
   std::string trace_out;
   std::string nodes = "all";
+  std::string tick_mode;
 };
 
 void print(const std::vector<logic::Diagnostic>& diagnostics) {
@@ -37,7 +39,13 @@ std::string joined(const std::vector<std::string>& items) {
 }
 
 void print_tick(const bt::TraceTick& t, const bt::Tree& tree, const std::string& nodes) {
-  std::cout << "tick " << t.tick << "  root " << bt::to_string(t.root) << "\n";
+  std::cout << "tick " << t.tick << "  root " << bt::to_string(t.root);
+  if (!t.root_ticks.empty()) {  // tickOnce ticked the root again after a wake-up
+    std::cout << "  (root ticks:";
+    for (bt::Status s : t.root_ticks) std::cout << " " << bt::to_string(s);
+    std::cout << ")";
+  }
+  std::cout << "\n";
   std::cout << "  facts: " << joined(t.facts) << "   orders: " << joined(t.orders) << "\n";
   std::cout << "  fired: " << joined(t.fired) << "\n";
   std::string statuses;
@@ -71,6 +79,7 @@ int run(const RunArgs& args) {
   auto mission = pdbt::mission::load_mission(args.mission);
   print(mission.diagnostics);
   if (!mission.ok()) return kExitInput;
+  apply_tick_mode(args.tick_mode, *mission.value);
   auto script = bt::load_run_script_file(args.script, *mission.value);
   print(script.diagnostics);
   if (!script.ok()) return kExitInput;
@@ -128,6 +137,7 @@ const CommandRegistration registration{
       app.add_option("--nodes", args->nodes, "which node returns to print in text")
           ->check(CLI::IsMember({"all", "leaves", "none"}))
           ->capture_default_str();
+      add_tick_mode(app, args->tick_mode);
       add_allow_outside(app);
       return [args] { return run(*args); };
     }};

@@ -6,6 +6,7 @@
 // `pdbt sim MISSION --replay TRACE [--no-force]`: a counterexample of `pdbt verify` as a
 // scenario; exit 1 when its violation reproduces, 0 when the property held on the trace's
 // ticks, 3 when the world departed from the trace and the property held (inconclusive).
+// `--tick-mode once|exactly_once` replaces the mission's tick mode.
 // `--check-conformance` (any run, campaign or replay): every tick of the runs is checked to be a
 // step of the abstract model; a deviation makes the exit code 1.
 #include <CLI/CLI.hpp>
@@ -17,6 +18,7 @@
 #include "path_options.hpp"
 #include "pdbt/mission/mission_file.hpp"
 #include "sim_command.hpp"
+#include "tick_mode_option.hpp"
 
 namespace pdbt::cli {
 namespace {
@@ -33,6 +35,7 @@ int run(const SimArgs& args) {
   auto loaded = pdbt::mission::load_sim_mission(args.mission);
   print(loaded.diagnostics);
   if (!loaded.ok()) return kExitInput;
+  apply_tick_mode(args.tick_mode, (**loaded.value).loaded);
   const sim::SimMission& mission = **loaded.value;
   if (!args.replay.empty()) {
     if (args.runs > 0) {
@@ -74,6 +77,7 @@ const CommandRegistration registration{
                    "replay without forcing leaf outcomes, gates and facts to the trace's");
       app.add_flag("--check-conformance", args->check_conformance,
                    "check that every tick of the runs is a step of the abstract model");
+      add_tick_mode(app, args->tick_mode);
       add_allow_outside(app);
       return [args] { return run(*args); };
     }};

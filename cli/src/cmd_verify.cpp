@@ -1,5 +1,6 @@
 // `pdbt verify MISSION.json [--engine explicit|bmc|kind|auto] [--depth N] [--max-states N]
-//  [--max-memory MB] [--timeout S] [--format text|json] [--trace-out FILE] [--progress]`
+//  [--max-memory MB] [--timeout S] [--format text|json] [--trace-out FILE] [--progress]
+//  [--tick-mode once|exactly_once]`
 // (docs/verification.md):
 // checks every property of the mission on the abstract model of its policy-gated tree
 // (mission/verification.hpp). Exit 0 all hold, 1 some violated, 2 input error, 3 some unknown.
@@ -16,6 +17,7 @@
 #include "pdbt/mc/trace.hpp"
 #include "pdbt/mission/mission_file.hpp"
 #include "pdbt/mission/verification.hpp"
+#include "tick_mode_option.hpp"
 
 namespace pdbt::cli {
 namespace {
@@ -26,6 +28,7 @@ struct VerifyArgs {
   mission::VerifyOptions options;
   std::string format = "text";
   std::string trace_out;
+  std::string tick_mode;
   bool progress = false;
 };
 
@@ -57,6 +60,7 @@ int run_verify(VerifyArgs args) {
   auto loaded = pdbt::mission::load_mission(args.mission);
   print(loaded.diagnostics);
   if (!loaded.ok()) return kExitInput;
+  apply_tick_mode(args.tick_mode, *loaded.value);
   const bt::LoadedMission& m = *loaded.value;
   auto properties =
       bt::compile_properties(m.mission.properties, m.property_scope(), m.mission.builtins);
@@ -107,6 +111,7 @@ const CommandRegistration kVerify{
           ->check(output_file());
       app.add_flag("--progress", args->progress,
                    "a progress line on stderr about once a second (default: when a terminal)");
+      add_tick_mode(app, args->tick_mode);
       add_allow_outside(app);
       return [args] { return run_verify(*args); };
     }};

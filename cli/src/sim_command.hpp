@@ -25,6 +25,7 @@ struct SimArgs {
   std::string replay;
   bool no_force = false;
   bool check_conformance = false;
+  std::string tick_mode;  // empty: the mission's
 };
 
 /// Prints diagnostics to stderr, one per line.

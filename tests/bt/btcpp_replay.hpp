@@ -117,24 +117,6 @@ inline std::string numbering_difference(const Tree& tree, const BtcppCase& c) {
   return {};
 }
 
-/// Whether a Repeat, RetryUntilSuccessful, SequenceWithMemory, AsyncSequence or AsyncFallback
-/// yielded on this tick: returned
-/// RUNNING right after its child completed. That is when BT.CPP 4 emits the wake-up signal
-/// that makes Tree::tickOnce() tick the root again.
-inline bool woke_up(const Tree& tree, const std::vector<TickEvent>& events) {
-  for (std::size_t i = 1; i < events.size(); ++i) {
-    const Node& n = tree.nodes[static_cast<std::size_t>(events[i].node)];
-    const bool yielding = n.kind == NodeKind::Repeat || n.kind == NodeKind::RetryUntilSuccessful ||
-                          n.kind == NodeKind::SequenceWithMemory ||
-                          n.kind == NodeKind::AsyncSequence || n.kind == NodeKind::AsyncFallback;
-    const TickEvent& before = events[i - 1];
-    if (yielding && events[i].status == Status::Running && is_completed(before.status) &&
-        tree.nodes[static_cast<std::size_t>(before.node)].parent == events[i].node)
-      return true;
-  }
-  return false;
-}
-
 }  // namespace detail
 
 /// Loads the case's tree with pdbt's BT.CPP XML loader; nullopt and the first error otherwise.
@@ -157,28 +139,22 @@ inline std::optional<Tree> load_case_tree(const BtcppCase& c, std::string& messa
 class CaseRunner {
  public:
   CaseRunner(const BtcppCase& c, const Tree& tree)
-      : case_(c), tree_(tree), executor_(tree), state_(initial_state(tree)), oracle_(c, tree) {}
+      : case_(c), executor_(tree), state_(initial_state(tree)), oracle_(c, tree) {}
 
-  /// Tick t (0-based): one tickExactlyOnce(), or tickOnce()'s ticks while a node woke it.
+  /// Tick t (0-based): one tick of the executor in the tree's tick mode (tickExactlyOnce() or
+  /// tickOnce(), whose inner ticks the executor runs).
   ObservedTick tick(int t) {
     oracle_.set_tick(t);
     ObservedTick seen;
-    std::size_t total = 0;
-    do {
-      TickInput in{nullptr, nullptr, &oracle_};
-      executor_.tick(state_, in, result_);
-      total += result_.events.size();
-      seen.returns.insert(seen.returns.end(), result_.events.begin(), result_.events.end());
-      for (int h : result_.halted) {
-        if (std::count(case_.scripted_actions.begin(), case_.scripted_actions.end(), h))
-          seen.halted.push_back(h);
-      }
-      seen.root = result_.root;
-      seen.error = result_.error;
-      if (seen.error.empty() && total > std::size_t(Executor::kMaxReturnsPerTick))
-        seen.error = "tick does not terminate";
-    } while (case_.tick_once && seen.error.empty() && seen.root == Status::Running &&
-             detail::woke_up(tree_, result_.events));
+    TickInput in{nullptr, nullptr, &oracle_};
+    executor_.tick(state_, in, result_);
+    seen.returns = result_.events;
+    for (int h : result_.halted) {
+      if (std::count(case_.scripted_actions.begin(), case_.scripted_actions.end(), h))
+        seen.halted.push_back(h);
+    }
+    seen.root = result_.root;
+    seen.error = result_.error;
     if (seen.error.empty() && seen.root == Status::Idle) seen.error = "root returned IDLE";
     // Tree::tickRoot resets the root's status once it completed; the next tick starts it anew.
     if (is_completed(seen.root)) state_.words[0] = static_cast<std::int32_t>(Status::Idle);
@@ -188,7 +164,6 @@ class CaseRunner {
 
  private:
   const BtcppCase& case_;
-  const Tree& tree_;
   Executor executor_;
   TreeState state_;
   ScriptOracle oracle_;
@@ -255,6 +230,8 @@ inline CaseReport replay_btcpp_case(const BtcppCase& c) {
     report.difference = "numbering: " + diff;
     return report;
   }
+  // The executor's own tick modes: the cases record tickExactlyOnce() unless they say tickOnce().
+  set_tick_mode(*tree, c.tick_once ? TickMode::Once : TickMode::ExactlyOnce);
   CaseRunner runner(c, *tree);
   for (std::size_t t = 0; t < c.expected.size(); ++t) {
     const ObservedTick seen = runner.tick(static_cast<int>(t));

@@ -64,6 +64,27 @@ TEST(Lint, EndlessRepeatWithinOneTickInV3) {
             0);  // may run, may fail
 }
 
+TEST(Lint, EndlessRepeatNeverEndsTheTickInTickModeOnce) {
+  auto l = lint("<Repeat num_cycles=\"-1\"><AlwaysSuccess/></Repeat>");
+  set_tick_mode(l.tree, TickMode::Once);
+  auto findings = lint_tree(l.doc, l.tree, {});
+  ASSERT_EQ(findings.size(), 1u);
+  EXPECT_EQ(findings[0].diagnostic.severity, logic::Severity::Error);
+  EXPECT_NE(findings[0].diagnostic.message.find("tick mode once"), std::string::npos);
+}
+
+// Nav2's RecoveryNode runs the recovery and the retry within the tick: RUNNING only from a child.
+TEST(Lint, RecoveryNodeCanRunOnlyWhenAChildCan) {
+  EXPECT_EQ(lint("<ReactiveSequence><RecoveryNode><Check/><AlwaysSuccess/></RecoveryNode><Nav/>"
+                 "</ReactiveSequence>")
+                .count("reactive-running"),
+            0);
+  EXPECT_EQ(lint("<ReactiveSequence><RecoveryNode><Check/><Nav/></RecoveryNode><Nav/>"
+                 "</ReactiveSequence>")
+                .count("reactive-running"),
+            1);
+}
+
 TEST(Lint, ReactiveNodeWithTwoChildrenThatCanRun) {
   EXPECT_EQ(
       lint("<ReactiveSequence><Check/><Nav/><Nav/></ReactiveSequence>").count("reactive-running"),

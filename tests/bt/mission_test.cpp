@@ -131,29 +131,39 @@ TEST(Mission, UnknownDynamicsAndOutcomesAreErrors) {
   EXPECT_EQ(o.diagnostics[0].suggestion, "SUCCESS");
 }
 
-TEST(Mission, Nav2DefaultsToJazzy) {
+TEST(Mission, TickModeAndNav2DefaultToOnceAndJazzy) {
   auto m = load_mission_text(R"({ "tree": "t.xml" })", "m.json");
   ASSERT_TRUE(m.ok());
+  EXPECT_EQ(m.value->tick_mode, TickMode::Once);
   EXPECT_EQ(m.value->nav2, Nav2Distribution::Jazzy);
-  auto e = load_mission_text(R"({ "tree": "t.xml", "nav2": "main" })", "m.json");
+  auto e = load_mission_text(R"({ "tree": "t.xml", "tick_mode": "exactly_once", "nav2": "main" })",
+                             "m.json");
   ASSERT_TRUE(e.ok());
+  EXPECT_EQ(e.value->tick_mode, TickMode::ExactlyOnce);
   EXPECT_EQ(e.value->nav2, Nav2Distribution::Main);
 }
 
-TEST(Mission, UnknownNav2IsALocatedError) {
-  auto n = load_mission_text("{ \"tree\": \"t.xml\",\n  \"nav2\": \"iron\" }", "m.json");
+TEST(Mission, UnknownTickModeAndNav2AreLocatedErrors) {
+  auto m = load_mission_text("{ \"tree\": \"t.xml\",\n  \"tick_mode\": \"onse\" }", "m.json");
+  ASSERT_FALSE(m.ok());
+  EXPECT_EQ(
+      logic::format(m.diagnostics[0]).rfind("m.json:2:16: error: unknown tick mode 'onse'", 0), 0u)
+      << logic::format(m.diagnostics[0]);
+  EXPECT_EQ(m.diagnostics[0].suggestion, "once");
+  auto n = load_mission_text(R"({ "tree": "t.xml", "nav2": "iron" })", "m.json");
   ASSERT_FALSE(n.ok());
-  const std::string text = logic::format(n.diagnostics[0]);
-  EXPECT_EQ(text.rfind("m.json:2:11: error: unknown Nav2 distribution 'iron'", 0), 0u) << text;
+  EXPECT_NE(n.diagnostics[0].message.find("unknown Nav2 distribution 'iron'"), std::string::npos);
 }
 
-TEST(Mission, TheTreeIsBuiltForTheMissionsNav2) {
+TEST(Mission, TheTreeIsBuiltWithTheMissionsTickModeAndNav2) {
   MissionDir d;
   d.write("t.xml",
           "<root BTCPP_format=\"4\"><BehaviorTree ID=\"M\"><RoundRobin wrap_around=\"true\">"
-          "<Go/></RoundRobin></BehaviorTree></root>");
+          "<Repeat num_cycles=\"2\"><Go/></Repeat></RoundRobin></BehaviorTree></root>");
   auto m = load_mission(d.write("m.json", R"({ "tree": "t.xml", "nav2": "main" })"));
   ASSERT_TRUE(m.ok()) << first_error(m.diagnostics);
+  EXPECT_EQ(m.value->tree.tick_mode, TickMode::Once);
+  EXPECT_EQ(m.value->tree.wake_words, 1);
   EXPECT_EQ(m.value->tree.nav2, Nav2Distribution::Main);
   auto jazzy = load_mission(d.write("j.json", R"({ "tree": "t.xml" })"));
   ASSERT_FALSE(jazzy.ok());

@@ -127,6 +127,10 @@ std::vector<logic::Diagnostic> TreeWriter::check() const {
              "TryCatch with catch_on_halt=\"true\" ticks its catch child while halting; the "
              "export does not translate it");
   }
+  if (tree_.wake_words)
+    refuse(tree_.nodes[static_cast<std::size_t>(bt::wake_up_emitter(tree_))],
+           "tick mode once: this node emits BT.CPP's wake-up signal, and the export does not "
+           "translate tickOnce's inner ticks; export with --tick-mode exactly_once");
   return out;
 }
 

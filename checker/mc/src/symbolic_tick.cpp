@@ -147,6 +147,18 @@ std::vector<unsigned> word_widths(const bt::Tree& tree, std::string& unsupported
 }
 
 namespace {
+// Tick mode once re-ticks the root while a node's wake-up signal is pending; how often is
+// unbounded (Repeat num_cycles="-1"), and the encoding has one root tick per step.
+std::string wake_up_refusal(const bt::Tree& tree) {
+  if (!tree.wake_words) return {};
+  const bt::Node& n = tree.nodes[static_cast<std::size_t>(bt::wake_up_emitter(tree))];
+  return n.location.file + ":" + std::to_string(n.location.line) + ":" +
+         std::to_string(n.location.column) + ": tick mode once: node kind " +
+         std::string(bt::kind_info(n.kind).name) + " ('" + n.path +
+         "') emits BT.CPP's wake-up signal, and the symbolic engines (bmc, kind) do not "
+         "encode tickOnce's inner ticks; use --engine explicit or --tick-mode exactly_once";
+}
+
 // The symbolic engines' refusal of the first script of a tree, located at its node.
 std::string script_refusal(const bt::Tree& tree) {
   if (tree.scripts.empty()) return {};
@@ -229,6 +241,7 @@ TickEncoder::TickEncoder(z3::context& ctx, const bt::Tree& tree, int atom_count,
       action_count_(action_count),
       error_(ctx.bool_val(false)) {
   widths_ = word_widths(tree, unsupported_);
+  if (unsupported_.empty()) unsupported_ = wake_up_refusal(tree);
   if (unsupported_.empty()) unsupported_ = script_refusal(tree);
   for (const bt::Node& n : tree.nodes) {
     if (!unsupported_.empty()) break;

@@ -34,6 +34,26 @@ TEST(PromelaExport, RefusesTryCatchThatTicksItsCatchChildWhileHalting) {
   EXPECT_NE(text.find("catch_on_halt"), std::string::npos) << text;
 }
 
+TEST(PromelaExport, RefusesTickModeOnceWithANodeThatEmitsTheWakeUpSignal) {
+  auto doc = bt::load_xml_text(
+      "<root BTCPP_format=\"4\"><BehaviorTree ID=\"T\">\n"
+      "<Sequence><Repeat num_cycles=\"2\"><A/></Repeat></Sequence></BehaviorTree></root>",
+      "wake.xml");
+  ASSERT_TRUE(doc.ok());
+  auto tree = bt::build_tree(*doc.value);
+  ASSERT_TRUE(tree.ok());
+  logic::PolicySet policies;
+  bt::PropertySet properties;
+  mc::McSpec spec{&*tree.value, &policies, &properties, {}, false};
+  EXPECT_TRUE(mc::to_promela(spec, "wake").ok());  // exactly_once
+  bt::set_tick_mode(*tree.value, bt::TickMode::Once);
+  auto pml = mc::to_promela(spec, "wake");
+  ASSERT_FALSE(pml.ok());
+  const std::string text = logic::format(pml.diagnostics[0]);
+  EXPECT_NE(text.find("wake.xml:2:"), std::string::npos) << text;
+  EXPECT_NE(text.find("node 'T/Sequence/Repeat': tick mode once"), std::string::npos) << text;
+}
+
 TEST(PromelaExport, WritesTryCatchWithoutCatchOnHalt) {
   auto doc = bt::load_xml_text(
       "<root BTCPP_format=\"4\"><BehaviorTree ID=\"T\"><TryCatch><A/><B/></TryCatch>"

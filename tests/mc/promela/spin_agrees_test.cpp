@@ -65,6 +65,24 @@ bool error_expected(const mc::PropertyResult& r, bt::PropertyForm form) {
                                              : r.verdict == mc::Verdict::Violated;
 }
 
+// Tick mode once: the export of a tree without a wake-up emitter is the exactly_once export (the
+// modes tick it alike, so SPIN's verdicts above hold for both); with one, it is refused.
+void expect_tick_mode_once_same_or_refused(mc::McSpec spec, const bt::Tree& tree,
+                                           const std::string& exactly_once, int m) {
+  bt::Tree once = tree;
+  bt::set_tick_mode(once, bt::TickMode::Once);
+  spec.tree = &once;
+  auto pml = mc::to_promela(spec, "generated mission " + std::to_string(m));
+  if (once.wake_words == 0) {
+    ASSERT_TRUE(pml.ok());
+    EXPECT_EQ(pml.value->text, exactly_once);
+    return;
+  }
+  ASSERT_FALSE(pml.ok());
+  EXPECT_NE(pml.diagnostics[0].message.find("tick mode once"), std::string::npos)
+      << pml.diagnostics[0].message;
+}
+
 TEST(SpinAgrees, VerdictPerPropertyEqualsExplicitEngineOnGeneratedMissions) {
   if (!have_spin()) GTEST_SKIP() << "spin or gcc not installed: SPIN cross-check skipped";
   std::mt19937 rng(20261214);
@@ -105,6 +123,7 @@ TEST(SpinAgrees, VerdictPerPropertyEqualsExplicitEngineOnGeneratedMissions) {
     }
     auto pml = mc::to_promela(spec, "generated mission " + std::to_string(m));
     ASSERT_TRUE(pml.ok()) << (pml.diagnostics.empty() ? "" : pml.diagnostics[0].message);
+    expect_tick_mode_once_same_or_refused(spec, model.tree, pml.value->text, m);
     SpinRun spin =
         run_spin(pml.value->text, props.value->properties.size(), dir / std::to_string(m));
     ASSERT_TRUE(spin.ok) << "model " << m << "\n" << model.xml << "\n" << spin.log;

@@ -183,31 +183,71 @@ void expect_agrees(const char* engine, const RandomMission& m, const Reference& 
   }
 }
 
-TEST(SymbolicEngines, AgreeWithBruteForceAndExplicitOnGeneratedMissions) {
+// In tick mode once the symbolic engines refuse a tree that can emit the wake-up signal: every
+// property unknown, with the located reason.
+void expect_refuses_wake_up(const char* engine, const mc::McResult& result) {
+  for (const mc::PropertyResult& r : result.properties) {
+    EXPECT_EQ(r.verdict, Verdict::Unknown) << engine;
+    EXPECT_NE(r.message.find("tick mode once"), std::string::npos) << engine << ": " << r.message;
+  }
+}
+
+struct Agreement {
+  int missions = 0, proved = 0, properties = 0, refused = 0;
+};
+
+Agreement agree_on_generated_missions(bt::TickMode mode) {
   std::mt19937 rng(5);
-  int missions = 0, proved = 0, properties = 0;
-  for (int attempt = 0; missions < 200 && attempt < 400 && !HasFailure(); ++attempt) {
+  Agreement a;
+  for (int attempt = 0; a.missions < 200 && attempt < 400 && !::testing::Test::HasFailure();
+       ++attempt) {
     RandomMission m;
     std::string why;
-    ASSERT_TRUE(random_mission(rng, m, why)) << why;
+    EXPECT_TRUE(random_mission(rng, m, why)) << why;
+    if (!why.empty()) break;
+    bt::set_tick_mode(m.model.tree, mode);
     Reference ref = brute_force(m, 3000);
     if (!ref.complete) continue;
-    ++missions;
+    ++a.missions;
     auto model = mc::McModel::create(m.spec);
-    ASSERT_TRUE(model.ok());
+    EXPECT_TRUE(model.ok());
+    if (!model.ok()) break;
     expect_agrees("explicit", m, ref, mc::check_explicit(**model.value));
+    if (m.model.tree.wake_words) {
+      mc::SymbolicOptions bmc;
+      bmc.depth = 2;
+      expect_refuses_wake_up("bmc", mc::verify_symbolic(**model.value, bmc));
+      ++a.refused;
+      continue;
+    }
     mc::SymbolicOptions bmc;
     bmc.depth = ref.diameter + 1;
     expect_agrees("bmc", m, ref, mc::verify_symbolic(**model.value, bmc));
     mc::SymbolicOptions kind;
     kind.engine = mc::SymbolicEngine::Kind;
     kind.depth = ref.diameter + 2;
-    expect_agrees("kind", m, ref, mc::verify_symbolic(**model.value, kind), &proved);
-    properties += static_cast<int>(m.properties.properties.size());
+    expect_agrees("kind", m, ref, mc::verify_symbolic(**model.value, kind), &a.proved);
+    a.properties += static_cast<int>(m.properties.properties.size());
   }
-  EXPECT_EQ(missions, 200);
+  return a;
+}
+
+TEST(SymbolicEngines, AgreeWithBruteForceAndExplicitOnGeneratedMissions) {
+  Agreement a = agree_on_generated_missions(bt::TickMode::ExactlyOnce);
+  EXPECT_EQ(a.missions, 200);
+  EXPECT_EQ(a.refused, 0);
   // Most properties are decided outright (proved or complete), not only up to a depth.
-  EXPECT_GT(proved, properties / 2);
+  EXPECT_GT(a.proved, a.properties / 2);
+}
+
+// The brute-force reference ticks the executor in mode once too (its successors continue into
+// tickOnce's inner ticks); the explicit engine agrees with it, the symbolic engines on the trees
+// without an emitter.
+TEST(SymbolicEngines, AgreeWithBruteForceAndExplicitInTickModeOnce) {
+  Agreement a = agree_on_generated_missions(bt::TickMode::Once);
+  EXPECT_EQ(a.missions, 200);
+  EXPECT_GT(a.refused, 10);
+  EXPECT_GT(a.proved, a.properties / 2);
 }
 
 }  // namespace

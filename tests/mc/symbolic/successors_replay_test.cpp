@@ -81,6 +81,7 @@ void check_state(const RandomModel& m, const bt::Executor& executor, const bt::T
                            EXPECT_TRUE(oracle.consumed()) << m.xml;
                            EXPECT_EQ(next, replayed) << m.xml;
                            EXPECT_EQ(r.root, expected.root);
+                           EXPECT_EQ(r.root_ticks, expected.root_ticks);
                            EXPECT_EQ(r.returned, expected.returned);
                            EXPECT_EQ(r.halted, expected.halted);
                            EXPECT_EQ(r.gated, expected.gated);
@@ -119,20 +120,23 @@ void check_state(const RandomModel& m, const bt::Executor& executor, const bt::T
   }
 }
 
-TEST(Successors, EachEqualsATickReplayingItsAnswersOnGeneratedTrees) {
+// Both tick modes: in mode once the machine continues into tickOnce's inner ticks.
+Compared check_generated_trees(bt::TickMode mode) {
   std::mt19937 rng(20261216);
   ModelShape shape;
   Compared compared;
-  for (int i = 0; i < 600 && !HasFailure(); ++i) {
+  for (int i = 0; i < 600 && !::testing::Test::HasFailure(); ++i) {
     RandomModel m;
     std::string why;
-    ASSERT_TRUE(random_model(rng, shape, m, why)) << why;
+    EXPECT_TRUE(random_model(rng, shape, m, why)) << why;
+    if (!why.empty()) break;
+    bt::set_tick_mode(m.tree, mode);
     const int actions = static_cast<int>(m.policies->actions.size());
     bt::Executor executor(m.tree, actions);
     logic::Evaluator evaluator(*m.policies);
     bt::TreeState state = bt::initial_state(m.tree);
     RandomOracle oracle(rng);
-    for (int step = 0; step < 8 && !HasFailure(); ++step) {
+    for (int step = 0; step < 8 && !::testing::Test::HasFailure(); ++step) {
       logic::Valuation facts = random_facts(rng, m.policies->atoms.size());
       auto statuses = evaluator.evaluate(facts).status;
       check_state(m, executor, state, facts, statuses, compared);
@@ -142,6 +146,17 @@ TEST(Successors, EachEqualsATickReplayingItsAnswersOnGeneratedTrees) {
       if (bt::is_completed(result.root) && rng() % 3 == 0) state = bt::initial_state(m.tree);
     }
   }
+  return compared;
+}
+
+TEST(Successors, EachEqualsATickReplayingItsAnswersOnGeneratedTrees) {
+  Compared compared = check_generated_trees(bt::TickMode::ExactlyOnce);
+  EXPECT_GT(compared.successors, 5000);
+  EXPECT_GT(compared.branching, 1000);
+}
+
+TEST(Successors, EachEqualsATickReplayingItsAnswersInTickModeOnce) {
+  Compared compared = check_generated_trees(bt::TickMode::Once);
   EXPECT_GT(compared.successors, 5000);
   EXPECT_GT(compared.branching, 1000);
 }

@@ -82,7 +82,10 @@ struct TickEvent {
 
 struct TickResult {
   Status root = Status::Idle;
-  std::vector<TickEvent> events;        // every return of every ticked node
+  std::vector<TickEvent> events;  // every return of every ticked node
+  /// The root's return of each executeTick of the tick: one, or (tick mode once) one more
+  /// for each time the root returned RUNNING with the wake-up signal pending.
+  std::vector<Status> root_ticks;
   std::vector<Status> returned;         // per node: its last return this tick, Idle if not ticked
   std::vector<int> halted;              // leaves halted while RUNNING this tick
   std::vector<int> gated;               // action nodes the policy gate stopped this tick
@@ -100,7 +103,9 @@ class Executor {
   /// `action_count`: the number of policy actions (size of TickResult::executing).
   explicit Executor(const Tree& tree, int action_count = 0);
 
-  /// Ticks the root once, updating `state` in place.
+  /// Ticks the root once (Tree::tickExactlyOnce) or, in tick mode once, as Tree::tickOnce
+  /// does: again at once while it returns RUNNING and the wake-up signal is pending (the
+  /// inner ticks share the tick's input; timers do not advance in them). Updates `state`.
   void tick(TreeState& state, const TickInput& input, TickResult& out) const;
   /// The pure form: returns the successor state.
   TreeState step(const TreeState& state, const TickInput& input, TickResult& out) const;
@@ -113,7 +118,8 @@ class Executor {
   const Tree& tree() const { return *tree_; }
   int action_count() const { return action_count_; }
   /// Ceiling on node returns within one tick before the tick is declared non-terminating
-  /// (only BTCPP_format 3 loops can reach it: v4 Repeat/Retry yield between iterations).
+  /// (BTCPP_format 3 loops, and in tick mode once a wake-up signal emitted on every inner
+  /// tick: v4 Repeat/Retry yield between iterations).
   static constexpr int kMaxReturnsPerTick = 1 << 20;
 
  private:

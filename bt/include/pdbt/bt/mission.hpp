@@ -17,6 +17,7 @@
 #include "pdbt/bt/nav2_distribution.hpp"
 #include "pdbt/bt/property.hpp"
 #include "pdbt/bt/status.hpp"
+#include "pdbt/bt/tick_mode.hpp"
 #include "pdbt/bt/tree.hpp"
 #include "pdbt/logic/diagnostic.hpp"
 #include "pdbt/logic/json_document.hpp"
@@ -71,6 +72,7 @@ struct Mission {
   std::string world;
   int tick_period_ms = 100;
   Nav2Distribution nav2 = Nav2Distribution::Jazzy;
+  TickMode tick_mode = TickMode::Once;  // as Nav2's BT engine ticks
   std::vector<BindingSpec> bindings;
   std::vector<std::pair<std::string, Dynamics>> environment;  // atom name -> dynamics
   std::vector<logic::SourceLocation> environment_locations;

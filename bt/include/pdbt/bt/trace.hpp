@@ -6,7 +6,7 @@
 //     "ticks": [ TICK, ... ], "result": { "root": "SUCCESS", "ticks": 12 }, "extra": {...} }
 //   TICK = { "tick": 1, "time": 0.1?, "facts": ["Door"], "orders": ["operatorSaysMove"],
 //            "fired": ["ObligateMove"], "statuses": { "move": "obliged", ... },
-//            "conflicts": [["P", "Q"]], "root": "RUNNING",
+//            "conflicts": [["P", "Q"]], "root": "RUNNING", "root_ticks": ["RUNNING", ...]?,
 //            "nodes": [ { "id": 3, "path": "...", "status": "SUCCESS" }, ... ],   (return order)
 //            "executed": [ { "action": "move", "id": 7, "path": "..." } ],
 //            "gated": [ { "action": "move", "id": 9, "path": "...", "status": "forbidden" } ],
@@ -56,6 +56,9 @@ struct TraceTick {
   std::vector<std::pair<std::string, std::string>> statuses;  // action -> "obliged", ...
   std::vector<std::pair<std::string, std::string>> conflicts;
   Status root = Status::Idle;
+  /// Tick mode once, when the root was ticked more than once: its return of each inner tick
+  /// (the last is `root`); empty otherwise.
+  std::vector<Status> root_ticks;
   std::vector<TraceReturn> nodes;
   std::vector<TraceAction> executed;
   std::vector<TraceAction> gated;

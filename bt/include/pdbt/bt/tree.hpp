@@ -16,6 +16,7 @@
 #include "pdbt/bt/node_kind.hpp"
 #include "pdbt/bt/script.hpp"
 #include "pdbt/bt/status.hpp"
+#include "pdbt/bt/tick_mode.hpp"
 #include "pdbt/logic/diagnostic.hpp"
 #include "pdbt/logic/policy_set.hpp"
 
@@ -93,6 +94,8 @@ struct Tree {
   int format = 4;
   int tick_period_ms = 100;
   Nav2Distribution nav2 = Nav2Distribution::Jazzy;
+  /// Set it with set_tick_mode(), which keeps the state layout (wake_words) in step.
+  TickMode tick_mode = TickMode::ExactlyOnce;
   std::vector<Node> nodes;             // pre-order, nodes[0] is the root
   std::vector<int> child_ids;          // children of every node, contiguous per node
   std::vector<std::string> keys;       // blackboard slot names ("MoveRobot#1/target")
@@ -110,6 +113,9 @@ struct Tree {
   int status_words = 0;  // = nodes.size()
   int memory_words = 0;
   int gate_count = 0;  // Nav2 gated decorators (inputs chosen per tick)
+  /// 1 when the state holds BT.CPP's pending wake-up signal (tick mode once and a node that
+  /// emits it), else 0: the last word of TreeState.
+  int wake_words = 0;
 
   static constexpr std::int32_t kStringBase = 1 << 24;
 
@@ -117,9 +123,11 @@ struct Tree {
     const Node& n = nodes[static_cast<std::size_t>(node)];
     return {child_ids.data() + n.first_child, static_cast<std::size_t>(n.child_count)};
   }
-  /// Words of TreeState: statuses, then node memory, then blackboard, then type words.
+  /// Words of TreeState: statuses, then node memory, then blackboard, then type words, then
+  /// the pending wake-up signal (wake_words).
   std::size_t state_words() const {
-    return std::size_t(status_words + memory_words) + keys.size() + type_init.size();
+    return std::size_t(status_words + memory_words) + keys.size() + type_init.size() +
+           std::size_t(wake_words);
   }
   std::optional<int> find_path(const std::string& path) const;
   std::optional<int> find_key(const std::string& key) const;
@@ -128,6 +136,7 @@ struct Tree {
 struct BuildOptions {
   int tick_period_ms = 100;  // Delay/Timeout/Sleep milliseconds become ceil(ms / period) ticks
   Nav2Distribution nav2 = Nav2Distribution::Jazzy;  // the ports and behaviour of Nav2's nodes
+  TickMode tick_mode = TickMode::ExactlyOnce;
   /// Policy atoms that scripts may read as facts; nullptr: none.
   const logic::PolicySet* symbols = nullptr;
   /// Enum constants scripts may use (the mission's variable values).
@@ -148,5 +157,16 @@ logic::Result<Tree> build_tree(const Document& document, const BuildOptions& opt
 /// (Repeat/Retry/RecoveryNode/Delay/Timeout/Sleep with a negative count). The model checkers
 /// size their encodings by it.
 std::vector<std::int64_t> memory_maxima(const Node& node);
+
+/// Whether `kind` can emit BT.CPP's wake-up signal (emitWakeUpSignal in BT.CPP 4.10: the
+/// yielding SequenceWithMemory, AsyncSequence, AsyncFallback, Repeat and RetryUntilSuccessful,
+/// and the timers of Delay, Timeout and Sleep).
+bool emits_wake_up(NodeKind kind);
+/// The first node of `tree` (pre-order) that can emit the wake-up signal, -1 if none (a
+/// BTCPP_format 3 tree has none: its loops do not yield).
+int wake_up_emitter(const Tree& tree);
+/// Sets the tree's tick mode and its state layout: in mode once, a tree with a node that emits
+/// the wake-up signal gets one more state word, the pending signal.
+void set_tick_mode(Tree& tree, TickMode mode);
 
 }  // namespace pdbt::bt
