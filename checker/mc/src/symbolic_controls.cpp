@@ -279,10 +279,12 @@ Expr TickEncoder::pipeline_sequence(int n, const Expr& g) {
   return result;
 }
 
-// Nav2's while loop, unrolled: from (action, 0 retries) it runs the action, the recovery, ...,
-// the action again: at most 2 * retries + 1 bodies in one tick.
+// Nav2's while loop, unrolled. The loop alternates: the recovery first when it was RUNNING (the
+// index is 1), then the action and the recovery in turn: at most 1 + (retries + 1) + retries
+// child ticks in one tick. Each is encoded once, under the guard that it is the one running.
 Expr TickEncoder::recovery(int n, const Expr& g) {
   const int retries = node(n).params[0];
+  const int action = child(n, 0), fix = child(n, 1);
   set_status(n, Status::Running, g);
   Expr result = status(Status::Failure);
   auto finish = [&](const Expr& guard, Status value) {
@@ -291,39 +293,49 @@ Expr TickEncoder::recovery(int n, const Expr& g) {
     set_mem(n, 1, 0, guard);
     ret(result, guard, status(value));
   };
-  const int bodies = 2 * std::max(retries, 0) + 1;
-  Expr alive = g;  // at the while condition
-  for (int body = 0; body < bodies; ++body) {
-    Expr more = t_.fold(mem(n, 1) <= i32(retries));
-    finish(t_.conj(alive, t_.neg(more)), Status::Failure);
-    Expr here = t_.conj(alive, more);
-    Expr first = t_.eq(mem(n, 0), i32(0));
+  // The action ticked under `a`; returns where it failed with a retry left.
+  auto action_body = [&](const Expr& a) {
     Expr retries_done = mem(n, 1);
-    Expr s0 = execute(child(n, 0), t_.conj(here, first));
-    Expr s1 = execute(child(n, 1), t_.conj(here, t_.neg(first)));
-    Expr s = t_.ite(first, s0, s1);
-    ret(result, t_.conj(here, is(s, Status::Running)), status(Status::Running));
-    Expr a = t_.conj(here, first);
+    Expr s = execute(action, a);
+    ret(result, t_.conj(a, is(s, Status::Running)), status(Status::Running));
     finish(t_.conj(a, is(s, Status::Skipped)), Status::Skipped);
     finish(t_.conj(a, is(s, Status::Success)), Status::Success);
-    Expr a_failed = t_.conj(a, is(s, Status::Failure));
-    Expr retry = t_.conj(a_failed, t_.fold(retries_done < i32(retries)));
-    reset(child(n, 0), retry);
+    Expr failed = t_.conj(a, is(s, Status::Failure));
+    Expr retry = t_.conj(failed, t_.fold(retries_done < i32(retries)));
+    reset(action, retry);
     set_mem(n, 0, 1, retry);
-    finish(t_.conj(a_failed, t_.neg(retry)), Status::Failure);
-    Expr b = t_.conj(here, t_.neg(first));
-    Expr b_skipped = t_.conj(b, is(s, Status::Skipped));
-    set_mem(n, 0, 0, b_skipped);
-    reset(child(n, 1), b_skipped);
-    ret(result, b_skipped, status(Status::Failure));
-    Expr b_succeeded = t_.conj(b, is(s, Status::Success));
-    reset(child(n, 1), b_succeeded);
-    set_mem(n, 1, t_.fold(retries_done + i32(1)), b_succeeded);
-    set_mem(n, 0, 0, b_succeeded);
+    finish(t_.conj(failed, t_.neg(retry)), Status::Failure);
+    return retry;
+  };
+  // The recovery ticked under `b`; returns where it succeeded (a retry counted).
+  auto recovery_body = [&](const Expr& b) {
+    Expr retries_done = mem(n, 1);
+    Expr s = execute(fix, b);
+    ret(result, t_.conj(b, is(s, Status::Running)), status(Status::Running));
+    Expr skipped = t_.conj(b, is(s, Status::Skipped));
+    set_mem(n, 0, 0, skipped);
+    reset(fix, skipped);
+    ret(result, skipped, status(Status::Failure));
+    Expr succeeded = t_.conj(b, is(s, Status::Success));
+    reset(fix, succeeded);
+    set_mem(n, 1, t_.fold(retries_done + i32(1)), succeeded);
+    set_mem(n, 0, 0, succeeded);
     finish(t_.conj(b, is(s, Status::Failure)), Status::Failure);
-    alive = t_.disj(retry, b_succeeded);
+    return succeeded;
+  };
+  Expr more = t_.fold(mem(n, 1) <= i32(retries));  // the while condition on entry
+  finish(t_.conj(g, t_.neg(more)), Status::Failure);
+  Expr live = t_.conj(g, more);
+  Expr start_with_action = t_.conj(live, t_.eq(mem(n, 0), i32(0)));
+  Expr next =
+      t_.disj(start_with_action, recovery_body(t_.conj(live, t_.neg(t_.eq(mem(n, 0), i32(0))))));
+  // A recovery that succeeded leaves retries_done <= retries: the condition holds again.
+  const int actions = std::max(retries, 0) + 1;
+  for (int k = 0; k < actions; ++k) {
+    Expr to_recovery = action_body(next);
+    next = k + 1 < actions ? recovery_body(to_recovery) : to_recovery;
   }
-  fail(alive);  // unreachable by the bound above; an error rather than a silent wrong answer
+  fail(next);  // unreachable by the bound above; an error rather than a silent wrong answer
   return result;
 }
 
