@@ -21,6 +21,8 @@ const std::vector<std::string> kTopKeys = {"policies",
                                            "tree",
                                            "world",
                                            "tick_period_ms",
+                                           "tick_mode",
+                                           "nav2",
                                            "bindings",
                                            "environment",
                                            "variables",
@@ -286,6 +288,26 @@ void read_builtins(Reader& r, const json& j, const std::string& ptr, Mission& m)
   }
 }
 
+// "tick_mode": "once" | "exactly_once"; "nav2": "humble" | "jazzy" | "main".
+void read_choice(Reader& r, const std::string& key, const json& value, const std::string& kp,
+                 Mission& m) {
+  std::string text;
+  if (!r.string(value, kp, text)) return;
+  const bool mode = key == "tick_mode";
+  std::vector<std::string> names;
+  if (mode) {
+    if (auto t = parse_tick_mode(text)) return void(m.tick_mode = *t);
+    names.assign(kTickModeNames.begin(), kTickModeNames.end());
+  } else {
+    if (auto d = parse_nav2_distribution(text)) return void(m.nav2 = *d);
+    names.assign(kNav2DistributionNames.begin(), kNav2DistributionNames.end());
+  }
+  r.error(codes::kMissionUnknownName, kp,
+          "unknown " + std::string(mode ? "tick mode" : "Nav2 distribution") + " '" + text + "' (" +
+              (mode ? "once or exactly_once" : "humble, jazzy or main") + ")",
+          logic::closest_name(text, names));
+}
+
 void read_top(Reader& r, const json& j, Mission& m) {
   for (const auto& [key, value] : j.items()) {
     std::string kp = "/" + logic::json_pointer_escape(key);
@@ -306,6 +328,8 @@ void read_top(Reader& r, const json& j, Mission& m) {
       }
     } else if (key == "tick_period_ms") {
       r.integer(value, kp, m.tick_period_ms, 1);
+    } else if (key == "tick_mode" || key == "nav2") {
+      read_choice(r, key, value, kp, m);
     } else if (key == "obligation_deadline") {
       if (r.integer(value, kp, m.obligation_deadline, 0))
         m.builtins.obligation_deadline = m.obligation_deadline;

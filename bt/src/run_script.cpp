@@ -304,7 +304,7 @@ std::string run_mission(const LoadedMission& mission, const RunScript& script, c
     if (!result.ok()) break;
     if (is_completed(result.root)) {
       if (!mission.mission.repeat) break;
-      executor.halt_all(state);
+      executor.halt_all(state, &oracle);
     }
     if (std::string why = cap.exceeded(); !why.empty() && tick < script.max_ticks)
       return "stopped at tick " + std::to_string(tick) + " " + why.substr(8);

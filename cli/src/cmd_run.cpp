@@ -1,7 +1,8 @@
 // `pdbt run MISSION --script S.json [--format text|json] [--trace-out FILE] [--nodes
-// all|leaves|none] [--max-memory MB]`: runs the policy-gated tree under a script and prints every
-// tick (docs/mission-format.md). Exit 0: the run ended normally; 1: a tick hit a BT.CPP logic
-// error or never ended; 2: input; 3: stopped by --max-memory.
+// all|leaves|none] [--max-memory MB] [--tick-mode once|exactly_once]`: runs the policy-gated
+// tree under a script and prints every tick (docs/mission-format.md). Exit 0: the run ended
+// normally; 1: a tick hit a BT.CPP logic error or never ended; 2: input; 3: stopped by
+// --max-memory.
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <fstream>
@@ -15,6 +16,7 @@
 #include "pdbt/bt/trace.hpp"
 #include "pdbt/bt/trace_stream.hpp"
 #include "pdbt/mission/mission_file.hpp"
+#include "tick_mode_option.hpp"
 
 namespace pdbt::cli {
 namespace {
@@ -26,6 +28,7 @@ struct RunArgs {
   std::string trace_out;
   std::string nodes = "all";
   std::uint64_t max_memory_mb = 4096;
+  std::string tick_mode;
 };
 
 void print(const std::vector<logic::Diagnostic>& diagnostics) {
@@ -39,7 +42,13 @@ std::string joined(const std::vector<std::string>& items) {
 }
 
 void print_tick(const bt::TraceTick& t, const bt::Tree& tree, const std::string& nodes) {
-  std::cout << "tick " << t.tick << "  root " << bt::to_string(t.root) << "\n";
+  std::cout << "tick " << t.tick << "  root " << bt::to_string(t.root);
+  if (!t.root_ticks.empty()) {  // tickOnce ticked the root again after a wake-up
+    std::cout << "  (root ticks:";
+    for (bt::Status s : t.root_ticks) std::cout << " " << bt::to_string(s);
+    std::cout << ")";
+  }
+  std::cout << "\n";
   std::cout << "  facts: " << joined(t.facts) << "   orders: " << joined(t.orders) << "\n";
   std::cout << "  fired: " << joined(t.fired) << "\n";
   std::string statuses;
@@ -73,6 +82,7 @@ int run(const RunArgs& args) {
   auto mission = pdbt::mission::load_mission(args.mission);
   print(mission.diagnostics);
   if (!mission.ok()) return kExitInput;
+  apply_tick_mode(args.tick_mode, *mission.value);
   auto script = bt::load_run_script_file(args.script, *mission.value);
   print(script.diagnostics);
   if (!script.ok()) return kExitInput;
@@ -137,6 +147,7 @@ const CommandRegistration registration{
           ->capture_default_str();
       app.add_option("--max-memory", args->max_memory_mb,
                      "stop with 'unknown' above MB of memory (default 4096; 0: none)");
+      add_tick_mode(app, args->tick_mode);
       add_allow_outside(app);
       return [args] { return run(*args); };
     }};

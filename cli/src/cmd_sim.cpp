@@ -7,6 +7,7 @@
 // scenario; exit 1 when its violation reproduces, 0 when the property held on the trace's
 // ticks, 3 when the world departed from the trace and the property held (inconclusive).
 // `--max-memory MB` (runs and campaigns): a run whose record outgrows it stops; exit 3.
+// `--tick-mode once|exactly_once` replaces the mission's tick mode.
 // `--check-conformance` (any run, campaign or replay): every tick of the runs is checked to be a
 // step of the abstract model; a deviation makes the exit code 1.
 #include <CLI/CLI.hpp>
@@ -18,6 +19,7 @@
 #include "path_options.hpp"
 #include "pdbt/mission/mission_file.hpp"
 #include "sim_command.hpp"
+#include "tick_mode_option.hpp"
 
 namespace pdbt::cli {
 namespace {
@@ -34,6 +36,7 @@ int run(const SimArgs& args) {
   auto loaded = pdbt::mission::load_sim_mission(args.mission);
   print(loaded.diagnostics);
   if (!loaded.ok()) return kExitInput;
+  apply_tick_mode(args.tick_mode, (**loaded.value).loaded);
   const sim::SimMission& mission = **loaded.value;
   if (!args.replay.empty()) {
     if (args.runs > 0) {
@@ -77,6 +80,7 @@ const CommandRegistration registration{
                    "check that every tick of the runs is a step of the abstract model");
       app.add_option("--max-memory", args->max_memory_mb,
                      "stop a run with 'unknown' above MB of memory (default 4096; 0: none)");
+      add_tick_mode(app, args->tick_mode);
       add_allow_outside(app);
       return [args] { return run(*args); };
     }};

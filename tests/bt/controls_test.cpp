@@ -283,16 +283,38 @@ TEST(PipelineSequence, RetickesCompletedChildrenWhileALaterOneRuns) {
   EXPECT_TRUE(h.halted("b"));
 }
 
-TEST(RecoveryNode, RunsRecoveryThenRetriesTheAction) {
+// Nav2's recovery_node.cpp loops in one tick: a failed action runs the recovery at once, and a
+// recovery that succeeds retries the action at once.
+TEST(RecoveryNode, TicksTheRecoveryInTheSameTickAsTheFailedAction) {
   Harness h(
       "<RecoveryNode number_of_retries=\"1\"><A name=\"act\"/><A name=\"fix\"/></RecoveryNode>");
-  h.set("act", F);
-  EXPECT_EQ(h.tick(), R);  // act failed: the recovery runs on the next tick
-  EXPECT_EQ(h.tick(), R);  // fix succeeded: act is retried on the next tick
+  h.set("act", F).set("fix", R);
+  EXPECT_EQ(h.tick(), R);
+  EXPECT_EQ(h.ticks("act"), 1);
   EXPECT_EQ(h.ticks("fix"), 1);
-  EXPECT_EQ(h.tick(), F);  // no retries left
+  h.set("fix", S).set("act", R);
+  EXPECT_EQ(h.tick(), R);  // the recovery succeeded: the action is retried in this tick
+  EXPECT_EQ(h.ticks("fix"), 1);
+  EXPECT_EQ(h.ticks("act"), 1);
+}
+
+TEST(RecoveryNode, RetriesTheActionInTheSameTickAfterTheRecoverySucceeds) {
+  Harness h(
+      "<RecoveryNode number_of_retries=\"2\"><A name=\"act\"/><A name=\"fix\"/></RecoveryNode>");
+  h.set("act", F);
+  EXPECT_EQ(h.tick(), F);  // act, fix, act, fix, act: no retries left
+  EXPECT_EQ(h.ticks("act"), 3);
+  EXPECT_EQ(h.ticks("fix"), 2);
   h.set("act", S);
-  EXPECT_EQ(h.tick(), S);
+  EXPECT_EQ(h.tick(), S);  // the retry count was reset
+  EXPECT_EQ(h.ticks("fix"), 0);
+}
+
+TEST(RecoveryNode, FailsWithoutTickingWhenTheRetriesAreNegative) {
+  Harness h(
+      "<RecoveryNode number_of_retries=\"-1\"><A name=\"act\"/><A name=\"fix\"/></RecoveryNode>");
+  EXPECT_EQ(h.tick(), F);  // the while condition retry_count <= number_of_retries fails at once
+  EXPECT_EQ(h.ticks("act"), 0);
 }
 
 TEST(RoundRobin, StartsAfterTheLastChildTicked) {
@@ -305,6 +327,40 @@ TEST(RoundRobin, StartsAfterTheLastChildTicked) {
   h.set("a", F).set("b", F).set("c", F);
   EXPECT_EQ(h.tick(), F);
   EXPECT_EQ(h.ticks("a"), 1);
+}
+
+BuildOptions nav2(Nav2Distribution d) {
+  BuildOptions o;
+  o.nav2 = d;
+  return o;
+}
+
+// Nav2 main without wrap_around: the last child's completion ends the node before its status is
+// looked at (round_robin_node.cpp's `break`), so even its SUCCESS is a FAILURE.
+TEST(RoundRobin, WithoutWrapAroundFailsAfterTheLastChild) {
+  Harness h(three_leaves("RoundRobin"), 4, nav2(Nav2Distribution::Main));
+  h.set("a", F).set("b", F).set("c", S);
+  EXPECT_EQ(h.tick(), F);
+  EXPECT_EQ(h.ticks("a"), 1);
+  EXPECT_EQ(h.ticks("c"), 1);
+  EXPECT_EQ(h.stored("c"), Status::Idle);  // halt() resets every child
+  h.set("a", S);
+  EXPECT_EQ(h.tick(), S);  // and starts again from the first child
+  EXPECT_EQ(h.ticks("a"), 1);
+}
+
+TEST(RoundRobin, WithWrapAroundWrapsLikeJazzy) {
+  Harness h("<RoundRobin wrap_around=\"true\"><A name=\"a\"/><A name=\"b\"/></RoundRobin>", 4,
+            nav2(Nav2Distribution::Main));
+  EXPECT_EQ(h.tick(), S);
+  EXPECT_EQ(h.tick(), S);  // b
+  h.set("a", F).set("b", F);
+  EXPECT_EQ(h.tick(), F);  // a, b: the failures count, wrapping from b to a
+  EXPECT_EQ(h.ticks("a"), 1);
+  EXPECT_EQ(h.ticks("b"), 1);
+  h.set("b", S);
+  EXPECT_EQ(h.tick(), S);
+  EXPECT_EQ(h.ticks("a"), 1);  // from the first child again, then b
 }
 
 }  // namespace

@@ -82,7 +82,10 @@ struct TickEvent {
 
 struct TickResult {
   Status root = Status::Idle;
-  std::vector<TickEvent> events;        // every return of every ticked node
+  std::vector<TickEvent> events;  // every return of every ticked node
+  /// The root's return of each executeTick of the tick: one, or (tick mode once) one more
+  /// for each time the root returned RUNNING with the wake-up signal pending.
+  std::vector<Status> root_ticks;
   std::vector<Status> returned;         // per node: its last return this tick, Idle if not ticked
   std::vector<int> halted;              // leaves halted while RUNNING this tick
   std::vector<int> gated;               // action nodes the policy gate stopped this tick
@@ -100,20 +103,23 @@ class Executor {
   /// `action_count`: the number of policy actions (size of TickResult::executing).
   explicit Executor(const Tree& tree, int action_count = 0);
 
-  /// Ticks the root once, updating `state` in place.
+  /// Ticks the root once (Tree::tickExactlyOnce) or, in tick mode once, as Tree::tickOnce
+  /// does: again at once while it returns RUNNING and the wake-up signal is pending (the
+  /// inner ticks share the tick's input; timers do not advance in them). Updates `state`.
   void tick(TreeState& state, const TickInput& input, TickResult& out) const;
   /// The pure form: returns the successor state.
   TreeState step(const TreeState& state, const TickInput& input, TickResult& out) const;
   /// Halts the whole tree (BT.CPP's haltTree): every RUNNING node is halted, statuses become
   /// IDLE. Memory nodes keep what BT.CPP keeps (SequenceWithMemory's index, RunOnce's flag).
-  /// A TryCatch with catch_on_halt ticks its catch child here without an oracle: a leaf of it
-  /// that needs one returns FAILURE.
-  void halt_all(TreeState& state) const;
+  /// A TryCatch with catch_on_halt ticks its catch child here, asking `oracle` as a tick does;
+  /// without one (nullptr), a leaf of it that needs an answer returns FAILURE.
+  void halt_all(TreeState& state, Oracle* oracle = nullptr) const;
 
   const Tree& tree() const { return *tree_; }
   int action_count() const { return action_count_; }
   /// Ceiling on node returns within one tick before the tick is declared non-terminating
-  /// (only BTCPP_format 3 loops can reach it: v4 Repeat/Retry yield between iterations).
+  /// (BTCPP_format 3 loops, and in tick mode once a wake-up signal emitted on every inner
+  /// tick: v4 Repeat/Retry yield between iterations).
   static constexpr int kMaxReturnsPerTick = 1 << 20;
 
  private:
