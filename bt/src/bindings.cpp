@@ -248,6 +248,17 @@ logic::Result<LoadedMission> load_mission(std::shared_ptr<const logic::JsonDocum
     }
     lm.dynamics[static_cast<std::size_t>(*index)] = dynamics;
   }
+  lm.atom_probabilities.assign(lm.policies.atoms.size(), std::nullopt);
+  for (const AtomProbability& a : m.atom_probabilities) {
+    auto index = lm.policies.find_atom(a.atom);
+    if (!index) {
+      diags.push_back({logic::Severity::Error, a.location, "unknown atom '" + a.atom + "'",
+                       logic::closest_name(a.atom, lm.policies.atom_names()),
+                       codes::kMissionUnknownName});
+      continue;
+    }
+    lm.atom_probabilities[static_cast<std::size_t>(*index)] = a.p;
+  }
   if (!logic::has_errors(diags)) result.value = std::move(lm);
   return result;
 }

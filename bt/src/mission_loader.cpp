@@ -3,6 +3,8 @@
 #include <climits>
 #include <filesystem>
 
+#include "mission_probabilities.hpp"
+#include "mission_reader.hpp"
 #include "pdbt/bt/diagnostic_codes.hpp"
 #include "pdbt/bt/mission.hpp"
 #include "pdbt/logic/confine.hpp"
@@ -13,6 +15,7 @@
 
 namespace pdbt::bt {
 namespace {
+using detail::Reader;
 
 using nlohmann::json;
 
@@ -28,57 +31,11 @@ const std::vector<std::string> kTopKeys = {"policies",
                                            "repeat",
                                            "properties",
                                            "builtin_properties",
+                                           "probabilities",
                                            "description"};
 const std::vector<std::string> kBindingKeys = {"performs", "outcomes", "effects",
                                                "reads",    "gated",    "description"};
 const std::vector<std::string> kDynamics = {"free", "sticky", "fixed", "operator", "never"};
-
-struct Reader {
-  logic::JsonContext& context;
-  std::vector<logic::Diagnostic>& diags = context.diagnostics;
-
-  logic::SourceLocation value(const std::string& pointer) const {
-    return context.document->locate(pointer);
-  }
-  logic::SourceLocation key(const std::string& pointer) const {
-    return context.document->locate(pointer, true);
-  }
-
-  void error_at(const char* code, const logic::SourceLocation& at, std::string message,
-                std::string suggestion = {}) {
-    diags.push_back({logic::Severity::Error, at, std::move(message), std::move(suggestion), code});
-  }
-  void error(const char* code, const std::string& pointer, std::string message,
-             std::string suggestion = {}) {
-    error_at(code, value(pointer), std::move(message), std::move(suggestion));
-  }
-  // A key the mission format does not have (the message names it, the suggestion a near key).
-  void key_error(const std::string& pointer, std::string message, std::string suggestion = {}) {
-    error_at(codes::kMissionUnknownKey, key(pointer), std::move(message), std::move(suggestion));
-  }
-  // A string's first character (inside the quotes), for formulas parsed later.
-  logic::SourceLocation inside(const std::string& pointer) {
-    auto loc = value(pointer);
-    ++loc.column;
-    return loc;
-  }
-  bool string(const json& j, const std::string& pointer, std::string& out) {
-    if (!j.is_string()) {
-      error(codes::kMissionShape, pointer, "expected a string");
-      return false;
-    }
-    out = j.get<std::string>();
-    return true;
-  }
-  bool integer(const json& j, const std::string& pointer, int& out, int min) {
-    if (!j.is_number_integer() || j.get<long long>() < min || j.get<long long>() > 1000000000) {
-      error(codes::kMissionShape, pointer, "expected an integer >= " + std::to_string(min));
-      return false;
-    }
-    out = j.get<int>();
-    return true;
-  }
-};
 
 // The file a mission key names, resolved against the mission's folder and confined to it;
 // nullopt (reported at the key) when it leaves the folder.
@@ -110,9 +67,14 @@ void read_binding(Reader& r, const std::string& id, const json& j, const std::st
         b.gated = value.get<bool>();
     } else if (key == "outcomes") {
       b.outcomes_location = r.value(kp);
+      if (value.is_object()) {
+        detail::read_outcome_weights(r, value, kp, b);
+        continue;
+      }
       if (!value.is_array() || value.empty()) {
         r.error(codes::kMissionShape, kp,
-                "\"outcomes\" must be a non-empty array of SUCCESS, FAILURE, RUNNING");
+                "\"outcomes\" must be a non-empty array of SUCCESS, FAILURE, RUNNING, or an "
+                "object of their probabilities");
         continue;
       }
       StatusMask mask = 0;
@@ -216,6 +178,8 @@ void read_variable(Reader& r, const std::string& name, const json& j, const std:
 }
 
 void read_property(Reader& r, const json& j, const std::string& ptr, Mission& m) {
+  if (detail::is_probabilistic_property(j))
+    return detail::read_probabilistic_property(r, j, ptr, m);
   PropertySource p;
   p.location = r.value(ptr);
   if (!j.is_object())
@@ -356,6 +320,8 @@ void read_top(Reader& r, const json& j, Mission& m) {
         read_property(r, value[i], kp + "/" + std::to_string(i), m);
     } else if (key == "builtin_properties") {
       read_builtins(r, value, kp, m);
+    } else if (key == "probabilities") {
+      detail::read_probabilities(r, value, kp, m);
     }
     // Other keys are other layers' sections; the mission layer warns about those no layer owns.
   }

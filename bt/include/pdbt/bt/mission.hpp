@@ -40,12 +40,20 @@ struct EffectSpec {
   logic::SourceLocation location;
 };
 
+/// `"outcomes": { "RUNNING": 0.8, "SUCCESS": 0.2 }`: the probability of each outcome every time
+/// the leaf is asked (the probabilistic model, docs/verification.md); they sum to 1.
+struct OutcomeWeights {
+  double running = 0, success = 0, failure = 0;
+  double of(Status outcome) const;  // 0 for any other status
+};
+
 /// `"bindings": { "MoveTowardsLocation": { ... } }`: what the leaves with this ID mean.
 struct BindingSpec {
   std::string node_id;
-  std::string performs;  // policy action, may be "{port}"; empty: none
-  std::optional<StatusMask> outcomes;
-  std::string reads;  // atom, may be "{port}"; empty: none
+  std::string performs;                   // policy action, may be "{port}"; empty: none
+  std::optional<StatusMask> outcomes;     // from a list, or the keys of weighted outcomes
+  std::optional<OutcomeWeights> weights;  // only when the outcomes were weighted
+  std::string reads;                      // atom, may be "{port}"; empty: none
   bool gated = true;
   std::vector<EffectSpec> effects;
   logic::SourceLocation location;  // of the key
@@ -60,6 +68,34 @@ struct VariableSpec {
   std::int32_t min = 0, max = 0;    // the range (for enums: 0 .. values.size()-1)
   std::int32_t initial = 0;
   logic::SourceLocation location;
+};
+
+/// `"probabilities": { "atoms": { "Boobytrap": 0.02 } }`: one atom's probability (per tick,
+/// of turning true, or at tick 1, by its dynamics; docs/verification.md).
+struct AtomProbability {
+  std::string atom;
+  double p = 0;
+  logic::SourceLocation location;  // of the key
+};
+
+/// The probabilistic property forms, answered by `pdbt verify --probabilistic` only.
+enum class ProbForm : std::uint8_t {
+  Reach,          // "probability": F, "reach": true [, "within": K]
+  Violation,      // "probability_of": NAME (an always / respond property)
+  ExpectedTicks,  // "expected_ticks": F
+};
+const char* to_string(ProbForm form);  // "reach", "violation", "expected_ticks"
+
+struct ProbPropertySource {
+  std::string name;
+  logic::SourceLocation location;
+  ProbForm form = ProbForm::Reach;
+  std::string formula;  // Reach, ExpectedTicks
+  logic::SourceLocation formula_location;
+  std::string of;  // Violation: the property's name as `pdbt verify` prints it
+  logic::SourceLocation of_location;
+  int within = -1;                // Reach: the bound K on the tick; -1: unbounded
+  std::optional<double> at_most;  // the threshold: holds iff the value (Pmax) is <= it
 };
 
 struct Mission {
@@ -77,6 +113,8 @@ struct Mission {
   bool repeat = false;
   std::vector<PropertySource> properties;
   BuiltinSelection builtins;
+  std::vector<AtomProbability> atom_probabilities;
+  std::vector<ProbPropertySource> probabilistic_properties;
   /// The parsed file, for the sections of other layers ("operator", "simulation", ...).
   std::shared_ptr<const logic::JsonDocument> source;
   logic::SourceLocation policies_location, tree_location;
@@ -102,8 +140,9 @@ struct LoadedMission {
   logic::PolicySet policies;
   Document document;
   Tree tree;  // built with the mission's variables as root keys, bindings applied
-  std::vector<Dynamics> dynamics;        // per policy atom
-  PropertyScope property_scope() const;  // policies, tree, variables and enums
+  std::vector<Dynamics> dynamics;                         // per policy atom
+  std::vector<std::optional<double>> atom_probabilities;  // per policy atom; none: unquantified
+  PropertyScope property_scope() const;                   // policies, tree, variables and enums
 };
 
 /// Loads the mission, its policies and its tree; builds the tree (tick period, variables as
