@@ -1,8 +1,10 @@
 // `pdbt verify MISSION.json [--engine explicit|bmc|kind|auto] [--depth N] [--max-states N]
-//  [--max-memory MB] [--timeout S] [--format text|json] [--trace-out FILE] [--progress]`
-// (docs/verification.md):
+//  [--max-memory MB] [--timeout S] [--format text|json] [--trace-out FILE] [--progress]
+//  [--probabilistic [--samples N] [--seed S]]` (docs/verification.md):
 // checks every property of the mission on the abstract model of its policy-gated tree
-// (mission/verification.hpp). Exit 0 all hold, 1 some violated, 2 input error, 3 some unknown.
+// (mission/verification.hpp), or with --probabilistic its probabilistic properties on the
+// DTMC / MDP (verify_probabilistic.hpp). Exit 0 all hold, 1 some violated, 2 input error, 3
+// some unknown.
 #include <CLI/CLI.hpp>
 #include <fstream>
 #include <iostream>
@@ -16,6 +18,7 @@
 #include "pdbt/mc/trace.hpp"
 #include "pdbt/mission/mission_file.hpp"
 #include "pdbt/mission/verification.hpp"
+#include "verify_probabilistic.hpp"
 
 namespace pdbt::cli {
 namespace {
@@ -27,6 +30,8 @@ struct VerifyArgs {
   std::string format = "text";
   std::string trace_out;
   bool progress = false;
+  bool probabilistic = false;
+  ProbabilisticArgs prob;
 };
 
 void print(const std::vector<logic::Diagnostic>& diagnostics) {
@@ -58,6 +63,12 @@ int run_verify(VerifyArgs args) {
   print(loaded.diagnostics);
   if (!loaded.ok()) return kExitInput;
   const bt::LoadedMission& m = *loaded.value;
+  if (args.probabilistic) {
+    args.prob.format = args.format;
+    args.prob.max_states = args.options.max_states;
+    args.prob.timeout_seconds = args.options.timeout_seconds;
+    return run_probabilistic(m, args.prob);
+  }
   auto properties =
       bt::compile_properties(m.mission.properties, m.property_scope(), m.mission.builtins);
   print(properties.diagnostics);
@@ -107,6 +118,12 @@ const CommandRegistration kVerify{
           ->check(output_file());
       app.add_flag("--progress", args->progress,
                    "a progress line on stderr about once a second (default: when a terminal)");
+      app.add_flag("--probabilistic", args->probabilistic,
+                   "the probabilistic properties on the mission's DTMC / MDP");
+      app.add_option("--samples", args->prob.samples,
+                     "with --probabilistic: also N Monte Carlo runs (99 % intervals)")
+          ->check(CLI::PositiveNumber);
+      app.add_option("--seed", args->prob.seed, "with --samples: the random seed (default 1)");
       add_allow_outside(app);
       return [args] { return run_verify(*args); };
     }};

@@ -2,7 +2,7 @@
 
 # Every public header compiles on its own: one generated translation unit per header.
 set(header_sources "")
-foreach(folder logic bt checker/policy checker/mc sim mission)
+foreach(folder logic bt checker/policy checker/mc checker/prob sim mission)
   file(GLOB_RECURSE headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${folder}/include/*.hpp)
   foreach(header ${headers})
     file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR}/${folder}/include ${header})
@@ -14,7 +14,7 @@ foreach(folder logic bt checker/policy checker/mc sim mission)
 endforeach()
 if(header_sources)
   add_library(pdbt_standalone_headers OBJECT ${header_sources})
-  target_link_libraries(pdbt_standalone_headers PRIVATE pdbt::policy pdbt::mc pdbt::mission)
+  target_link_libraries(pdbt_standalone_headers PRIVATE pdbt::policy pdbt::mc pdbt::prob pdbt::mission)
   pdbt_target_defaults(pdbt_standalone_headers)
   # Only whether each header compiles matters: no optimisation, no debug info.
   target_compile_options(pdbt_standalone_headers PRIVATE -O0 -g0)

@@ -174,40 +174,75 @@ void McModel::successors_for(const std::vector<std::int32_t>& state, std::uint64
   executor_ticks_ += out.size();
 }
 
+namespace {
+std::vector<int> bits_of(std::uint64_t mask) {
+  std::vector<int> bits;
+  for (int i = 0; i < 64; ++i) {
+    if ((mask >> i) & 1) bits.push_back(i);
+  }
+  return bits;
+}
+
+// The valuation `base` with bits[j] set iff bit j of m is.
+std::uint64_t deposit(std::uint64_t base, const std::vector<int>& bits, std::uint64_t m) {
+  std::uint64_t v = base;
+  for (std::size_t j = 0; j < bits.size(); ++j) {
+    if ((m >> j) & 1) v |= bit(bits[j]);
+  }
+  return v;
+}
+}  // namespace
+
+detail::ValuationSignature McModel::signature_of(std::uint64_t valuation, const Situation& sit,
+                                                 const std::vector<bool>& facts) const {
+  // Valuations that agree on every atom the tree or the next state looks at, on the values of
+  // the properties' atom-only sub-formulas and on the policy statuses give identical
+  // transitions (a quotient, not an approximation).
+  const bool by_observables = property_observables_.usable();
+  const std::uint64_t observable =
+      tree_relevant_ | persistent_mask_ | (by_observables ? 0 : property_atoms_);
+  const std::uint64_t seen_by_properties = by_observables ? property_observables_.values(facts) : 0;
+  return {valuation & observable, sit.status_key, seen_by_properties, sit.any_conflict};
+}
+
+std::vector<int> McModel::representatives(std::uint64_t base, std::uint64_t open) const {
+  const std::vector<Choice>& kept = choices(base, open);
+  std::unordered_map<detail::ValuationSignature, int, detail::ValuationSignatureHash> index;
+  for (std::size_t i = 0; i < kept.size(); ++i) {
+    index.emplace(signature_of(kept[i].valuation, *kept[i].situation, kept[i].facts),
+                  static_cast<int>(i));
+  }
+  const std::vector<int> bits = bits_of(open);
+  std::vector<int> out(std::size_t{1} << bits.size(), -1);
+  for (std::uint64_t m = 0; m < out.size(); ++m) {
+    const std::uint64_t v = deposit(base, bits, m);
+    const Situation sit = compute_situation(v);
+    if (!sit.valid) continue;
+    out[m] = index.at(signature_of(v, sit, facts_of(v)));
+  }
+  return out;
+}
+
 const std::vector<McModel::Choice>& McModel::choices(std::uint64_t base, std::uint64_t open) const {
   auto key = std::make_pair(base, open);
   auto it = choice_cache_.find(key);
   if (it != choice_cache_.end()) return it->second;
-  std::vector<int> bits;
-  for (int i = 0; i < 64; ++i) {
-    if ((open >> i) & 1) bits.push_back(i);
-  }
-  // Valuations that agree on every atom the tree or the next state looks at, on the values of
-  // the properties' atom-only sub-formulas and on the policy statuses give identical
-  // transitions: keep one of each (a quotient, not an approximation). Only the kept ones are
-  // cached, so a tick with many free atoms does not keep a situation per valuation.
-  const bool by_observables = property_observables_.usable();
-  const std::uint64_t observable =
-      tree_relevant_ | persistent_mask_ | (by_observables ? 0 : property_atoms_);
+  const std::vector<int> bits = bits_of(open);
+  // Keep one valuation per signature. Only the kept ones are cached, so a tick with many free
+  // atoms does not keep a situation per valuation.
   std::vector<Choice> out;
   std::unordered_set<detail::ValuationSignature, detail::ValuationSignatureHash> seen;
   const std::uint64_t combinations = std::uint64_t{1} << bits.size();
   std::vector<bool> facts;
   for (std::uint64_t m = 0; m < combinations; ++m) {
-    std::uint64_t v = base;
-    for (std::size_t j = 0; j < bits.size(); ++j) {
-      if ((m >> j) & 1) v |= bit(bits[j]);
-    }
+    const std::uint64_t v = deposit(base, bits, m);
     auto cached = situations_.find(v);
     Situation local;
     if (cached == situations_.end()) local = compute_situation(v);
     const Situation& sit = cached == situations_.end() ? local : cached->second;
     if (!sit.valid) continue;
     facts = facts_of(v);
-    const std::uint64_t seen_by_properties =
-        by_observables ? property_observables_.values(facts) : 0;
-    if (!seen.insert({v & observable, sit.status_key, seen_by_properties, sit.any_conflict}).second)
-      continue;
+    if (!seen.insert(signature_of(v, sit, facts)).second) continue;
     const Situation* kept = cached == situations_.end()
                                 ? &situations_.emplace(v, std::move(local)).first->second
                                 : &cached->second;

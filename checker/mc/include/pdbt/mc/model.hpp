@@ -38,6 +38,10 @@
 
 namespace pdbt::mc {
 
+namespace detail {
+struct ValuationSignature;
+}
+
 /// How the environment may change an atom between ticks (the mission's "environment"). In the
 /// abstraction `never` and `fixed` atoms still follow the effects of leaves (a leaf's SUCCESS
 /// may set them); the environment itself never changes them after tick 1.
@@ -159,6 +163,12 @@ class McModel {
   /// open atoms' bits (cached per environment). Valuations of one signature give identical
   /// transitions from any state, for any subset of the properties.
   const std::vector<Choice>& choices(std::uint64_t base, std::uint64_t open) const;
+  /// For every valuation an Environment allows, the index in choices(base, open) of the choice
+  /// that represents it, or -1 when the valuation violates the ontology axioms or constraints.
+  /// Entry m is the valuation `base` with the j-th open atom (in increasing bit order) set iff
+  /// bit j of m is. For weighting each representative by the probability of the valuations it
+  /// stands for (the probabilistic model).
+  std::vector<int> representatives(std::uint64_t base, std::uint64_t open) const;
 
   /// Atoms some condition leaf or script of the tree reads.
   std::uint64_t tree_atoms() const { return tree_relevant_; }
@@ -181,6 +191,8 @@ class McModel {
     }
   };
 
+  detail::ValuationSignature signature_of(std::uint64_t valuation, const Situation& sit,
+                                          const std::vector<bool>& facts) const;
   void successors_for(const std::vector<std::int32_t>& state, std::uint64_t valuation,
                       const Situation& situation, std::vector<Successor>& out) const;
 

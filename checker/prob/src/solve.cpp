@@ -1,0 +1,104 @@
+// The solvers' entry points (solve.hpp): graph pre-computation, then DTMC or MDP.
+#include "pdbt/prob/solve.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "solvers.hpp"
+
+namespace pdbt::prob {
+
+Answer reach_probability(const Chain& chain, std::uint32_t target, const SolveOptions& options) {
+  Answer answer;
+  if (!chain.deterministic()) {
+    const auto [min_lo, min_hi] = detail::interval_iteration(chain, target, false, options, answer);
+    const auto [max_lo, max_hi] = detail::interval_iteration(chain, target, true, options, answer);
+    answer.min = (min_lo + min_hi) / 2;
+    answer.max = (max_lo + max_hi) / 2;
+    answer.error_bound = std::max(min_hi - min_lo, max_hi - max_lo) / 2;
+    if (answer.method.empty()) answer.method = "graph";
+    return answer;
+  }
+  const StateSet zero = prob0_max(chain, target), one = prob1_min(chain, target);
+  const auto s0 = static_cast<std::size_t>(chain.initial);
+  answer.method = "graph";
+  if (zero[s0] || one[s0]) {
+    answer.min = answer.max = one[s0] ? 1.0 : 0.0;
+    return answer;
+  }
+  const detail::Undecided u = detail::undecided(zero, one);
+  const std::vector<double> x = detail::solve_dtmc_reach(chain, target, one, u, options, answer);
+  answer.min = answer.max = x[static_cast<std::size_t>(u.index[s0])];
+  return answer;
+}
+
+Answer bounded_reach_probability(const Chain& chain, std::uint32_t target, int k) {
+  // x_j(s): the probability (min / max) of hitting the target within j ticks from s.
+  Answer answer;
+  answer.method = "K products";
+  std::vector<double> lo(chain.states(), 0.0), hi(chain.states(), 0.0), next_lo(lo), next_hi(hi);
+  for (int j = 0; j < k; ++j) {
+    for (std::size_t s = 0; s < chain.states(); ++s) {
+      double best_lo = 1, best_hi = 0;
+      for (std::size_t c = chain.first_choice(s); c < chain.end_choice(s); ++c) {
+        double vlo = 0, vhi = 0;
+        for (const Edge* e = chain.begin(c); e != chain.end(c); ++e) {
+          if (e->labels & target) {
+            vlo += e->p;
+            vhi += e->p;
+          } else if (e->target != kEnd) {
+            vlo += e->p * lo[static_cast<std::size_t>(e->target)];
+            vhi += e->p * hi[static_cast<std::size_t>(e->target)];
+          }
+        }
+        best_lo = std::min(best_lo, vlo);
+        best_hi = std::max(best_hi, vhi);
+      }
+      next_lo[s] = best_lo;
+      next_hi[s] = best_hi;
+    }
+    lo.swap(next_lo);
+    hi.swap(next_hi);
+  }
+  answer.iterations = static_cast<std::size_t>(std::max(k, 0));
+  answer.min = lo[static_cast<std::size_t>(chain.initial)];
+  answer.max = hi[static_cast<std::size_t>(chain.initial)];
+  return answer;
+}
+
+Answer expected_ticks(const Chain& chain, std::uint32_t target, const SolveOptions& options) {
+  Answer answer;
+  const auto s0 = static_cast<std::size_t>(chain.initial);
+  if (chain.deterministic()) {
+    const StateSet one = prob1_min(chain, target);
+    answer.method = "graph";
+    if (!one[s0]) {
+      answer.min = answer.max = kInfinity;
+      return answer;
+    }
+    // Number the states that hit the target almost surely: "undecided" = neither excluded
+    // (none is) nor outside `one`.
+    StateSet outside = one;
+    for (char& m : outside) m = !m;
+    const detail::Undecided u = detail::undecided(StateSet(one.size(), 0), outside);
+    const std::vector<double> x = detail::solve_dtmc_ticks(chain, target, u, answer);
+    answer.min = answer.max = x[static_cast<std::size_t>(u.index[s0])];
+    return answer;
+  }
+  // Max: infinite unless every scheduler hits the target almost surely; min: unless some does.
+  const StateSet all = prob1_min(chain, target), some = prob1_max(chain, target);
+  Answer max_answer, min_answer;
+  answer.max = all[s0]
+                   ? detail::value_iteration_ticks(chain, target, true, all, options, max_answer)
+                   : kInfinity;
+  answer.min = some[s0]
+                   ? detail::value_iteration_ticks(chain, target, false, some, options, min_answer)
+                   : kInfinity;
+  answer.method = "value iteration";
+  answer.iterations = std::max(max_answer.iterations, min_answer.iterations);
+  answer.error_bound = std::max(max_answer.error_bound, min_answer.error_bound);
+  answer.converged = max_answer.converged && min_answer.converged;
+  return answer;
+}
+
+}  // namespace pdbt::prob

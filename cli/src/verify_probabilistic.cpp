@@ -1,0 +1,41 @@
+// `pdbt verify --probabilistic` (verify_probabilistic.hpp): parse, call pdbt::prob, print.
+#include "verify_probabilistic.hpp"
+
+#include <iostream>
+
+#include "command.hpp"
+#include "pdbt/prob/check.hpp"
+#include "pdbt/prob/report.hpp"
+
+namespace pdbt::cli {
+
+int run_probabilistic(const bt::LoadedMission& mission, const ProbabilisticArgs& args) {
+  if (mission.mission.probabilistic_properties.empty()) {
+    std::cerr << mission.mission.file
+              << ": error: --probabilistic needs a probabilistic property (\"probability\", "
+                 "\"probability_of\" or \"expected_ticks\", docs/verification.md)\n";
+    return kExitInput;
+  }
+  prob::ProbOptions options;
+  if (args.max_states) options.build.max_states = args.max_states;
+  options.build.deadline = mc::Deadline::after(args.timeout_seconds);
+  options.samples = args.samples;
+  options.seed = args.seed;
+  auto checked = prob::check_probabilistic(mission, options);
+  for (const auto& d : checked.diagnostics) std::cerr << logic::format(d) << "\n";
+  if (!checked.ok()) return kExitInput;
+  if (args.format == "json")
+    std::cout << prob::report_json(*checked.value).dump(2) << "\n";
+  else
+    std::cout << prob::report_text(*checked.value);
+  switch (prob::overall_verdict(*checked.value)) {
+    case prob::Verdict::Violated:
+      return kExitFindings;
+    case prob::Verdict::Unknown:
+      return kExitUnknown;
+    default:
+      return kExitOk;
+  }
+}
+
+}  // namespace pdbt::cli
