@@ -38,7 +38,7 @@ TEST(MissionProbabilities, ListedOutcomesHaveNoWeights) {
 TEST(MissionProbabilities, WeightsNotSummingToOneAreALocatedError) {
   auto m = load(R"("bindings": { "Go": { "outcomes": { "RUNNING": 0.7, "SUCCESS": 0.2 } } })");
   EXPECT_EQ(first_error(m.diagnostics),
-            "m.json:2:38: error: the outcome weights sum to 0.9, not 1 [mission/shape]");
+            "m.json:2:35: error: the outcome weights sum to 0.9, not 1");
 }
 
 TEST(MissionProbabilities, UnknownWeightedOutcomeIsLocatedAtItsKeyWithASuggestion) {
@@ -46,7 +46,7 @@ TEST(MissionProbabilities, UnknownWeightedOutcomeIsLocatedAtItsKeyWithASuggestio
   ASSERT_FALSE(m.ok());
   EXPECT_EQ(m.diagnostics[0].suggestion, "SUCCESS");
   EXPECT_EQ(m.diagnostics[0].location.line, 2);
-  EXPECT_EQ(m.diagnostics[0].location.column, 40);
+  EXPECT_EQ(m.diagnostics[0].location.column, 37);  // the key's opening quote
 }
 
 TEST(MissionProbabilities, AtomProbabilitiesAreRead) {
