@@ -5,6 +5,7 @@
 
 #include "pdbt/bt/diagnostic_codes.hpp"
 #include "pdbt/bt/mission.hpp"
+#include "pdbt/bt/mission_comments.hpp"
 #include "pdbt/logic/confine.hpp"
 #include "pdbt/logic/diagnostic_codes.hpp"
 #include "pdbt/logic/input_file.hpp"
@@ -96,6 +97,7 @@ void read_binding(Reader& r, const std::string& id, const json& j, const std::st
   b.location = r.key(ptr);
   if (!j.is_object()) return r.error(codes::kMissionShape, ptr, "a binding must be an object");
   for (const auto& [key, value] : j.items()) {
+    if (is_comment_key(key)) continue;
     std::string kp = ptr + "/" + logic::json_pointer_escape(key);
     if (key == "performs") {
       r.string(value, kp, b.performs);
@@ -253,7 +255,7 @@ void read_property(Reader& r, const json& j, const std::string& ptr, Mission& m)
   for (const auto& [key, value] : j.items()) {
     static const std::vector<std::string> known = {"name", "always", "reachable",  "respond",
                                                    "with", "within", "description"};
-    if (std::find(known.begin(), known.end(), key) == known.end())
+    if (std::find(known.begin(), known.end(), key) == known.end() && !is_comment_key(key))
       r.key_error(ptr + "/" + logic::json_pointer_escape(key),
                   "unknown property field '" + key + "'", logic::closest_name(key, known));
   }
@@ -267,6 +269,7 @@ void read_builtins(Reader& r, const json& j, const std::string& ptr, Mission& m)
   static const std::vector<std::string> names = {"prohibition-respected", "obligation-discharged",
                                                  "no-reachable-conflict", "tick-terminates"};
   for (const auto& [key, value] : j.items()) {
+    if (is_comment_key(key)) continue;
     std::string kp = ptr + "/" + logic::json_pointer_escape(key);
     if (!value.is_boolean()) {
       r.error(codes::kMissionShape, kp, "expected true or false");
@@ -319,8 +322,10 @@ void read_top(Reader& r, const json& j, Mission& m) {
         r.error(codes::kMissionShape, kp, "\"bindings\" maps node IDs to bindings");
         continue;
       }
-      for (const auto& [id, b] : value.items())
-        read_binding(r, id, b, kp + "/" + logic::json_pointer_escape(id), m);
+      for (const auto& [id, b] : value.items()) {
+        if (!is_comment_key(id))
+          read_binding(r, id, b, kp + "/" + logic::json_pointer_escape(id), m);
+      }
     } else if (key == "environment") {
       if (!value.is_object()) {
         r.error(codes::kMissionShape, kp,
@@ -328,6 +333,7 @@ void read_top(Reader& r, const json& j, Mission& m) {
         continue;
       }
       for (const auto& [atom, d] : value.items()) {
+        if (is_comment_key(atom)) continue;
         std::string ap = kp + "/" + logic::json_pointer_escape(atom), text;
         if (!r.string(d, ap, text)) continue;
         auto it = std::find(kDynamics.begin(), kDynamics.end(), text);
@@ -345,8 +351,10 @@ void read_top(Reader& r, const json& j, Mission& m) {
                 "\"variables\" maps names to { values | range, initial }");
         continue;
       }
-      for (const auto& [name, v] : value.items())
-        read_variable(r, name, v, kp + "/" + logic::json_pointer_escape(name), m);
+      for (const auto& [name, v] : value.items()) {
+        if (!is_comment_key(name))
+          read_variable(r, name, v, kp + "/" + logic::json_pointer_escape(name), m);
+      }
     } else if (key == "properties") {
       if (!value.is_array()) {
         r.error(codes::kMissionShape, kp, "\"properties\" must be an array");

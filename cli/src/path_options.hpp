@@ -1,7 +1,8 @@
 #pragma once
 // The path options several commands share: --allow-outside, and the checks that keep an output
 // option from replacing what it should not (a file option never replaces a folder, a folder
-// option never replaces a file). A refused path is a usage error: exit 2 before any work.
+// option never replaces a file, a new-file option replaces nothing). A refused path is a usage
+// error: exit 2 before any work.
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <string>
@@ -32,6 +33,18 @@ inline CLI::Validator output_file() {
         return {};
       },
       "", "output file");
+}
+
+/// For an option naming a file pdbt creates and never replaces: refuses any existing path.
+inline CLI::Validator new_output_file() {
+  return CLI::Validator(
+      [](const std::string& path) -> std::string {
+        std::error_code error;
+        if (std::filesystem::exists(std::filesystem::symlink_status(path, error)))
+          return "'" + path + "' already exists; pdbt does not replace it: give a new file name";
+        return {};
+      },
+      "", "new file");
 }
 
 /// For an option naming a folder pdbt writes into: refuses an existing file that is not one.

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "pdbt/bt/diagnostic_codes.hpp"
+#include "pdbt/bt/mission_comments.hpp"
 #include "pdbt/logic/suggest.hpp"
 
 namespace pdbt::mission {
@@ -32,7 +33,7 @@ std::vector<logic::Diagnostic> check_sections(const logic::JsonDocument& documen
   if (!document.ok() || !document.root().is_object()) return out;
   const auto keys = mission_keys();
   for (const auto& [key, value] : document.root().items()) {
-    if (std::find(keys.begin(), keys.end(), key) != keys.end()) continue;
+    if (std::find(keys.begin(), keys.end(), key) != keys.end() || bt::is_comment_key(key)) continue;
     // Only a warning: a tool of its own may add a section to the file.
     out.push_back({logic::Severity::Warning,
                    document.locate("/" + logic::json_pointer_escape(key), true),

@@ -170,6 +170,25 @@ TEST(Mission, UnknownEnvironmentAtomHasASuggestion) {
   EXPECT_NE(first_error(m.diagnostics).find("did you mean 'Weapon'"), std::string::npos);
 }
 
+TEST(Mission, KeysStartingWithTwoSlashesAreCommentsInEveryObject) {
+  MissionDir d;
+  auto m = load_mission(d.write("m.json", R"js({
+  "//": "top", "policies": "p.policy", "tree": "t.xml",
+  "variables": { "//": "none yet" },
+  "bindings": { "//": "leaves", "See": { "//": "a fact", "reads": "{tag}" },
+                "Go": { "performs": "move" }, "Talk": { "outcomes": ["SUCCESS"] } },
+  "environment": { "//": "dynamics", "go": "operator" },
+  "properties": [ { "//": "a property", "name": "p", "always": "!executing(move)" } ],
+  "builtin_properties": { "//": "all on", "tick-terminates": true }
+})js"));
+  ASSERT_TRUE(m.ok()) << first_error(m.diagnostics);
+  for (const auto& diag : m.diagnostics) ADD_FAILURE() << logic::format(diag);
+  EXPECT_EQ(m.value->mission.bindings.size(), 3u);
+  EXPECT_TRUE(m.value->mission.variables.empty());
+  EXPECT_EQ(m.value->mission.environment.size(), 1u);
+  EXPECT_EQ(m.value->mission.properties.size(), 1u);
+}
+
 TEST(HouseSearch, MissionLoadsWithEveryLeafBound) {
   auto m = load_mission(std::string(PDBT_SOURCE_DIR) + "/specs/house_search/mission.json");
   ASSERT_TRUE(m.ok()) << first_error(m.diagnostics);

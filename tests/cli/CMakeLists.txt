@@ -53,3 +53,20 @@ add_test(NAME cli.SarifPassesTheMultitoolValidator
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/run_sarif_validation.cmake)
 set_tests_properties(cli.SarifPassesTheMultitoolValidator PROPERTIES SKIP_REGULAR_EXPRESSION
                                                                      "SKIPPED:")
+
+# pdbt init: golden scaffolds of three corpus trees (when the corpus is there), the refusal to
+# replace a file, and the scaffold of every corpus tree that loads verifying without an input
+# error (small limits: only "no input error" is asserted).
+pdbt_golden(init.refuses_to_replace EXIT 2 STDERR OUTPUT golden/init_refuses_to_replace.txt ARGS init specs/house_search/tree.xml --out specs/house_search/mission.json)
+if(EXISTS ${PDBT_CORPUS_DIR})
+  pdbt_golden(init.nav2_recovery EXIT 0 OUTPUT golden/init_nav2_recovery.json ARGS init ../shared/corpus/nav2/navigate_to_pose_w_replanning_and_recovery.xml --models ../shared/corpus/nav2/nav2_tree_nodes.xml --policies tests/cli/init/nav2_recovery.policy)
+  pdbt_golden(init.groot_crossdoor EXIT 0 OUTPUT golden/init_groot_crossdoor.json ARGS init ../shared/corpus/groot/crossdoor_with_subtree.xml --policies tests/cli/init/door.policy)
+  pdbt_golden(init.turtlebot3_queue EXIT 0 OUTPUT golden/init_turtlebot3_queue.json ARGS init ../shared/corpus/turtlebot3_behavior_demos/nav_tree_queue.xml)
+endif()
+add_test(NAME cli.InitScaffoldsOfCorpusTreesVerify
+         COMMAND ${CMAKE_COMMAND} -DPDBT=$<TARGET_FILE:pdbt> -DCORPUS=${PDBT_CORPUS_DIR}
+                 -DPOLICIES=${CMAKE_CURRENT_SOURCE_DIR}/init/nav2_recovery.policy
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/init_corpus
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_init_corpus.cmake)
+set_tests_properties(cli.InitScaffoldsOfCorpusTreesVerify PROPERTIES SKIP_REGULAR_EXPRESSION
+                                                                     "SKIPPED:")

@@ -1,0 +1,47 @@
+# `pdbt init` on every tree of the corpus: a tree that loads (`pdbt export dot` builds it) gets a
+# scaffold, and `pdbt verify` of that scaffold, within small limits, gives a verdict or `unknown`
+# but never an input error (2) or an internal error (4). A tree that does not load is refused by
+# `init` as by `export dot` (exit 2). Called with -DPDBT -DCORPUS -DPOLICIES -DOUT.
+if(NOT EXISTS ${CORPUS}/MANIFEST.psv)
+  message(STATUS "SKIPPED: no corpus at ${CORPUS}")
+  return()
+endif()
+file(REMOVE_RECURSE ${OUT})
+file(MAKE_DIRECTORY ${OUT})
+get_filename_component(policy_dir ${POLICIES} DIRECTORY)
+file(STRINGS ${CORPUS}/MANIFEST.psv lines)
+set(scaffolded 0)
+set(failures "")
+foreach(line IN LISTS lines)
+  string(REGEX REPLACE "\\|.*" "" name "${line}")
+  string(MAKE_C_IDENTIFIER "${name}" id)
+  set(mission ${OUT}/${id}.json)
+  execute_process(COMMAND ${PDBT} init ${CORPUS}/${name} --policies ${POLICIES} --out ${mission}
+                  OUTPUT_QUIET ERROR_VARIABLE err RESULT_VARIABLE rc)
+  execute_process(COMMAND ${PDBT} export dot ${CORPUS}/${name} OUTPUT_QUIET ERROR_QUIET
+                  RESULT_VARIABLE loads)
+  if(NOT loads EQUAL 0)
+    if(NOT rc EQUAL 2)
+      string(APPEND failures "\n  init ${name}: exit ${rc} for a tree that does not load")
+    endif()
+    continue()
+  endif()
+  if(NOT rc EQUAL 0)
+    string(APPEND failures "\n  init ${name}: exit ${rc}: ${err}")
+    continue()
+  endif()
+  math(EXPR scaffolded "${scaffolded} + 1")
+  execute_process(COMMAND ${PDBT} verify ${mission} --max-states 2000 --timeout 2
+                          --allow-outside ${CORPUS} --allow-outside ${policy_dir}
+                  OUTPUT_QUIET ERROR_VARIABLE err RESULT_VARIABLE rc TIMEOUT 60)
+  if(rc EQUAL 2 OR rc EQUAL 4 OR NOT rc MATCHES "^[0-4]$")
+    string(APPEND failures "\n  verify of the scaffold of ${name}: exit ${rc}: ${err}")
+  endif()
+endforeach()
+if(scaffolded LESS 20)
+  string(APPEND failures "\n  only ${scaffolded} corpus trees were scaffolded; expected at least 20")
+endif()
+if(failures)
+  message(FATAL_ERROR "${failures}")
+endif()
+message(STATUS "${scaffolded} corpus scaffolds verify without an input error")
