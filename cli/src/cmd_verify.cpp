@@ -1,5 +1,6 @@
-// `pdbt verify MISSION.json [--engine explicit|bmc|kind|auto] [--depth N] [--max-states N]
-//  [--max-memory MB] [--timeout S] [--format text|json] [--trace-out FILE] [--progress]`
+// `pdbt verify MISSION.json [--engine explicit|bmc|kind|auto] [--jobs N] [--depth N]
+//  [--max-states N] [--max-memory MB] [--timeout S] [--format text|json] [--trace-out FILE]
+//  [--progress]`
 // (docs/verification.md):
 // checks every property of the mission on the abstract model of its policy-gated tree
 // (mission/verification.hpp). Exit 0 all hold, 1 some violated, 2 input error, 3 some unknown.
@@ -33,11 +34,12 @@ void print(const std::vector<logic::Diagnostic>& diagnostics) {
   for (const auto& d : diagnostics) std::cerr << logic::format(d) << "\n";
 }
 
-// auto = explicit: exact and shortest traces; the Z3 engines are asked for explicitly.
+// auto: the portfolio, each property decided by the first engine that settles it.
 mission::Engine engine_of(const std::string& name) {
   if (name == "bmc") return mission::Engine::Bmc;
   if (name == "kind") return mission::Engine::KInduction;
-  return mission::Engine::Explicit;
+  if (name == "explicit") return mission::Engine::Explicit;
+  return mission::Engine::Auto;
 }
 
 bool write_trace(const VerifyArgs& args, const bt::LoadedMission& loaded,
@@ -91,6 +93,9 @@ const CommandRegistration kVerify{
       app.add_option("mission", args->mission, "mission file (mission.json)")->required();
       app.add_option("--engine", args->engine, "explicit | bmc | kind | auto (default)")
           ->check(CLI::IsMember({"explicit", "bmc", "kind", "auto"}));
+      app.add_option("--jobs", args->options.jobs,
+                     "auto: engine threads, 1 explicit, 2 adds kind, 3 adds bmc (default: cores)")
+          ->check(CLI::PositiveNumber);
       app.add_option("--depth", args->options.depth, "bound the search to N ticks (0: unbounded)")
           ->check(CLI::NonNegativeNumber);
       app.add_option("--max-states", args->options.max_states,

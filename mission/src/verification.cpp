@@ -6,6 +6,7 @@
 
 #include "pdbt/mc/explicit.hpp"
 #include "pdbt/mc/model.hpp"
+#include "pdbt/mc/portfolio.hpp"
 #include "pdbt/mc/symbolic.hpp"
 #include "pdbt/policy/checker.hpp"
 
@@ -42,6 +43,16 @@ mc::McResult run_engine(const mc::McModel& model, const VerifyOptions& options,
       symbolic.deadline = deadline;
       symbolic.progress = options.progress;
       return mc::verify_symbolic(model, symbolic);
+    }
+    case Engine::Auto: {
+      mc::PortfolioOptions portfolio;
+      portfolio.jobs = options.jobs;
+      portfolio.depth = options.depth;
+      portfolio.max_states = options.max_states;
+      portfolio.max_memory_mb = options.max_memory_mb;
+      portfolio.deadline = deadline;
+      portfolio.progress = options.progress;
+      return mc::check_portfolio(model, portfolio);
     }
     case Engine::Explicit:
       break;

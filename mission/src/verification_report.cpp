@@ -55,6 +55,31 @@ json stats_json(const mc::McStats& s) {
           {"passes", std::move(passes)}};
 }
 
+// The portfolio's engines (engine auto only: a single engine's JSON is unchanged).
+void add_engines_json(json& stats, const mc::McStats& s) {
+  if (s.engines.empty()) return;
+  json engines = json::array();
+  for (const auto& e : s.engines) {
+    engines.push_back({{"engine", e.engine},
+                       {"seconds", e.seconds},
+                       {"decided", e.decided},
+                       {"stopped", e.stopped}});
+  }
+  stats["engines"] = std::move(engines);
+}
+
+// "engines: explicit 0.012 s (7 decided), kind 0.500 s (stopped)".
+void engines_text(std::ostringstream& out, const mc::McStats& s) {
+  if (s.engines.empty()) return;
+  out << "engines:";
+  for (std::size_t i = 0; i < s.engines.size(); ++i) {
+    const auto& e = s.engines[i];
+    out << (i ? ", " : " ") << e.engine << " " << fixed(e.seconds, 3) << " s (" << e.decided
+        << " decided" << (e.stopped ? ", then stopped" : "") << ")";
+  }
+  out << "\n";
+}
+
 // One line per search pass when there are several (explicit engine).
 void passes_text(std::ostringstream& out, const mc::McStats& s) {
   if (s.passes.size() < 2) return;
@@ -76,6 +101,7 @@ void stats_text(std::ostringstream& out, const mc::McStats& s) {
       << " bytes/state (" << s.bits_per_state << " bits packed)\n";
   passes_text(out, s);
   if (!s.stop_reason.empty()) out << "search " << s.stop_reason << "\n";
+  engines_text(out, s);
 }
 
 }  // namespace
@@ -86,16 +112,21 @@ json verification_json(const bt::LoadedMission& mission, const bt::PropertySet& 
   for (std::size_t i = 0; i < result.properties.size(); ++i) {
     const auto& r = result.properties[i];
     const auto& p = properties.properties[i];
-    out["properties"].push_back(
-        {{"name", r.name},
-         {"form", bt::to_string(p.form)},
-         {"property", p.description()},
-         {"verdict", mc::to_string(r.verdict)},
-         {"bound", r.bound ? json(*r.bound) : json()},
-         {"message", r.message},
-         {"trace", r.trace ? bt::to_json(mc::to_trace(mission, r)) : json()}});
+    json property = {{"name", r.name},
+                     {"form", bt::to_string(p.form)},
+                     {"property", p.description()},
+                     {"verdict", mc::to_string(r.verdict)},
+                     {"bound", r.bound ? json(*r.bound) : json()},
+                     {"message", r.message},
+                     {"trace", r.trace ? bt::to_json(mc::to_trace(mission, r)) : json()}};
+    if (!r.engine.empty()) {
+      property["engine"] = r.engine;
+      property["seconds"] = r.seconds;
+    }
+    out["properties"].push_back(std::move(property));
   }
   out["stats"] = stats_json(result.stats);
+  add_engines_json(out["stats"], result.stats);
   return out;
 }
 
@@ -110,6 +141,7 @@ std::string verification_text(const bt::LoadedMission& mission, const bt::Proper
         << logic::printable(r.name);
     if (r.trace) out << "  [" << r.trace->steps.size() << " ticks]";
     if (!r.message.empty()) out << "  (" << logic::printable(r.message) << ")";
+    if (!r.engine.empty()) out << "  by " << r.engine << " in " << fixed(r.seconds, 3) << " s";
     out << "\n";
   }
   stats_text(out, result.stats);

@@ -2,7 +2,9 @@
 // the executor's ticks for every environment choice and oracle answer, written here
 // independently of McModel), the explicit engine, BMC to a depth covering the reference's
 // diameter, and k-induction. Shortest counterexamples have the same length everywhere; every
-// symbolic trace was replayed through the executor by the engine itself.
+// symbolic trace was replayed through the executor by the engine itself. The portfolio (engine
+// auto) gives what the explicit engine alone gives, also when its explicit leg is starved and
+// the symbolic legs decide.
 #include <gtest/gtest.h>
 
 #include <map>
@@ -10,6 +12,7 @@
 #include "pdbt/bt/dynamics.hpp"
 #include "pdbt/bt/property_monitor.hpp"
 #include "pdbt/mc/explicit.hpp"
+#include "pdbt/mc/portfolio.hpp"
 #include "pdbt/mc/symbolic.hpp"
 #include "random_models.hpp"
 
@@ -208,6 +211,118 @@ TEST(SymbolicEngines, AgreeWithBruteForceAndExplicitOnGeneratedMissions) {
   EXPECT_EQ(missions, 200);
   // Most properties are decided outright (proved or complete), not only up to a depth.
   EXPECT_GT(proved, properties / 2);
+}
+
+// The same verdict and, where there is a trace, one of the same length.
+void expect_same(const mc::McResult& reference, const mc::McResult& result,
+                 const RandomMission& m) {
+  ASSERT_EQ(result.properties.size(), reference.properties.size());
+  for (std::size_t i = 0; i < result.properties.size(); ++i) {
+    const auto& want = reference.properties[i];
+    const auto& got = result.properties[i];
+    SCOPED_TRACE("auto on '" + got.name + "' (" + got.engine + "): " + got.message + "\n" +
+                 m.model.xml + "\n" + m.model.policy);
+    ASSERT_EQ(mc::to_string(got.verdict), mc::to_string(want.verdict));
+    ASSERT_EQ(got.trace.has_value(), want.trace.has_value());
+    if (want.trace) {
+      EXPECT_EQ(got.trace->steps.size(), want.trace->steps.size());
+    }
+    EXPECT_FALSE(got.engine.empty());
+  }
+}
+
+TEST(Portfolio, GivesTheVerdictsAndTraceLengthsOfTheExplicitEngineAlone) {
+  std::mt19937 rng(5);  // the missions of the agreement test above
+  int missions = 0, properties = 0, by_symbolic = 0;
+  for (int attempt = 0; missions < 200 && attempt < 400 && !HasFailure(); ++attempt) {
+    RandomMission m;
+    std::string why;
+    ASSERT_TRUE(random_mission(rng, m, why)) << why;
+    if (!brute_force(m, 3000).complete) continue;
+    ++missions;
+    auto model = mc::McModel::create(m.spec);
+    ASSERT_TRUE(model.ok());
+    mc::McResult alone = mc::check_explicit(**model.value);
+    mc::PortfolioOptions options;
+    options.jobs = 3;
+    options.symbolic_after_cpu_seconds = 0;  // all three side by side from the start
+    expect_same(alone, mc::check_portfolio(**model.value, options), m);
+    // Starve the explicit leg (on every fourth mission, k-induction alone beside it, to keep
+    // the test short): what k-induction decides must still be the explicit engine's verdict,
+    // with a trace as short.
+    if (missions % 4 != 0) continue;
+    options.jobs = 2;
+    options.max_states = 1;
+    mc::McResult starved = mc::check_portfolio(**model.value, options);
+    ASSERT_EQ(starved.properties.size(), alone.properties.size());
+    for (std::size_t i = 0; i < alone.properties.size(); ++i) {
+      const auto& got = starved.properties[i];
+      const auto& want = alone.properties[i];
+      ++properties;
+      if (got.verdict == Verdict::Unknown) continue;
+      by_symbolic += got.engine == "kind";
+      SCOPED_TRACE("starved auto on '" + got.name + "' (" + got.engine + "): " + got.message);
+      ASSERT_EQ(mc::to_string(got.verdict), mc::to_string(want.verdict));
+      ASSERT_EQ(got.trace.has_value(), want.trace.has_value());
+      if (want.trace) {
+        EXPECT_EQ(got.trace->steps.size(), want.trace->steps.size());
+      }
+    }
+  }
+  EXPECT_EQ(missions, 200);
+  // The symbolic legs decide most properties on their own.
+  EXPECT_GT(by_symbolic, properties / 2);
+}
+
+// One generated mission and its model, for the portfolio's single-mission tests.
+class PortfolioOnOneMission : public ::testing::Test {
+ protected:
+  void build(unsigned seed) {
+    std::mt19937 rng(seed);
+    std::string why;
+    ASSERT_TRUE(random_mission(rng, mission_, why)) << why;
+    auto created = mc::McModel::create(mission_.spec);
+    ASSERT_TRUE(created.ok());
+    model_ = *created.value;
+  }
+  RandomMission mission_;  // not movable: its spec points into it
+  std::shared_ptr<mc::McModel> model_;
+};
+
+TEST_F(PortfolioOnOneMission, SymbolicLegsWaitForTheExplicitEngineToTakeItsTime) {
+  ASSERT_NO_FATAL_FAILURE(build(5));
+  mc::PortfolioOptions options;
+  options.jobs = 3;
+  options.symbolic_after_cpu_seconds = 60;  // the explicit engine settles all long before
+  mc::McResult result = mc::check_portfolio(*model_, options);
+  ASSERT_EQ(result.stats.engines.size(), 1u);
+  expect_same(mc::check_explicit(*model_), result, mission_);
+}
+
+TEST_F(PortfolioOnOneMission, OneJobIsTheExplicitEngineAlone) {
+  ASSERT_NO_FATAL_FAILURE(build(11));
+  mc::PortfolioOptions options;
+  options.jobs = 1;
+  options.symbolic_after_cpu_seconds = 0;
+  mc::McResult result = mc::check_portfolio(*model_, options);
+  ASSERT_EQ(result.stats.engines.size(), 1u);
+  EXPECT_EQ(result.stats.engines[0].engine, "explicit");
+  expect_same(mc::check_explicit(*model_), result, mission_);
+}
+
+TEST_F(PortfolioOnOneMission, AnInterruptStopsEveryEngine) {
+  ASSERT_NO_FATAL_FAILURE(build(5));
+  std::atomic<bool> interrupt{true};
+  mc::PortfolioOptions options;
+  options.jobs = 3;
+  options.symbolic_after_cpu_seconds = 0;
+  options.deadline.interrupt = &interrupt;
+  mc::McResult result = mc::check_portfolio(*model_, options);
+  ASSERT_FALSE(result.stats.engines.empty());
+  for (const auto& r : result.properties) {
+    EXPECT_EQ(r.verdict, Verdict::Unknown) << r.name;
+    EXPECT_NE(r.message.find("interrupted"), std::string::npos) << r.message;
+  }
 }
 
 }  // namespace

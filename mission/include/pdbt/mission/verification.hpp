@@ -15,13 +15,15 @@
 
 namespace pdbt::mission {
 
-enum class Engine { Explicit, Bmc, KInduction };
+/// Auto: the portfolio of all three (mc/portfolio.hpp), each property decided by the first.
+enum class Engine { Explicit, Bmc, KInduction, Auto };
 
 struct VerifyOptions {
   Engine engine = Engine::Explicit;
   int depth = 0;                          // bound in ticks; 0: unbounded
   std::uint64_t max_states = 50'000'000;  // explicit engine: beyond it, unknown
   std::uint64_t max_memory_mb = 4096;     // explicit engine: beyond it, unknown
+  int jobs = 0;  // Auto: engine threads (1 explicit, 2 adds k-induction, 3 BMC); 0: cores
   /// Wall time of the whole verification in seconds, every engine; 0: none. A property not
   /// decided in time is unknown ("timed out after S s at depth D").
   double timeout_seconds = 0;

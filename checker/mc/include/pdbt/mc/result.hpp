@@ -96,6 +96,10 @@ struct PropertyResult {
   std::optional<Counterexample> trace;
   std::string message;  // why unknown; notes ("reached at tick 7")
   int k = 0;            // k-induction: the k that proved it
+  /// The portfolio (portfolio.hpp): the engine that decided it ("explicit", "kind", "bmc"),
+  /// and how long that engine had run when it returned. Empty and 0 for a single engine.
+  std::string engine;
+  double seconds = 0;
 };
 
 /// One search pass of the explicit engine (a subset of the properties, mc_explicit.hpp).
@@ -111,6 +115,15 @@ struct McPassStats {
   double bytes_per_state = 0;
   int bits_per_state = 0;
   std::string stop_reason;
+};
+
+/// One engine the portfolio ran: how long, how many properties it decided, and whether the
+/// portfolio stopped it because the others had decided everything.
+struct McEngineRun {
+  std::string engine;
+  double seconds = 0;
+  int decided = 0;
+  bool stopped = false;
 };
 
 struct McStats {
@@ -129,6 +142,8 @@ struct McStats {
   /// Explicit engine: per pass (states, transitions and time above are their sums, store
   /// bytes the largest pass's, bytes per state the average over passes).
   std::vector<McPassStats> passes;
+  /// The portfolio: every engine it ran (empty for a single engine).
+  std::vector<McEngineRun> engines;
 };
 
 struct McResult {
