@@ -1,6 +1,6 @@
-// `pdbt verify MISSION.json [--engine explicit|bmc|kind|auto] [--depth N] [--max-states N]
-//  [--max-memory MB] [--timeout S] [--format text|json] [--trace-out FILE] [--progress]
-//  [--tick-mode once|exactly_once] [--probabilistic [--samples N] [--seed S]]`
+// `pdbt verify MISSION.json [--engine explicit|bmc|kind|auto] [--jobs N] [--depth N]
+//  [--max-states N] [--max-memory MB] [--timeout S] [--format text|json] [--trace-out FILE]
+//  [--progress] [--tick-mode once|exactly_once] [--probabilistic [--samples N] [--seed S]]`
 // (docs/verification.md):
 // checks every property of the mission on the abstract model of its policy-gated tree
 // (mission/verification.hpp), or with --probabilistic its probabilistic properties on the
@@ -41,11 +41,12 @@ void print(const std::vector<logic::Diagnostic>& diagnostics) {
   for (const auto& d : diagnostics) std::cerr << logic::format(d) << "\n";
 }
 
-// auto = explicit: exact and shortest traces; the Z3 engines are asked for explicitly.
+// auto: the portfolio, each property decided by the first engine that settles it.
 mission::Engine engine_of(const std::string& name) {
   if (name == "bmc") return mission::Engine::Bmc;
   if (name == "kind") return mission::Engine::KInduction;
-  return mission::Engine::Explicit;
+  if (name == "explicit") return mission::Engine::Explicit;
+  return mission::Engine::Auto;
 }
 
 bool write_trace(const VerifyArgs& args, const bt::LoadedMission& loaded,
@@ -106,6 +107,9 @@ const CommandRegistration kVerify{
       app.add_option("mission", args->mission, "mission file (mission.json)")->required();
       app.add_option("--engine", args->engine, "explicit | bmc | kind | auto (default)")
           ->check(CLI::IsMember({"explicit", "bmc", "kind", "auto"}));
+      app.add_option("--jobs", args->options.jobs,
+                     "auto: engine threads, 1 explicit, 2 adds kind, 3 adds bmc (default: cores)")
+          ->check(CLI::PositiveNumber);
       app.add_option("--depth", args->options.depth, "bound the search to N ticks (0: unbounded)")
           ->check(CLI::NonNegativeNumber);
       app.add_option("--max-states", args->options.max_states,
