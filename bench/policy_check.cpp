@@ -1,5 +1,5 @@
 // Benchmark of `pdbt check`'s engine on generated sets (policy_generator.hpp):
-//   bench_policy_check POLICIES ATOMS [--write FILE]
+//   bench_policy_check POLICIES ATOMS [--numeric FRACTION] [--write FILE]
 // prints one Markdown table row: size, time of the whole check (conflicts + witnesses +
 // findings), peak RSS of the process, Z3 queries, and what was found. One size per process so
 // that peak RSS means that size (bench/policy_bench.sh runs the table).
@@ -16,16 +16,19 @@
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: %s POLICIES ATOMS [--write FILE]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s POLICIES ATOMS [--numeric FRACTION] [--write FILE]\n", argv[0]);
     return 2;
   }
   pdbt::bench::PolicyBenchShape shape;
   shape.policies = std::atoi(argv[1]);
   shape.atoms = std::atoi(argv[2]);
-  pdbt::logic::PolicySet set = pdbt::bench::generate_policy_set(shape);
-  if (argc >= 5 && std::string(argv[3]) == "--write") {
-    std::ofstream(argv[4]) << pdbt::logic::write_policy_text(set, {});
+  const char* write = nullptr;
+  for (int i = 3; i + 1 < argc; i += 2) {
+    if (std::string(argv[i]) == "--numeric") shape.numeric = std::atof(argv[i + 1]);
+    if (std::string(argv[i]) == "--write") write = argv[i + 1];
   }
+  pdbt::logic::PolicySet set = pdbt::bench::generate_policy_set(shape);
+  if (write) std::ofstream(write) << pdbt::logic::write_policy_text(set, {});
   pdbt::policy::CheckOptions options;
   options.findings = std::getenv("PDBT_BENCH_NO_FINDINGS") == nullptr;
   pdbt::policy::CheckResult r = pdbt::policy::check(set, options);

@@ -11,6 +11,11 @@
 // so about 1% of the policies take part in a clash. 0.1% are vacuous (their zone literal
 // contradicts the chain). The rest of the atoms form a small ontology forest (10%) and free
 // sensor atoms, with a few mutual-exclusion constraints between sensors.
+//
+// With `numeric` > 0, that fraction of the random literals are comparisons of one of 100
+// numbers (ints in [0, 100] and reals in [0, 50]) with a threshold, `meter7 < 30`, instead of a
+// sensor atom; the zone literals stay Boolean, so the clash structure is the same.
+#include <map>
 #include <optional>
 #include <random>
 #include <string>
@@ -25,6 +30,7 @@ struct PolicyBenchShape {
   int actions = 50;
   int levels = 4;
   unsigned seed = 1;
+  double numeric = 0;  // fraction of the random literals that are numeric comparisons
 };
 
 inline logic::PolicySet generate_policy_set(const PolicyBenchShape& shape) {
@@ -102,8 +108,34 @@ inline logic::PolicySet generate_policy_set(const PolicyBenchShape& shape) {
     Expr in = Expr::atom(k);
     return k + 1 < zones ? Expr::conjunction({in, Expr::negation(Expr::atom(k + 1))}) : in;
   };
+  const int numbers = shape.numeric > 0 ? 100 : 0;
+  for (int i = 0; i < numbers; ++i) {
+    bool integer = i % 2 == 0;
+    set.numbers.push_back({"meter" + std::to_string(i),
+                           integer ? logic::NumberKind::Int : logic::NumberKind::Real,
+                           logic::Rational(0), logic::Rational(integer ? 100 : 50), "", at()});
+  }
+  // Comparison atoms are named as the parser names them, so the written set parses back.
+  std::map<std::string, int> comparison_atoms;
+  auto comparison = [&] {
+    int i = uniform(0, numbers - 1);
+    static const char* kOps[] = {"<", "<=", ">", ">="};
+    int op = uniform(0, 3);
+    int threshold = 5 * uniform(1, i % 2 == 0 ? 19 : 9);
+    std::string name = set.numbers[static_cast<std::size_t>(i)].name + " " + kOps[op] + " " +
+                       std::to_string(threshold);
+    auto [it, fresh] = comparison_atoms.try_emplace(name, static_cast<int>(set.atoms.size()));
+    if (fresh) {
+      set.atoms.push_back({name, logic::AtomKind::Comparison, at()});
+      set.comparisons.push_back(
+          {it->second,
+           {{{i, logic::Rational(1)}}, static_cast<logic::CmpOp>(op), logic::Rational(threshold)}});
+    }
+    return Expr::atom(it->second);
+  };
   auto random_literal = [&] {
-    Expr a = Expr::atom(zones + uniform(0, others - 1));
+    Expr a = numbers > 0 && coin(shape.numeric) ? comparison()
+                                                : Expr::atom(zones + uniform(0, others - 1));
     return coin(0.4) ? Expr::negation(a) : a;
   };
   auto add_policy = [&](Expr condition, std::vector<logic::DeonticLiteral> head) {

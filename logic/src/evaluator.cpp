@@ -33,6 +33,25 @@ bool Evaluator::is_situation(const Valuation& values) const {
   return true;
 }
 
+Valuation Evaluator::with_numbers(Valuation values, const NumberValues& numbers) const {
+  for (const NumericAtom& c : set_->comparisons) {
+    values.at(static_cast<std::size_t>(c.atom)) = c.comparison.holds(numbers);
+  }
+  return values;
+}
+
+bool Evaluator::in_range(const NumberValues& numbers) const {
+  if (numbers.size() != set_->numbers.size()) return false;
+  for (std::size_t i = 0; i < numbers.size(); ++i) {
+    if (!set_->numbers[i].admits(numbers[i])) return false;
+  }
+  return true;
+}
+
+bool Evaluator::is_situation(const Valuation& values, const NumberValues& numbers) const {
+  return in_range(numbers) && is_situation(with_numbers(values, numbers));
+}
+
 namespace {
 struct FiredLiteral {
   int policy;

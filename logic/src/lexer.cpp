@@ -10,14 +10,17 @@ struct Symbol {
   Tok kind;
 };
 
-// Longest spellings first so that "<->" wins over "<" and "->" over "-".
+// Longest spellings first so that "<->" wins over "<=" and "<", "->" over "-", "!=" over "!".
 constexpr Symbol kSymbols[] = {
     {"<->", Tok::Iff},        {"\u2194", Tok::Iff},     {"->", Tok::Implies}, {"=>", Tok::Implies},
+    {"<=", Tok::LessEq},      {">=", Tok::GreaterEq},   {"==", Tok::EqEq},    {"!=", Tok::NotEq},
     {"\u2192", Tok::Implies}, {"\u2283", Tok::Implies}, {"&&", Tok::And},     {"||", Tok::Or},
     {"\u00ac", Tok::Not},     {"\u2227", Tok::And},     {"\u2228", Tok::Or},  {"!", Tok::Not},
     {"&", Tok::And},          {"|", Tok::Or},           {"{", Tok::LBrace},   {"}", Tok::RBrace},
     {"(", Tok::LParen},       {")", Tok::RParen},       {",", Tok::Comma},    {";", Tok::Semicolon},
     {":", Tok::Colon},        {".", Tok::Dot},          {"<", Tok::Less},     {">", Tok::Greater},
+    {"+", Tok::Plus},         {"-", Tok::Minus},        {"*", Tok::Star},     {"%", Tok::Percent},
+    {"[", Tok::LBracket},     {"]", Tok::RBracket},
 };
 
 bool is_name_start(char c) {
@@ -26,6 +29,9 @@ bool is_name_start(char c) {
 // "\n", "\r\n" and a lone "\r" (old Mac files) all end a line.
 bool is_line_end(char c) {
   return c == '\n' || c == '\r';
+}
+bool is_digit(char c) {
+  return c >= '0' && c <= '9';
 }
 bool is_name_char(char c) {
   return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
@@ -89,6 +95,8 @@ class Scanner {
       advance(end - pos_);
       return {keyword_kind(word), word, at, offset};
     }
+    if (is_digit(text_[pos_])) return number(at, offset);
+    if (text_[pos_] == '"') return string(at, offset);
     for (const auto& symbol : kSymbols) {
       if (text_.substr(pos_, symbol.spelling.size()) == symbol.spelling) {
         advance(symbol.spelling.size());
@@ -99,6 +107,32 @@ class Scanner {
     std::string bad(text_.substr(pos_, len));
     advance(len);
     return {Tok::Invalid, bad, at, offset};
+  }
+
+  // digits, optionally '.' and more digits; "1." is the number 1 followed by a '.'.
+  Token number(const SourceLocation& at, std::size_t offset) {
+    std::size_t end = pos_;
+    while (end < text_.size() && is_digit(text_[end])) ++end;
+    if (end + 1 < text_.size() && text_[end] == '.' && is_digit(text_[end + 1])) {
+      ++end;
+      while (end < text_.size() && is_digit(text_[end])) ++end;
+    }
+    std::string digits(text_.substr(pos_, end - pos_));
+    advance(end - pos_);
+    return {Tok::Number, digits, at, offset};
+  }
+
+  // A string without its quotes; an unclosed one (up to the line end) is Invalid.
+  Token string(const SourceLocation& at, std::size_t offset) {
+    std::size_t end = pos_ + 1;
+    while (end < text_.size() && text_[end] != '"' && !is_line_end(text_[end])) ++end;
+    if (end >= text_.size() || text_[end] != '"') {
+      advance(1);
+      return {Tok::Invalid, "\"", at, offset};
+    }
+    std::string inner(text_.substr(pos_ + 1, end - pos_ - 1));
+    advance(end + 1 - pos_);
+    return {Tok::String, inner, at, offset};
   }
 
   static Tok keyword_kind(const std::string& word) {
@@ -161,6 +195,30 @@ const char* describe(Tok kind) {
       return "'<'";
     case Tok::Greater:
       return "'>'";
+    case Tok::LessEq:
+      return "'<='";
+    case Tok::GreaterEq:
+      return "'>='";
+    case Tok::EqEq:
+      return "'=='";
+    case Tok::NotEq:
+      return "'!='";
+    case Tok::Plus:
+      return "'+'";
+    case Tok::Minus:
+      return "'-'";
+    case Tok::Star:
+      return "'*'";
+    case Tok::Percent:
+      return "'%'";
+    case Tok::LBracket:
+      return "'['";
+    case Tok::RBracket:
+      return "']'";
+    case Tok::Number:
+      return "a number";
+    case Tok::String:
+      return "a string";
     case Tok::End:
       return "end of input";
     case Tok::Invalid:

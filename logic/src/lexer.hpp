@@ -1,6 +1,7 @@
 #pragma once
 // Tokens of the policy language. Accepts ASCII operators and their Unicode synonyms
-// (¬ ∧ ∨ → ⊃ ↔); comments run from // or # to the end of the line.
+// (¬ ∧ ∨ → ⊃ ↔) and the arithmetic of numeric comparisons; comments run from // or # to the end of
+// the line.
 #include <string>
 #include <string_view>
 #include <vector>
@@ -26,6 +27,18 @@ enum class Tok {
   Dot,        // .
   Less,       // <
   Greater,    // >
+  LessEq,     // <=
+  GreaterEq,  // >=
+  EqEq,       // ==
+  NotEq,      // !=
+  Plus,       // +
+  Minus,      // -
+  Star,       // *
+  Percent,    // % (a unit)
+  LBracket,   // [
+  RBracket,   // ]
+  Number,     // 20, 1.5 (no sign: '-' is an operator)
+  String,     // "m/s": a unit name; no escapes, ends on the same line
   End,        // end of input
   Invalid,    // a character the language does not use
 };

@@ -43,6 +43,15 @@ std::optional<int> PolicySet::find_policy(std::string_view name) const {
 std::optional<int> PolicySet::find_level(std::string_view name) const {
   return find_by_name(levels, name);
 }
+std::optional<int> PolicySet::find_number(std::string_view name) const {
+  return find_by_name(numbers, name);
+}
+const NumericAtom* PolicySet::comparison_of(int atom) const {
+  // Comparison atoms are made in atom order, so `comparisons` is sorted by atom.
+  auto it = std::lower_bound(comparisons.begin(), comparisons.end(), atom,
+                             [](const NumericAtom& c, int a) { return c.atom < a; });
+  return it != comparisons.end() && it->atom == atom ? &*it : nullptr;
+}
 std::vector<std::string> PolicySet::atom_names() const {
   return names_of(atoms);
 }

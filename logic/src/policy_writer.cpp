@@ -45,6 +45,19 @@ void write_comment(std::ostringstream& out, const std::string& text) {
   }
 }
 
+// A bound as the lexer reads it back: "-10", "0.5".
+void write_numbers(std::ostringstream& out, const PolicySet& set) {
+  if (set.numbers.empty()) return;
+  out << "numbers {\n";
+  for (const NumberVar& n : set.numbers) {
+    out << "  " << n.name << ": " << to_string(n.kind);
+    if (n.min && n.max) out << " [" << n.min->to_decimal() << ", " << n.max->to_decimal() << "]";
+    if (!n.unit.empty()) out << " unit \"" << n.unit << "\"";
+    out << ";\n";
+  }
+  out << "}\n";
+}
+
 std::string head_text(const PolicySet& set, const Policy& p) {
   std::string text;
   for (const DeonticLiteral& l : p.head) text += (text.empty() ? "" : " & ") + to_string(set, l);
@@ -55,8 +68,9 @@ std::string head_text(const PolicySet& set, const Policy& p) {
 
 std::string sanitize_name(const std::string& name) {
   static const std::set<std::string> kReserved = {
-      "O",  "F",        "P",     "true",    "false",  "exists",     "not",       "and",   "or",
-      "at", "ontology", "atoms", "actions", "levels", "constraint", "exclusive", "policy"};
+      "O",       "F",      "P",          "true",      "false",    "exists",
+      "not",     "and",    "or",         "at",        "ontology", "atoms",
+      "actions", "levels", "constraint", "exclusive", "policy",   "numbers"};
   std::string out;
   for (char c : name) {
     bool ok = std::isalnum(static_cast<unsigned char>(c)) || c == '_';
@@ -77,6 +91,7 @@ std::string write_policy_text(const PolicySet& set, const WriteOptions& options)
   }
   write_list(out, "atoms", free_atoms, ", ");
   write_list(out, "actions", set.action_names(), ", ");
+  write_numbers(out, set);
   bool explicit_levels = set.levels.size() > 1 || set.levels.front().name != "default";
   if (explicit_levels) {
     std::vector<std::string> levels;

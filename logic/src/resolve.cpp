@@ -6,6 +6,7 @@
 #include <set>
 #include <unordered_map>
 
+#include "linear.hpp"
 #include "pdbt/logic/diagnostic_codes.hpp"
 #include "pdbt/logic/suggest.hpp"
 
@@ -15,8 +16,9 @@ namespace {
 
 bool is_reserved(const std::string& name) {
   static const std::set<std::string> kReserved = {
-      "O",  "F",        "P",     "true",    "false",  "exists",     "not",       "and",   "or",
-      "at", "ontology", "atoms", "actions", "levels", "constraint", "exclusive", "policy"};
+      "O",       "F",      "P",          "true",      "false",    "exists",
+      "not",     "and",    "or",         "at",        "ontology", "atoms",
+      "actions", "levels", "constraint", "exclusive", "policy",   "numbers"};
   return kReserved.count(name) > 0;
 }
 
@@ -41,11 +43,16 @@ class NameIndex {
   std::unordered_map<std::string, int> map_;
 };
 
-// What a stand-alone expression needs to resolve names.
+class Resolver;
+
+// What an expression needs to resolve names. `owner` is the resolver of a whole file, which
+// adds new comparison atoms; a stand-alone expression has none.
 struct Symbols {
   const PolicySet& set;
   const NameIndex& atoms;
   const NameIndex& actions;
+  const NameIndex& numbers;
+  Resolver* owner = nullptr;
 };
 
 std::string where(const SourceLocation& loc) {
@@ -63,6 +70,7 @@ class Resolver {
     declare_ontology(raw.classes);
     for (const auto& atom : raw.atoms) declare_atom(atom, AtomKind::Free);
     for (const auto& action : raw.actions) declare_action(action);
+    for (const auto& number : raw.numbers) declare_number(number);
     declare_levels(raw.level_blocks);
     for (const auto& c : raw.constraints) add_constraint(c);
     for (const auto& group : raw.exclusives) add_exclusive(group);
@@ -73,9 +81,20 @@ class Resolver {
   // Used for stand-alone expressions against an existing symbol table.
   static std::optional<Expr> expression(const RawExpr& raw, const PolicySet& symbols,
                                         std::vector<Diagnostic>& diagnostics) {
-    return expression(
-        raw, Symbols{symbols, NameIndex::of(symbols.atoms), NameIndex::of(symbols.actions)},
-        diagnostics);
+    return expression(raw,
+                      Symbols{symbols, NameIndex::of(symbols.atoms), NameIndex::of(symbols.actions),
+                              NameIndex::of(symbols.numbers), nullptr},
+                      diagnostics);
+  }
+
+  // The atom of a comparison the file states, made on its first use.
+  int comparison_atom(const std::string& name, const SourceLocation& at,
+                      LinearComparison comparison) {
+    if (auto existing = atom_index_.find(name)) return *existing;
+    int atom = static_cast<int>(set_.atoms.size());
+    add_atom({name, AtomKind::Comparison, at});
+    set_.comparisons.push_back({atom, std::move(comparison)});
+    return atom;
   }
 
  private:
@@ -206,6 +225,61 @@ class Resolver {
     set_.atoms.push_back(std::move(atom));
   }
 
+  void declare_number(const RawNumberDecl& decl) {
+    if (!check_not_reserved(decl.name, "a number")) return;
+    const std::string& name = decl.name.text;
+    std::optional<SourceLocation> earlier;
+    if (auto n = number_index_.find(name))
+      earlier = set_.numbers[static_cast<std::size_t>(*n)].location;
+    if (auto a = atom_index_.find(name))
+      earlier = set_.atoms[static_cast<std::size_t>(*a)].location;
+    if (earlier) {
+      error(codes::kPolicyDuplicate, decl.name.location,
+            "'" + name + "' is already declared (" + where(*earlier) + ")");
+      return;
+    }
+    NumberVar var{name,
+                  NumberKind::Real,
+                  std::nullopt,
+                  std::nullopt,
+                  decl.unit ? decl.unit->text : "",
+                  decl.name.location};
+    if (decl.kind.text == "int") {
+      var.kind = NumberKind::Int;
+    } else if (decl.kind.text != "real") {
+      error(codes::kPolicyBadRange, decl.kind.location,
+            "unknown number type '" + decl.kind.text + "': write 'int' or 'real'",
+            closest_name(decl.kind.text, {"int", "real"}));
+      return;
+    }
+    if (decl.min && !range(decl, var)) return;
+    number_index_.add(name, static_cast<int>(set_.numbers.size()));
+    set_.numbers.push_back(std::move(var));
+  }
+
+  // The declared range: both bounds representable, integral for an int, min <= max.
+  bool range(const RawNumberDecl& decl, NumberVar& var) {
+    auto min = bound_value(*decl.min), max = bound_value(*decl.max);
+    if (!min || !max) {
+      error(codes::kPolicyNumberRange, decl.range_location, "a bound of the range is too large");
+      return false;
+    }
+    if (var.kind == NumberKind::Int && (!min->is_integer() || !max->is_integer())) {
+      error(codes::kPolicyBadRange, decl.range_location,
+            "the range of int '" + var.name + "' must have integer bounds");
+      return false;
+    }
+    if (*max < *min) {
+      error(codes::kPolicyBadRange, decl.range_location,
+            "empty range [" + min->to_decimal() + ", " + max->to_decimal() + "] for '" + var.name +
+                "' (write the smaller bound first)");
+      return false;
+    }
+    var.min = *min;
+    var.max = *max;
+    return true;
+  }
+
   void declare_action(const RawName& name) {
     if (!check_not_reserved(name, "an action")) return;
     if (auto existing = action_index_.find(name.text)) {
@@ -313,7 +387,7 @@ class Resolver {
     set_.policies.push_back(std::move(policy));
   }
 
-  Symbols current_symbols() const { return {set_, atom_index_, action_index_}; }
+  Symbols current_symbols() { return {set_, atom_index_, action_index_, number_index_, this}; }
 
   static Expr resolve(const RawExpr& raw, const Symbols& symbols,
                       std::vector<Diagnostic>& diagnostics) {
@@ -342,10 +416,43 @@ class Resolver {
     }
   }
 
+  static Expr resolve_comparison(const RawExpr& raw, const Symbols& symbols,
+                                 std::vector<Diagnostic>& diagnostics) {
+    std::string name = comparison_name(*raw.comparison);
+    if (auto atom = symbols.atoms.find(name)) return Expr::atom(*atom);
+    NumberScope scope{symbols.set.numbers,
+                      [&](const std::string& n) { return symbols.numbers.find(n); },
+                      [&](const std::string& n) { return symbols.atoms.find(n).has_value(); },
+                      [&](const std::string& n) {
+                        std::vector<std::string> names;
+                        for (const auto& v : symbols.set.numbers) names.push_back(v.name);
+                        return closest_name(n, names);
+                      }};
+    auto linear = linearise(*raw.comparison, scope, diagnostics);
+    if (!linear) return Expr::constant(false);
+    if (const bool* constant = std::get_if<bool>(&*linear)) return Expr::constant(*constant);
+    if (!symbols.owner) {
+      diagnostics.push_back({Severity::Error,
+                             raw.location,
+                             "the comparison '" + name +
+                                 "' does not occur in the policy file (an expression outside it "
+                                 "may only use the file's comparisons, written the same way)",
+                             {},
+                             codes::kPolicyUnknownName});
+      return Expr::constant(false);
+    }
+    return Expr::atom(
+        symbols.owner->comparison_atom(name, raw.location, std::get<LinearComparison>(*linear)));
+  }
+
   static Expr resolve_atom(const RawExpr& raw, const Symbols& symbols,
                            std::vector<Diagnostic>& diagnostics) {
+    if (raw.comparison) return resolve_comparison(raw, symbols, diagnostics);
     if (auto atom = symbols.atoms.find(raw.name)) return Expr::atom(*atom);
     std::string message = "unknown name '" + raw.name + "'";
+    if (symbols.numbers.find(raw.name)) {
+      message = "'" + raw.name + "' is a number; a condition compares it ('" + raw.name + " < 20')";
+    }
     if (symbols.actions.find(raw.name)) {
       message = "'" + raw.name +
                 "' is an action; conditions speak of atoms (use it in a head: 'O " + raw.name +
@@ -359,7 +466,7 @@ class Resolver {
 
   PolicySet set_;
   std::map<std::string, int> class_index_;
-  NameIndex atom_index_, action_index_, policy_index_, level_index_;
+  NameIndex atom_index_, action_index_, policy_index_, level_index_, number_index_;
   std::vector<Diagnostic>& diagnostics_;
 };
 

@@ -1,4 +1,6 @@
 // Recursive-descent parser for the policy language (grammar in docs/policy-language.md).
+#include <cctype>
+#include <memory>
 #include <stdexcept>
 
 #include "pdbt/logic/diagnostic_codes.hpp"
@@ -19,7 +21,9 @@ bool is_deontic_operator(const Token& t) {
 class Parser {
  public:
   Parser(std::string_view text, std::vector<Token> tokens, std::vector<Diagnostic>& diagnostics)
-      : text_(text), tokens_(std::move(tokens)), diagnostics_(diagnostics) {}
+      : text_(text), tokens_(std::move(tokens)), diagnostics_(diagnostics) {
+    match_parentheses();
+  }
 
   RawFile file() {
     RawFile out;
@@ -97,7 +101,7 @@ class Parser {
   }
 
   static bool is_item_keyword(const std::string& w) {
-    return w == "ontology" || w == "atoms" || w == "actions" || w == "levels" ||
+    return w == "ontology" || w == "atoms" || w == "actions" || w == "numbers" || w == "levels" ||
            w == "constraint" || w == "exclusive" || w == "policy";
   }
 
@@ -105,14 +109,15 @@ class Parser {
     const Token& t = peek();
     if (t.kind != Tok::Name || !is_item_keyword(t.text)) {
       fail(t,
-           "expected 'ontology', 'atoms', 'actions', 'levels', 'constraint', 'exclusive' or "
-           "'policy', found '" +
+           "expected 'ontology', 'atoms', 'actions', 'numbers', 'levels', 'constraint', "
+           "'exclusive' or 'policy', found '" +
                t.text + "'");
     }
     std::string keyword = take().text;
     if (keyword == "ontology") return ontology(out);
     if (keyword == "atoms") return name_block(out.atoms, "in 'atoms'");
     if (keyword == "actions") return name_block(out.actions, "in 'actions'");
+    if (keyword == "numbers") return numbers(out);
     if (keyword == "levels") return levels(out);
     if (keyword == "constraint") return constraint(out);
     if (keyword == "exclusive") return exclusive(out);
@@ -141,6 +146,41 @@ class Parser {
     do into.push_back(name(context));
     while (accept(Tok::Comma));
     expect(Tok::RBrace, context);
+  }
+
+  // numbers { name ':' type ['[' bound ',' bound ']'] ['unit' STRING] ';' ... }
+  void numbers(RawFile& out) {
+    expect(Tok::LBrace, "after 'numbers'");
+    while (!accept(Tok::RBrace)) {
+      RawNumberDecl d;
+      d.name = name("for a number in 'numbers'");
+      expect(Tok::Colon, "after the number's name (write 'battery: int [0, 100];')");
+      d.kind = name("for the number's type ('int' or 'real')");
+      if (peek().kind == Tok::LBracket) {
+        d.range_location = take().location;
+        d.min = bound();
+        expect(Tok::Comma, "between the bounds of the range");
+        d.max = bound();
+        expect(Tok::RBracket, "after the range");
+      }
+      if (peek().kind == Tok::Name && peek().text == "unit") {
+        take();
+        const Token& u = expect(Tok::String, "after 'unit' (units are quoted: unit \"m\")");
+        d.unit = RawName{u.text, u.location};
+      }
+      expect(Tok::Semicolon, "after a number declaration");
+      out.numbers.push_back(std::move(d));
+    }
+  }
+
+  // A range bound: a number with an optional '-'.
+  RawTerm bound() {
+    SourceLocation at = peek().location;
+    bool negative = accept(Tok::Minus);
+    const Token& digits = expect(Tok::Number, "for a bound of the range");
+    RawTerm number{RawTerm::Kind::Number, digits.text, std::nullopt, digits.location, {}, {}};
+    if (!negative) return number;
+    return RawTerm{RawTerm::Kind::Negate, {}, std::nullopt, at, {std::move(number)}, {}};
   }
 
   void levels(RawFile& out) {
@@ -283,6 +323,7 @@ class Parser {
 
   RawExpr primary() {
     const Token& t = peek();
+    if (starts_comparison()) return comparison();
     if (accept(Tok::LParen)) {
       if (++depth_ > kMaxPolicyNesting) {
         fail(t, "nesting too deep (limit " + std::to_string(kMaxPolicyNesting) + ")", {},
@@ -311,6 +352,143 @@ class Parser {
     return RawExpr{Op::Atom, full, first.location, {}};
   }
 
+  static bool is_comparison(Tok k) {
+    return k == Tok::Less || k == Tok::LessEq || k == Tok::Greater || k == Tok::GreaterEq ||
+           k == Tok::EqEq || k == Tok::NotEq;
+  }
+  static bool is_arithmetic(Tok k) {
+    return k == Tok::Plus || k == Tok::Minus || k == Tok::Star || is_comparison(k);
+  }
+
+  // closing_[i] is the index of the ')' matching a '(' at token i (or 0 when unmatched), so that
+  // telling "(a + b) < 5" from "(a & b)" takes one look instead of a scan.
+  void match_parentheses() {
+    closing_.assign(tokens_.size(), 0);
+    std::vector<std::size_t> open;
+    for (std::size_t i = 0; i < tokens_.size(); ++i) {
+      if (tokens_[i].kind == Tok::LParen) open.push_back(i);
+      if (tokens_[i].kind == Tok::RParen && !open.empty()) {
+        closing_[open.back()] = i;
+        open.pop_back();
+      }
+    }
+  }
+
+  // A numeric comparison starts with a number, a '-', a name followed by arithmetic or a
+  // comparison, or a parenthesised group followed by one.
+  bool starts_comparison() const {
+    const Token& t = peek();
+    if (t.kind == Tok::Number || t.kind == Tok::Minus) return true;
+    if (t.kind == Tok::Name) return is_arithmetic(peek(1).kind);
+    if (t.kind != Tok::LParen || closing_[pos_] == 0) return false;
+    std::size_t after = closing_[pos_] + 1;
+    return after < tokens_.size() && is_arithmetic(tokens_[after].kind);
+  }
+
+  RawExpr comparison() {
+    auto c = std::make_shared<RawComparison>();
+    SourceLocation start = peek().location;
+    c->lhs = sum();
+    const Token& op = peek();
+    if (!is_comparison(op.kind)) {
+      std::string found = op.kind == Tok::End ? "end of input" : "'" + op.text + "'";
+      fail(op, "expected a comparison ('<', '<=', '>', '>=', '==' or '!=') after the term, found " +
+                   found);
+    }
+    c->location = take().location;
+    c->op = comparison_op(op.kind);
+    c->rhs = sum();
+    if (is_comparison(peek().kind)) {
+      fail(peek(), "comparisons do not chain; write 'a < x & x < b'");
+    }
+    RawExpr out{Op::Atom, {}, start, {}};
+    out.comparison = std::move(c);
+    return out;
+  }
+
+  static CmpOp comparison_op(Tok k) {
+    switch (k) {
+      case Tok::Less:
+        return CmpOp::Less;
+      case Tok::LessEq:
+        return CmpOp::LessEq;
+      case Tok::Greater:
+        return CmpOp::Greater;
+      case Tok::GreaterEq:
+        return CmpOp::GreaterEq;
+      case Tok::EqEq:
+        return CmpOp::Equal;
+      default:
+        return CmpOp::NotEqual;
+    }
+  }
+
+  // sum := product (('+' | '-') product)*, one flat node.
+  RawTerm sum() {
+    RawTerm out{RawTerm::Kind::Sum, {}, std::nullopt, peek().location, {}, {}};
+    out.children.push_back(product());
+    out.minus.push_back(false);
+    while (peek().kind == Tok::Plus || peek().kind == Tok::Minus) {
+      out.minus.push_back(take().kind == Tok::Minus);
+      out.children.push_back(product());
+    }
+    if (out.children.size() == 1) return std::move(out.children.front());
+    return out;
+  }
+
+  // product := signed ('*' signed)*, one flat node.
+  RawTerm product() {
+    RawTerm out{RawTerm::Kind::Product, {}, std::nullopt, peek().location, {}, {}};
+    out.children.push_back(signed_factor());
+    while (accept(Tok::Star)) out.children.push_back(signed_factor());
+    if (out.children.size() == 1) return std::move(out.children.front());
+    return out;
+  }
+
+  // A run of '-' is counted, not recursed.
+  RawTerm signed_factor() {
+    SourceLocation at = peek().location;
+    bool negative = false;
+    while (accept(Tok::Minus)) negative = !negative;
+    RawTerm operand = factor();
+    if (!negative) return operand;
+    RawTerm out{RawTerm::Kind::Negate, {}, std::nullopt, at, {}, {}};
+    out.children.push_back(std::move(operand));
+    return out;
+  }
+
+  // factor := NUMBER [unit] | NAME | '(' sum ')'; a unit is a name, '%' or a quoted string.
+  RawTerm factor() {
+    const Token& t = peek();
+    if (t.kind == Tok::Number) {
+      take();
+      RawTerm out{RawTerm::Kind::Number, t.text, std::nullopt, t.location, {}, {}};
+      const Token& u = peek();
+      if (u.kind == Tok::Percent || u.kind == Tok::String ||
+          (u.kind == Tok::Name && !is_deontic_operator(u))) {
+        out.unit = take().text;
+      }
+      return out;
+    }
+    if (t.kind == Tok::Name) {
+      take();
+      return RawTerm{RawTerm::Kind::Name, t.text, std::nullopt, t.location, {}, {}};
+    }
+    if (accept(Tok::LParen)) {
+      if (++depth_ > kMaxPolicyNesting) {
+        fail(t, "nesting too deep (limit " + std::to_string(kMaxPolicyNesting) + ")", {},
+             codes::kPolicyTooDeep);
+      }
+      RawTerm out{RawTerm::Kind::Group, {}, std::nullopt, t.location, {}, {}};
+      out.children.push_back(sum());
+      expect(Tok::RParen, "to close '('");
+      --depth_;
+      return out;
+    }
+    std::string found = t.kind == Tok::End ? "end of input" : "'" + t.text + "'";
+    fail(t, "expected a number, a numeric variable or '(' in the term, found " + found);
+  }
+
   static std::string trim(std::string s) {
     auto first = s.find_first_not_of(" \t\r\n");
     auto last = s.find_last_not_of(" \t\r\n");
@@ -320,11 +498,64 @@ class Parser {
   std::string_view text_;
   std::vector<Token> tokens_;
   std::size_t pos_ = 0;
+  std::vector<std::size_t> closing_;
   int depth_ = 0;  // open parentheses around the current token
   std::vector<Diagnostic>& diagnostics_;
 };
 
+void print_term(const RawTerm& t, std::string& out);
+
+// A unit is written bare when the lexer reads it back as one token (a name or '%'), else quoted.
+void print_unit(const std::string& unit, std::string& out) {
+  bool name = !unit.empty() && !std::isdigit(static_cast<unsigned char>(unit[0]));
+  for (char c : unit) name = name && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');
+  bool bare = unit == "%" || (name && unit != "O" && unit != "F" && unit != "P" && unit != "and" &&
+                              unit != "or" && unit != "not");
+  out += bare ? " " + unit : " \"" + unit + "\"";
+}
+
+void print_term(const RawTerm& t, std::string& out) {
+  switch (t.kind) {
+    case RawTerm::Kind::Number:
+      out += t.text;
+      if (t.unit) print_unit(*t.unit, out);
+      return;
+    case RawTerm::Kind::Name:
+      out += t.text;
+      return;
+    case RawTerm::Kind::Negate:
+      out += "-";
+      print_term(t.children.front(), out);
+      return;
+    case RawTerm::Kind::Group:
+      out += "(";
+      print_term(t.children.front(), out);
+      out += ")";
+      return;
+    case RawTerm::Kind::Sum:
+      for (std::size_t i = 0; i < t.children.size(); ++i) {
+        if (i) out += t.minus[i] ? " - " : " + ";
+        print_term(t.children[i], out);
+      }
+      return;
+    case RawTerm::Kind::Product:
+      for (std::size_t i = 0; i < t.children.size(); ++i) {
+        if (i) out += " * ";
+        print_term(t.children[i], out);
+      }
+      return;
+  }
+}
+
 }  // namespace
+
+std::string comparison_name(const RawComparison& comparison) {
+  std::string out;
+  print_term(comparison.lhs, out);
+  out += std::string(" ") + to_string(comparison.op) + " ";
+  print_term(comparison.rhs, out);
+  return out;
+}
 
 RawFile parse_file_syntax(std::string_view text, const std::string& file,
                           std::vector<Diagnostic>& diagnostics) {

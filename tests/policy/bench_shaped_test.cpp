@@ -6,6 +6,8 @@
 
 #include "../../bench/policy_generator.hpp"
 #include "brute_force.hpp"
+#include "pdbt/logic/parser.hpp"
+#include "pdbt/logic/policy_writer.hpp"
 
 using namespace pdbt;
 
@@ -50,4 +52,29 @@ TEST(BenchShaped, CheckerAgreesWithBruteForceOnZoneChainSets) {
   EXPECT_GT(findings, 0);
   std::printf("bench-shaped: %d unresolved, %d overrides, %d findings\n", conflicts, overrides,
               findings);
+}
+
+// The numeric bench shape names its comparisons as the parser does: the written set parses
+// back (to the comparisons its policies use; the generator also makes some no policy keeps),
+// and checking it finds the same conflicts as the generated one.
+TEST(BenchShaped, NumericSetRoundTripsThroughTheWriterAndChecksTheSame) {
+  bench::PolicyBenchShape shape;
+  shape.policies = 1000;
+  shape.atoms = 200;
+  shape.numeric = 0.3;
+  logic::PolicySet set = bench::generate_policy_set(shape);
+  ASSERT_GT(set.comparisons.size(), 100u);
+  auto back = logic::parse_policy_text(logic::write_policy_text(set), "generated.policy");
+  ASSERT_TRUE(back.ok()) << logic::format(back.diagnostics.at(0));
+  ASSERT_GT(back.value->comparisons.size(), set.comparisons.size() * 9 / 10);
+  for (const auto& c : back.value->comparisons) {
+    const auto& name = back.value->atoms[static_cast<std::size_t>(c.atom)].name;
+    ASSERT_TRUE(set.find_atom(name).has_value()) << name;
+  }
+  policy::CheckResult a = policy::check(set);
+  policy::CheckResult b = policy::check(*back.value);
+  ASSERT_FALSE(a.internal_error) << *a.internal_error;
+  EXPECT_EQ(a.status, policy::Status::Conflicting);
+  EXPECT_EQ(a.conflicts.size(), b.conflicts.size());
+  EXPECT_EQ(a.findings.size(), b.findings.size());
 }

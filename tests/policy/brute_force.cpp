@@ -79,6 +79,21 @@ BruteForce brute_force(const logic::PolicySet& set) {
   return bf;
 }
 
+BruteForce brute_force_over(const logic::PolicySet& set,
+                            const std::vector<logic::Valuation>& situations) {
+  BruteForce bf;
+  logic::Evaluator ev(set);
+  std::set<logic::Valuation> seen;
+  for (const auto& v : situations) {
+    if (!seen.insert(v).second) continue;
+    bf.evaluations.push_back(ev.evaluate(v));
+    bf.situations.push_back(v);
+    collect_pairs(set, bf.evaluations.back(), bf);
+  }
+  collect_findings(set, bf);
+  return bf;
+}
+
 bool clash_holds(const logic::PolicySet& set, const policy::Conflict& c,
                  const logic::Evaluation& e) {
   return literal_clash(set, e, c.first_policy, c.first_literal, c.second_policy, c.second_literal,

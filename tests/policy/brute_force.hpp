@@ -23,6 +23,10 @@ struct BruteForce {
 };
 
 BruteForce brute_force(const logic::PolicySet& set);
+/// The same over the given situations (valuations; duplicates are ignored): for numeric sets,
+/// whose situations are the valuations some values of the numbers give.
+BruteForce brute_force_over(const logic::PolicySet& set,
+                            const std::vector<logic::Valuation>& situations);
 
 /// The clash a conflict report claims, evaluated in one situation.
 bool clash_holds(const logic::PolicySet& set, const policy::Conflict& c,

@@ -32,8 +32,9 @@ struct GroupPair {
 
 struct Found {
   LiteralRef a, b;
-  std::vector<AtomValue> start;  // the model restricted to the clash's support
-  std::vector<bool> example;     // the model as a full situation
+  std::vector<AtomValue> start;          // the model restricted to the clash's support
+  std::vector<bool> example;             // the model as a full situation
+  std::vector<logic::Rational> numbers;  // the model's numbers
 };
 
 std::vector<LiteralRef> literals_of(const Run& run, int action, K kind, int level) {
@@ -124,7 +125,7 @@ std::vector<Found> enumerate_pairs(Run& run, Compatibility& compat, const GroupP
       for (auto b : live_b) {
         if (run.out_of_time()) return;  // one model may fire millions of pairs
         if (!seen.insert({a, b}).second) continue;
-        Found f{swapped ? b : a, swapped ? a : b, {}, example};
+        Found f{swapped ? b : a, swapped ? a : b, {}, example, run.model_numbers()};
         compat.focus({f.a.policy, f.b.policy});
         f.start = s.model_assignment(s.support(clash_term(run, f.a, f.b, same, cone(compat))));
         found.push_back(std::move(f));
@@ -191,7 +192,10 @@ std::vector<CoreItem> core_of(const Run& run, const Conflict& c, const Implicant
   }
   for (int b : implicant.background) {
     const BackgroundSource* source = run.encoding.background_source(b);
-    if (!source) continue;
+    if (!source || source->kind == BackgroundSource::Kind::Definition ||
+        source->kind == BackgroundSource::Kind::Range) {
+      continue;
+    }
     auto i = static_cast<std::size_t>(source->index);
     if (source->kind == BackgroundSource::Kind::Axiom) {
       core.push_back({CoreItem::Kind::Axiom, source->index, run.set.axioms[i].description,
@@ -227,6 +231,7 @@ Conflict make_conflict(Run& run, const Found& f, bool same_level) {
   c.overridden = !same_level;
   if (c.overridden) c.winner = pa.level > pb.level ? a.policy : b.policy;
   c.example = f.example;
+  c.example_numbers = f.numbers;
   return c;
 }
 }  // namespace
@@ -237,7 +242,12 @@ void find_conflicts(Run& run) {
   run.result.stats.candidate_classes = pairs.size();
   // Override witnesses depend only on the two policies firing: share them (with the model they
   // came from) between the literal pairs of one policy pair.
-  std::map<std::pair<int, int>, std::pair<Implicant, std::vector<bool>>> override_witness;
+  struct Shared {
+    Implicant implicant;
+    std::vector<bool> example;
+    std::vector<logic::Rational> numbers;
+  };
+  std::map<std::pair<int, int>, Shared> override_witness;
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     const GroupPair& g = pairs[k];
     const bool same = g.level_a == g.level_b;
@@ -256,8 +266,9 @@ void find_conflicts(Run& run) {
       auto key = std::pair{c.first_policy, c.second_policy};
       auto cached = override_witness.find(key);
       if (!same && cached != override_witness.end()) {
-        implicant = cached->second.first;
-        c.example = cached->second.second;
+        implicant = cached->second.implicant;
+        c.example = cached->second.example;
+        c.example_numbers = cached->second.numbers;
       } else {
         compat.focus({f.a.policy, f.b.policy});
         int excluded = 0;
@@ -274,7 +285,7 @@ void find_conflicts(Run& run) {
             implicant.answer = Answer::Unknown;
           }
         }
-        if (!same) override_witness.emplace(key, std::pair{implicant, c.example});
+        if (!same) override_witness.emplace(key, Shared{implicant, c.example, c.example_numbers});
       }
       run.note(implicant.answer);
       if (implicant.answer == Answer::Sat) {

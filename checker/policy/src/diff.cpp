@@ -357,6 +357,10 @@ class DiffRun {
     std::vector<std::vector<bool>> candidates{example};
     for (bool fill : {false, true}) {
       std::vector<bool> completion(example.size(), fill);
+      // Comparison atoms follow the example's numbers: filling them could contradict those.
+      for (std::size_t v = 0; v < completion.size(); ++v) {
+        if (solver_.is_derived(static_cast<int>(v))) completion[v] = example[v];
+      }
       for (const AtomValue& a : implicant.literals)
         completion[static_cast<std::size_t>(a.atom)] = a.value;
       if (old_.is_situation(completion) && new_.is_situation(completion)) {

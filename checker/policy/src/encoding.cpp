@@ -27,6 +27,9 @@ LiteralKind kind_of(const logic::DeonticLiteral& literal) {
 Encoding::Encoding(Solver& solver, const logic::PolicySet& set, bool assert_background)
     : solver_(&solver), set_(&set), levels_(std::max<int>(1, static_cast<int>(set.levels.size()))) {
   for (const auto& atom : set.atoms) atom_map_.push_back(solver.atom(atom.name));
+  for (const auto& number : set.numbers) {
+    number_map_.push_back(solver.number(number.name, number.kind == logic::NumberKind::Int));
+  }
   fires_.assign(set.policies.size(), Term{});
   std::size_t groups = set.actions.size() * kKinds * static_cast<std::size_t>(levels_);
   groups_.assign(groups, {});
@@ -65,11 +68,39 @@ Encoding::Encoding(Solver& solver, const logic::PolicySet& set, bool assert_back
   for (std::size_t i = 0; i < set.constraints.size(); ++i) {
     add(set.constraints[i].formula, {BackgroundSource::Kind::Constraint, static_cast<int>(i)});
   }
+  add_numbers(parts, assert_background);
   situation_ = solver.all_of(parts);
+}
+
+// Each comparison atom is defined as its comparison and each number kept in its range, so that
+// the solver sees that battery < 20 and battery > 50 never hold together.
+void Encoding::add_numbers(std::vector<Term>& parts, bool assert_background) {
+  Solver& solver = *solver_;
+  auto add = [&](Term t, BackgroundSource source) {
+    parts.push_back(t);
+    if (assert_background) background_.emplace_back(solver.add_background(t), source);
+  };
+  for (std::size_t i = 0; i < set_->comparisons.size(); ++i) {
+    const logic::NumericAtom& c = set_->comparisons[i];
+    int atom = atom_map_.at(static_cast<std::size_t>(c.atom));
+    solver.mark_derived(atom);
+    add(solver.equivalent(solver.atom_term(atom), solver.comparison(c.comparison, number_map_)),
+        {BackgroundSource::Kind::Definition, static_cast<int>(i)});
+  }
+  for (std::size_t i = 0; i < set_->numbers.size(); ++i) {
+    const logic::NumberVar& n = set_->numbers[i];
+    if (!n.min && !n.max) continue;
+    add(solver.within(number_map_[i], n.min, n.max),
+        {BackgroundSource::Kind::Range, static_cast<int>(i)});
+  }
 }
 
 int Encoding::vocabulary_atom(int local) const {
   return atom_map_.at(static_cast<std::size_t>(local));
+}
+
+int Encoding::vocabulary_number(int local) const {
+  return number_map_.at(static_cast<std::size_t>(local));
 }
 
 int Encoding::local_atom(int vocabulary) const {

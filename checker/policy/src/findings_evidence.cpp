@@ -65,7 +65,7 @@ namespace {
 // The background's model, changed in place for one policy at a time and restored after.
 class Sketch {
  public:
-  explicit Sketch(const Run& run) : formulas_of_(run.set.atoms.size()) {
+  explicit Sketch(const Run& run) : set_(&run.set), formulas_of_(run.set.atoms.size()) {
     for (std::size_t a = 0; a < run.set.atoms.size(); ++a) {
       values_.push_back(
           run.solver.background_model_atom(run.encoding.vocabulary_atom(static_cast<int>(a))));
@@ -90,10 +90,12 @@ class Sketch {
     changed_.push_back(lit_atom(l));
   }
   /// Only formulas over changed atoms can have become false: the base is a situation.
+  /// A changed comparison atom may contradict the numbers, which the sketch does not track.
   bool is_situation() const {
     auto lookup = [&](int a) { return value(a); };
     for (int a : changed_) {
       if (values_[static_cast<std::size_t>(a)] == base_[static_cast<std::size_t>(a)]) continue;
+      if (set_->comparison_of(a)) return false;
       for (const logic::Expr* f : formulas_of_[static_cast<std::size_t>(a)]) {
         if (!evaluate(*f, lookup)) return false;
       }
@@ -107,6 +109,7 @@ class Sketch {
   }
 
  private:
+  const logic::PolicySet* set_;
   std::vector<bool> values_, base_;
   std::vector<int> changed_;
   std::vector<std::vector<const logic::Expr*>> formulas_of_;

@@ -15,6 +15,15 @@ std::vector<bool> Run::model_situation() const {
   return values;
 }
 
+std::vector<logic::Rational> Run::model_numbers() const {
+  std::vector<logic::Rational> values;
+  for (std::size_t n = 0; n < set.numbers.size(); ++n) {
+    values.push_back(
+        solver.model_number(encoding.vocabulary_number(static_cast<int>(n))).value_or(0));
+  }
+  return values;
+}
+
 const Run::Slice& Run::slice(int action) const {
   auto& cached = slices[action];
   if (cached) return *cached;
@@ -23,6 +32,8 @@ const Run::Slice& Run::slice(int action) const {
   s.set.file = set.file;
   s.set.atoms = set.atoms;
   s.set.actions = set.actions;
+  s.set.numbers = set.numbers;
+  s.set.comparisons = set.comparisons;
   s.set.levels = set.levels;
   s.set.classes = set.classes;
   s.set.axioms = set.axioms;
@@ -37,12 +48,18 @@ const Run::Slice& Run::slice(int action) const {
 }
 
 namespace {
-// The witness with every other atom set to `fill`, then closed under the axioms of the form
+// The witness with every other atom set to `fill` (but comparison atoms, which the example's
+// numbers decide, as in the example), then closed under the axioms of the form
 // `A -> B` (filling false pushes B up to true; filling true pushes A down to false), so that the
 // completion is a situation whenever the constraints allow it.
 std::vector<bool> completion(const logic::PolicySet& set,
-                             const std::vector<WitnessLiteral>& witness, bool fill) {
+                             const std::vector<WitnessLiteral>& witness,
+                             const std::vector<bool>& example, bool fill) {
   std::vector<bool> values(set.atoms.size(), fill), fixed(set.atoms.size(), false);
+  for (const auto& c : set.comparisons) {
+    values[static_cast<std::size_t>(c.atom)] = example[static_cast<std::size_t>(c.atom)];
+    fixed[static_cast<std::size_t>(c.atom)] = true;
+  }
   for (const auto& w : witness) {
     values[static_cast<std::size_t>(w.atom)] = w.value;
     fixed[static_cast<std::size_t>(w.atom)] = true;
@@ -96,8 +113,14 @@ std::string recheck(const Run& run, const Conflict& c) {
       return "internal error: the witness for " + describe(set, c) + " disagrees with its model";
     }
   }
-  std::vector<std::vector<bool>> samples{c.example, completion(set, c.witness, false),
-                                         completion(set, c.witness, true)};
+  if (!set.numbers.empty() &&
+      (!run.evaluator.in_range(c.example_numbers) ||
+       run.evaluator.with_numbers(c.example, c.example_numbers) != c.example)) {
+    return "internal error: the solver's numbers for " + describe(set, c) +
+           " disagree with its model";
+  }
+  std::vector<std::vector<bool>> samples{c.example, completion(set, c.witness, c.example, false),
+                                         completion(set, c.witness, c.example, true)};
   // The clash only depends on the policies of its actions' exclusive component.
   const Run::Slice& slice = run.slice(c.actions.front());
   Conflict local = c;

@@ -2,6 +2,7 @@
 #include <nlohmann/json.hpp>
 
 #include "pdbt/logic/sarif.hpp"
+#include "pdbt/policy/numeric_witness.hpp"
 #include "pdbt/policy/report.hpp"
 
 namespace pdbt::policy {
@@ -11,6 +12,27 @@ using nlohmann::ordered_json;
 
 const std::string& name_of(const logic::PolicySet& set, int p) {
   return set.policies[static_cast<std::size_t>(p)].name;
+}
+
+// Exact where JSON allows: integers as integers, finite decimals as numbers, others "1/3".
+ordered_json number_json(const logic::Rational& r) {
+  if (r.is_integer()) return r.num();
+  std::string decimal = r.to_decimal();
+  if (decimal.find('/') == std::string::npos) return r.to_double();
+  return r.to_string();
+}
+
+ordered_json interval_json(const NumberInterval& n) {
+  ordered_json j = ordered_json::object();
+  if (n.min) j["min"] = number_json(*n.min);
+  if (n.min_open) j["min_open"] = true;
+  if (n.max) j["max"] = number_json(*n.max);
+  if (n.max_open) j["max_open"] = true;
+  if (!n.excluded.empty()) {
+    j["except"] = ordered_json::array();
+    for (const auto& v : n.excluded) j["except"].push_back(number_json(v));
+  }
+  return j;
 }
 
 ordered_json conflict_json(const logic::PolicySet& set, const Conflict& c) {
@@ -26,8 +48,11 @@ ordered_json conflict_json(const logic::PolicySet& set, const Conflict& c) {
   j["resolution"] = c.overridden ? "overridden" : "unresolved";
   j["winner"] = c.overridden ? ordered_json(name_of(set, c.winner)) : ordered_json(nullptr);
   j["witness"] = ordered_json::object();
-  for (const auto& w : c.witness)
+  WitnessView view = view_witness(set, c.witness);
+  for (const auto& w : view.literals)
     j["witness"][set.atoms[static_cast<std::size_t>(w.atom)].name] = w.value;
+  for (const auto& n : view.numbers)
+    j["witness"][set.numbers[static_cast<std::size_t>(n.number)].name] = interval_json(n);
   j["explanation"] = describe_witness(set, c.witness) + ", " + describe_clash(set, c);
   j["core"] = ordered_json::array();
   for (const auto& item : c.core) {

@@ -1,6 +1,7 @@
 // Compiler-style text: one located line per result, witness and core indented below.
 #include <sstream>
 
+#include "pdbt/policy/numeric_witness.hpp"
 #include "pdbt/policy/report.hpp"
 
 namespace pdbt::policy {
@@ -25,9 +26,16 @@ void write_conflict(std::ostringstream& out, const logic::PolicySet& set, const 
       << describe_witness(set, c.witness) << ", " << describe_clash(set, c) << ".\n";
   out << "  witness:";
   if (c.witness.empty()) out << " (none: every situation)";
-  for (const auto& w : c.witness) {
-    out << " " << set.atoms[static_cast<std::size_t>(w.atom)].name << "="
+  WitnessView view = view_witness(set, c.witness);
+  for (const auto& w : view.literals) {
+    const auto& atom = set.atoms[static_cast<std::size_t>(w.atom)];
+    bool comparison = atom.kind == logic::AtomKind::Comparison;
+    out << " " << (comparison ? "(" + atom.name + ")" : atom.name) << "="
         << (w.value ? "true" : "false");
+  }
+  for (const auto& n : view.numbers) {
+    out << " " << set.numbers[static_cast<std::size_t>(n.number)].name << " in "
+        << interval_text(n);
   }
   out << "\n  core:";
   for (std::size_t i = 0; i < c.core.size(); ++i) {

@@ -1,4 +1,5 @@
 // Conflicts in words, shared by every rendering.
+#include "pdbt/policy/numeric_witness.hpp"
 #include "pdbt/policy/report.hpp"
 
 namespace pdbt::policy {
@@ -9,6 +10,8 @@ std::string atom_phrase(const logic::AtomInfo& atom, bool value) {
     case logic::AtomKind::Class:
       return (value ? "a " : "no ") + atom.name + " is present";
     case logic::AtomKind::Attribute:
+      return atom.name + (value ? " holds" : " does not hold");
+    case logic::AtomKind::Comparison:
       return atom.name + (value ? " holds" : " does not hold");
     case logic::AtomKind::Free:
       break;
@@ -39,10 +42,19 @@ std::string who(const logic::PolicySet& set, int p) {
 std::string describe_witness(const logic::PolicySet& set,
                              const std::vector<WitnessLiteral>& witness) {
   if (witness.empty()) return "in every situation";
+  WitnessView view = view_witness(set, witness);
+  std::vector<std::string> phrases;
+  for (const auto& w : view.literals) {
+    phrases.push_back(atom_phrase(set.atoms[static_cast<std::size_t>(w.atom)], w.value));
+  }
+  for (const auto& n : view.numbers) {
+    phrases.push_back(set.numbers[static_cast<std::size_t>(n.number)].name + " is in " +
+                      interval_text(n));
+  }
   std::string out = "when ";
-  for (std::size_t i = 0; i < witness.size(); ++i) {
-    if (i > 0) out += i + 1 == witness.size() ? " and " : ", ";
-    out += atom_phrase(set.atoms[static_cast<std::size_t>(witness[i].atom)], witness[i].value);
+  for (std::size_t i = 0; i < phrases.size(); ++i) {
+    if (i > 0) out += i + 1 == phrases.size() ? " and " : ", ";
+    out += phrases[i];
   }
   return out;
 }

@@ -38,6 +38,8 @@ struct Run {
   }
   /// The last model as a full situation of the set (indexed like set.atoms).
   std::vector<bool> model_situation() const;
+  /// The last model's numbers (indexed like set.numbers); 0 where Z3's value does not fit.
+  std::vector<logic::Rational> model_numbers() const;
 
   /// The policies with a literal on an action's exclusive component (the only ones a clash on
   /// it depends on), with their own evaluator: re-checks then cost the component, not the set.

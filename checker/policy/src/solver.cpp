@@ -11,6 +11,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "pdbt/logic/numbers.hpp"
 #include "pdbt/policy/encoding.hpp"
 
 namespace pdbt::policy {
@@ -68,6 +69,9 @@ struct Solver::Impl {
   std::unordered_set<int> touched_roots;  // components the last query touched
   bool all_touched = false;               // the last query was check_background
   std::vector<bool> base_model;           // per atom: check_background's model
+  std::vector<std::int8_t> sort;          // per vocabulary index: 0 atom, 1 int, 2 real
+  std::vector<bool> derived;              // per vocabulary index: a comparison atom
+  std::vector<std::optional<logic::Rational>> base_numbers;  // check_background's numbers
   std::uint64_t queries = 0;
   bool out_of_time = false;
   std::optional<Clock::time_point> deadline;
@@ -206,6 +210,9 @@ void Solver::reset(SolverOptions options) {
   m.touched_roots.clear();
   m.all_touched = false;
   m.base_model.clear();
+  m.sort.clear();
+  m.derived.clear();
+  m.base_numbers.clear();
   m.queries = 0;
   m.out_of_time = false;
   m.deadline.reset();
@@ -229,7 +236,138 @@ int Solver::atom(std::string_view name) {
   impl_->atom_terms.push_back(impl_->add(c));
   impl_->components.parent.push_back(id);
   impl_->base_model.push_back(false);
+  impl_->sort.push_back(0);
+  impl_->derived.push_back(false);
+  impl_->base_numbers.emplace_back();
   return id;
+}
+
+int Solver::number(std::string_view name, bool integer) {
+  Impl& m = *impl_;
+  std::string key = "#" + std::string(name);  // '#' cannot start an atom's name
+  auto it = m.atom_ids.find(key);
+  if (it != m.atom_ids.end()) return it->second;
+  int id = static_cast<int>(m.atom_names.size());
+  m.atom_names.push_back(key);
+  m.atom_ids.emplace(key, id);
+  std::string z3_name = "n!" + std::string(name);
+  z3::expr c = integer ? m.ctx.int_const(z3_name.c_str()) : m.ctx.real_const(z3_name.c_str());
+  m.atom_of_ast.emplace(c.id(), id);
+  m.atom_of_decl.emplace(c.decl().id(), id);
+  m.atom_terms.push_back(m.add(c));
+  m.components.parent.push_back(id);
+  m.base_model.push_back(false);
+  m.sort.push_back(integer ? 1 : 2);
+  m.derived.push_back(false);
+  m.base_numbers.emplace_back();
+  return id;
+}
+
+bool Solver::is_number(int index) const {
+  return impl_->sort.at(static_cast<std::size_t>(index)) != 0;
+}
+void Solver::mark_derived(int atom) {
+  impl_->derived.at(static_cast<std::size_t>(atom)) = true;
+}
+bool Solver::is_derived(int atom) const {
+  return impl_->derived.at(static_cast<std::size_t>(atom));
+}
+
+namespace {
+logic::Rational lcm(const logic::Rational& scale, std::int64_t den) {
+  return scale * logic::Rational(den / std::gcd(scale.num(), den));
+}
+
+z3::expr compare(const z3::expr& lhs, logic::CmpOp op, const z3::expr& rhs) {
+  switch (op) {
+    case logic::CmpOp::Less:
+      return lhs < rhs;
+    case logic::CmpOp::LessEq:
+      return lhs <= rhs;
+    case logic::CmpOp::Greater:
+      return lhs > rhs;
+    case logic::CmpOp::GreaterEq:
+      return lhs >= rhs;
+    case logic::CmpOp::Equal:
+      return lhs == rhs;
+    case logic::CmpOp::NotEqual:
+      return lhs != rhs;
+  }
+  throw std::logic_error("compare: unknown operator");
+}
+
+std::optional<logic::Rational> rational_of(const z3::expr& value) {
+  try {
+    if (!value.is_numeral()) return std::nullopt;
+    if (value.is_int()) return logic::Rational(value.get_numeral_int64());
+    return logic::Rational(value.numerator().get_numeral_int64(),
+                           value.denominator().get_numeral_int64());
+  } catch (const z3::exception&) {
+    return std::nullopt;
+  }
+}
+}  // namespace
+
+// Over integers only, the comparison is scaled by the common denominator so that it stays in
+// LIA (battery < 19.5 becomes 2 * battery < 39); with a real number it is LRA, where integer
+// numbers are converted (to_real) and coefficients are exact rationals.
+Term Solver::comparison(const logic::LinearComparison& c, const std::vector<int>& number_map) {
+  Impl& m = *impl_;
+  auto index = [&](const logic::LinearTerm& t) {
+    return static_cast<std::size_t>(number_map.at(static_cast<std::size_t>(t.variable)));
+  };
+  auto var = [&](const logic::LinearTerm& t) { return m.get(m.atom_terms.at(index(t))); };
+  bool integral = true;
+  for (const auto& t : c.terms) integral = integral && m.sort.at(index(t)) == 1;
+  logic::Rational scale(1);
+  if (integral) {
+    try {
+      for (const auto& t : c.terms) scale = lcm(scale, t.coefficient.den());
+      scale = lcm(scale, c.bound.den());
+    } catch (const std::overflow_error&) {
+      integral = false;
+    }
+  }
+  z3::expr sum = integral ? m.ctx.int_val(0) : m.ctx.real_val(0);
+  try {
+    for (const auto& t : c.terms) {
+      if (integral) {
+        sum = sum + m.ctx.int_val((t.coefficient * scale).num()) * var(t);
+      } else {
+        z3::expr x = var(t).is_int() ? z3::to_real(var(t)) : var(t);
+        sum = sum + m.ctx.real_val(t.coefficient.num(), t.coefficient.den()) * x;
+      }
+    }
+    z3::expr bound = integral ? m.ctx.int_val((c.bound * scale).num())
+                              : m.ctx.real_val(c.bound.num(), c.bound.den());
+    return m.add(compare(sum, c.op, bound));
+  } catch (const std::overflow_error&) {
+    throw std::logic_error("comparison: coefficients too large to scale");
+  }
+}
+
+Term Solver::within(int number, const std::optional<logic::Rational>& min,
+                    const std::optional<logic::Rational>& max) {
+  Impl& m = *impl_;
+  const z3::expr& x = m.get(atom_term(number));
+  auto value = [&](const logic::Rational& r) {
+    return x.is_int() ? m.ctx.int_val(r.num()) : m.ctx.real_val(r.num(), r.den());
+  };
+  z3::expr_vector parts(m.ctx);
+  // An int's bounds are integers (the parser checks), so int_val is exact.
+  if (min) parts.push_back(value(*min) <= x);
+  if (max) parts.push_back(x <= value(*max));
+  if (parts.empty()) return constant(true);
+  return m.add(z3::mk_and(parts));
+}
+
+std::optional<logic::Rational> Solver::model_number(int number) const {
+  Impl& m = *impl_;
+  auto a = static_cast<std::size_t>(number);
+  if (!m.all_touched && !m.touched_roots.count(m.components.find(number)))
+    return m.base_numbers.at(a);
+  if (!m.model) throw std::logic_error("model_number without a model");
+  return rational_of(m.model->eval(m.get(m.atom_terms.at(a)), true));
 }
 
 int Solver::atom_count() const {
@@ -324,7 +462,12 @@ Answer Solver::check_background() {
   if (answer != Answer::Sat) return answer;
   z3::model model = solver.get_model();
   for (std::size_t a = 0; a < m.atom_names.size(); ++a) {
-    m.base_model[a] = model.eval(m.get(m.atom_terms[a]), true).is_true();
+    z3::expr value = model.eval(m.get(m.atom_terms[a]), true);
+    if (m.sort[a] == 0) {
+      m.base_model[a] = value.is_true();
+    } else {
+      m.base_numbers[a] = rational_of(value);
+    }
   }
   m.model = model;
   m.model_read = false;

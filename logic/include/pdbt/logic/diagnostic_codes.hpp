@@ -28,6 +28,11 @@ inline constexpr char kPolicyDuplicate[] = "policy/duplicate";
 inline constexpr char kPolicyHierarchyCycle[] = "policy/hierarchy-cycle";
 inline constexpr char kPolicyUnknownName[] = "policy/unknown-name";
 inline constexpr char kPolicyUnknownLevel[] = "policy/unknown-level";
+// Numbers in the policy language (`numbers { ... }` and comparisons).
+inline constexpr char kPolicyNonLinear[] = "policy/non-linear";
+inline constexpr char kPolicyUnitMismatch[] = "policy/unit-mismatch";
+inline constexpr char kPolicyBadRange[] = "policy/bad-range";
+inline constexpr char kPolicyNumberRange[] = "policy/number-range";
 
 // Drools import (drl.hpp).
 inline constexpr char kDrlSyntax[] = "drl/syntax";

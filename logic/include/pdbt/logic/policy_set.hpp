@@ -8,6 +8,7 @@
 
 #include "pdbt/logic/diagnostic.hpp"
 #include "pdbt/logic/expr.hpp"
+#include "pdbt/logic/numbers.hpp"
 
 namespace pdbt::logic {
 
@@ -15,6 +16,7 @@ enum class AtomKind {
   Class,      // an ontology class C: "a C is present / in sight"
   Attribute,  // a boolean attribute C.a of a class ("Bomb.aboutToExplode")
   Free,       // a declared atom (operator order, sensor flag)
+  Comparison, // a linear comparison of numbers ("battery < 20"); named as written, normalised
 };
 
 struct AtomInfo {
@@ -83,6 +85,8 @@ struct PolicySet {
   std::string file;
   std::vector<AtomInfo> atoms;
   std::vector<ActionInfo> actions;
+  std::vector<NumberVar> numbers;          // the `numbers { ... }` block, in order
+  std::vector<NumericAtom> comparisons;    // one per AtomKind::Comparison atom, by atom index
   std::vector<LevelInfo> levels;  // lowest first; never empty
   std::vector<OntologyClass> classes;
   std::vector<Axiom> axioms;
@@ -94,6 +98,9 @@ struct PolicySet {
   std::optional<int> find_action(std::string_view name) const;
   std::optional<int> find_policy(std::string_view name) const;
   std::optional<int> find_level(std::string_view name) const;
+  std::optional<int> find_number(std::string_view name) const;
+  /// The comparison of a Comparison atom (nullptr for any other atom).
+  const NumericAtom* comparison_of(int atom) const;
   std::vector<std::string> atom_names() const;
   std::vector<std::string> action_names() const;
 };

@@ -50,6 +50,8 @@ struct Conflict {
   std::vector<CoreItem> core;
   /// A full situation extending the witness (the solver's model), as re-checked.
   std::vector<bool> example;
+  /// The example's numbers, indexed like PolicySet::numbers (it sets the comparison atoms).
+  std::vector<logic::Rational> example_numbers;
 };
 
 struct Finding {

@@ -3,7 +3,9 @@
 // findings, semantic diff). Z3 stays behind this header (pimpl): terms are opaque handles.
 //
 // A `Solver` owns one Z3 context plus a shared *vocabulary*: atoms are Boolean constants
-// identified by name, so several policy sets encoded into one Solver talk about the same
+// identified by name (numbers, integer or real constants, share the atoms' index space: a
+// comparison atom is tied to the numbers it compares by a background definition, so components
+// follow the numbers), so several policy sets encoded into one Solver talk about the same
 // propositions (`Encoding` maps each set's atom indices into the vocabulary by name). Background
 // formulas (axioms, constraints) are each guarded by their own indicator; a query runs on an
 // incremental Z3 solver (push/pop, assumptions) that holds just the background formulas sharing
@@ -71,6 +73,14 @@ class Solver {
   int atom(std::string_view name);
   int atom_count() const;
   const std::string& atom_name(int atom) const;
+  /// The vocabulary index of the number `name`, an integer (LIA) or real (LRA) constant made on
+  /// first use (the first use fixes its sort). A number is never a literal of a witness.
+  int number(std::string_view name, bool integer);
+  bool is_number(int index) const;
+  /// Marks a comparison atom: its value follows from the numbers, so completions of a witness
+  /// keep the model's value for it instead of filling it.
+  void mark_derived(int atom);
+  bool is_derived(int atom) const;
 
   // --- terms ----------------------------------------------------------------------------------
   Term atom_term(int atom);
@@ -82,6 +92,12 @@ class Solver {
   Term equivalent(Term lhs, Term rhs);
   /// The formula over vocabulary atoms `atom_map[i]` for the formula's atom i.
   Term translate(const logic::Expr& formula, const std::vector<int>& atom_map);
+  /// sum(coefficient * number_map[variable]) op bound, exactly (integer arithmetic when every
+  /// number is an integer, else real arithmetic).
+  Term comparison(const logic::LinearComparison& comparison, const std::vector<int>& number_map);
+  /// min <= number <= max for the bounds that are present.
+  Term within(int number, const std::optional<logic::Rational>& min,
+              const std::optional<logic::Rational>& max);
   /// The vocabulary atoms a term depends on, sorted.
   std::vector<int> support(Term t) const;
 
@@ -100,6 +116,9 @@ class Solver {
   /// vocabulary is always a situation.
   bool model_value(Term t) const;
   bool model_atom(int atom) const;
+  /// A number's value in the last model, read like model_atom; nothing when Z3's value does
+  /// not fit an int64 rational.
+  std::optional<logic::Rational> model_number(int number) const;
   /// The atom in check_background's model (a situation of the whole background).
   bool background_model_atom(int atom) const;
   /// The last model restricted to `atoms`.
@@ -142,8 +161,10 @@ struct PolicyScope {
 
 /// Where a background formula of an Encoding came from.
 struct BackgroundSource {
-  enum class Kind { Axiom, Constraint } kind = Kind::Axiom;
-  int index = 0;  // into PolicySet::axioms or ::constraints
+  /// Definition: a comparison atom equals its comparison; Range: a number's declared range.
+  /// Both are the meaning of the declarations, not assumptions, so cores leave them out.
+  enum class Kind { Axiom, Constraint, Definition, Range } kind = Kind::Axiom;
+  int index = 0;  // into PolicySet::axioms, ::constraints, ::comparisons or ::numbers
 };
 
 /// One PolicySet encoded into a Solver. Terms are built lazily and memoised. The PolicySet must
@@ -160,6 +181,8 @@ class Encoding {
   /// Vocabulary index of the set's atom `local`, and back (-1 when the set lacks it).
   int vocabulary_atom(int local) const;
   int local_atom(int vocabulary) const;
+  /// Vocabulary index of the set's number `local`.
+  int vocabulary_number(int local) const;
 
   /// The conjunction of the set's axioms and constraints (for questions over two sets).
   Term situation();
@@ -204,6 +227,7 @@ class Encoding {
                                                        int level) const;
 
  private:
+  void add_numbers(std::vector<Term>& parts, bool assert_background);
   std::size_t group_index(int action, LiteralKind kind, int level) const;
   Term defeater_group(int action, LiteralKind kind, int level, const PolicyScope& scope);
   Term active(int action, LiteralKind kind, const PolicyScope& scope);
@@ -218,6 +242,7 @@ class Encoding {
   Solver* solver_;
   const logic::PolicySet* set_;
   std::vector<int> atom_map_;             // local -> vocabulary
+  std::vector<int> number_map_;           // local number -> vocabulary
   std::vector<int> reverse_map_;          // vocabulary -> local (grown on demand)
   std::vector<Term> fires_;               // memo, id -1 = not built
   std::vector<std::vector<int>> groups_;  // (action, kind, level) -> policies

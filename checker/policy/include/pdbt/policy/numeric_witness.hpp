@@ -1,0 +1,33 @@
+#pragma once
+// A witness as the reports show it: a comparison of one number with constants becomes part of
+// that number's interval (`battery in [0, 19]`), so a witness fixes numbers, not comparisons.
+// Comparisons of several numbers stay literals. Pure functions: no output.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pdbt/logic/policy_set.hpp"
+#include "pdbt/policy/checker.hpp"
+
+namespace pdbt::policy {
+
+/// The values of one number that every comparison literal of a witness on it allows, within its
+/// declared range. An int's interval is closed at integers; a real's end may be open.
+struct NumberInterval {
+  int number = 0;                           // into PolicySet::numbers
+  std::optional<logic::Rational> min, max;  // absent: unbounded
+  bool min_open = false, max_open = false;
+  std::vector<logic::Rational> excluded;  // values inside it that a '!=' literal removes, sorted
+};
+
+struct WitnessView {
+  std::vector<WitnessLiteral> literals;  // Boolean atoms and multi-number comparisons, by atom
+  std::vector<NumberInterval> numbers;   // by number
+};
+
+WitnessView view_witness(const logic::PolicySet& set, const std::vector<WitnessLiteral>& witness);
+
+/// "[0, 19]", "[0, 1.5)", "(-inf, 20]", with " except 5" for excluded values.
+std::string interval_text(const NumberInterval& interval);
+
+}  // namespace pdbt::policy

@@ -1,0 +1,129 @@
+#include "pdbt/policy/numeric_witness.hpp"
+
+#include <algorithm>
+#include <map>
+
+namespace pdbt::policy {
+
+namespace {
+using logic::CmpOp;
+using logic::Rational;
+
+// x < c and x > c swap when both sides are divided by a negative coefficient.
+CmpOp mirrored(CmpOp op) {
+  switch (op) {
+    case CmpOp::Less:
+      return CmpOp::Greater;
+    case CmpOp::LessEq:
+      return CmpOp::GreaterEq;
+    case CmpOp::Greater:
+      return CmpOp::Less;
+    case CmpOp::GreaterEq:
+      return CmpOp::LessEq;
+    default:
+      return op;
+  }
+}
+
+void lower(NumberInterval& i, const Rational& value, bool open) {
+  if (!i.min || *i.min < value || (*i.min == value && open)) {
+    i.min = value;
+    i.min_open = open;
+  }
+}
+void upper(NumberInterval& i, const Rational& value, bool open) {
+  if (!i.max || value < *i.max || (*i.max == value && open)) {
+    i.max = value;
+    i.max_open = open;
+  }
+}
+
+// `x op value` narrows the interval.
+void narrow(NumberInterval& i, CmpOp op, const Rational& value) {
+  switch (op) {
+    case CmpOp::Less:
+      return upper(i, value, true);
+    case CmpOp::LessEq:
+      return upper(i, value, false);
+    case CmpOp::Greater:
+      return lower(i, value, true);
+    case CmpOp::GreaterEq:
+      return lower(i, value, false);
+    case CmpOp::Equal:
+      lower(i, value, false);
+      return upper(i, value, false);
+    case CmpOp::NotEqual:
+      i.excluded.push_back(value);
+      return;
+  }
+}
+
+bool inside(const NumberInterval& i, const Rational& v) {
+  if (i.min && (v < *i.min || (v == *i.min && i.min_open))) return false;
+  return !(i.max && (*i.max < v || (v == *i.max && i.max_open)));
+}
+
+// An int's ends become the integers they admit: x < 20 is x <= 19, x > 2.5 is x >= 3.
+void close_integer(NumberInterval& i) {
+  if (i.min) i.min = i.min_open ? Rational(i.min->floor() + 1) : Rational(i.min->ceil());
+  if (i.max) i.max = i.max_open ? Rational(i.max->ceil() - 1) : Rational(i.max->floor());
+  i.min_open = i.max_open = false;
+  std::erase_if(i.excluded, [](const Rational& v) { return !v.is_integer(); });
+  // An excluded end moves the end inwards, which may expose the next excluded value.
+  for (bool moved = true; moved;) {
+    moved = false;
+    for (const Rational& v : i.excluded) {
+      if (i.min && v == *i.min) i.min = *i.min + Rational(1), moved = true;
+      if (i.max && v == *i.max) i.max = *i.max - Rational(1), moved = true;
+    }
+  }
+}
+
+void tidy(NumberInterval& i, const logic::NumberVar& var) {
+  if (var.kind == logic::NumberKind::Int) close_integer(i);
+  std::erase_if(i.excluded, [&](const Rational& v) { return !inside(i, v); });
+  std::sort(i.excluded.begin(), i.excluded.end());
+  i.excluded.erase(std::unique(i.excluded.begin(), i.excluded.end()), i.excluded.end());
+}
+}  // namespace
+
+WitnessView view_witness(const logic::PolicySet& set, const std::vector<WitnessLiteral>& witness) {
+  WitnessView view;
+  std::map<int, NumberInterval> by_number;
+  for (const WitnessLiteral& w : witness) {
+    const logic::NumericAtom* c = set.comparison_of(w.atom);
+    if (!c || c->comparison.terms.size() != 1) {
+      view.literals.push_back(w);
+      continue;
+    }
+    const logic::LinearTerm& t = c->comparison.terms.front();
+    auto [it, fresh] = by_number.try_emplace(t.variable);
+    NumberInterval& i = it->second;
+    if (fresh) {
+      const logic::NumberVar& var = set.numbers[static_cast<std::size_t>(t.variable)];
+      i.number = t.variable;
+      i.min = var.min;
+      i.max = var.max;
+    }
+    CmpOp op = w.value ? c->comparison.op : logic::negate(c->comparison.op);
+    if (t.coefficient < Rational(0)) op = mirrored(op);
+    narrow(i, op, c->comparison.bound / t.coefficient);
+  }
+  for (auto& [number, interval] : by_number) {
+    tidy(interval, set.numbers[static_cast<std::size_t>(number)]);
+    view.numbers.push_back(interval);
+  }
+  return view;
+}
+
+std::string interval_text(const NumberInterval& i) {
+  std::string out = i.min ? (i.min_open ? "(" : "[") + i.min->to_decimal() : "(-inf";
+  out += ", ";
+  out += i.max ? i.max->to_decimal() + (i.max_open ? ")" : "]") : "+inf)";
+  for (std::size_t k = 0; k < i.excluded.size(); ++k) {
+    out += (k ? ", " : " except ") + i.excluded[k].to_decimal();
+  }
+  return out;
+}
+
+}  // namespace pdbt::policy
