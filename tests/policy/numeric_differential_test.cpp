@@ -53,10 +53,10 @@ void compare(const logic::PolicySet& set, const std::vector<logic::Valuation>& s
   tally.findings += static_cast<int>(bf.findings.size());
 }
 
-void run_rounds(bool multi, std::uint32_t seed, Tally& tally) {
+void run_rounds(bool multi, int rounds, std::uint32_t seed, Tally& tally) {
   std::mt19937 rng(seed);
   policy::Solver solver;
-  for (int round = 0; round < 1000; ++round) {
+  for (int round = 0; round < rounds; ++round) {
     std::string text = reference::random_numeric_policy_text(rng, multi);
     SCOPED_TRACE("round " + std::to_string(round) + "\n" + text);
     auto parsed = logic::parse_policy_text(text, "random.policy");
@@ -75,7 +75,7 @@ void run_rounds(bool multi, std::uint32_t seed, Tally& tally) {
 
 TEST(NumericDifferential, CheckerAgreesWithTheGridOnOneNumberComparisons) {
   Tally tally;
-  run_rounds(false, 20261217, tally);
+  run_rounds(false, 1000, 20261217, tally);
   EXPECT_GT(tally.conflicts, 100);
   EXPECT_GT(tally.overrides, 100);
   EXPECT_GT(tally.findings, 100);
@@ -83,7 +83,9 @@ TEST(NumericDifferential, CheckerAgreesWithTheGridOnOneNumberComparisons) {
 
 TEST(NumericDifferential, CheckerAgreesWithASecondZ3EncodingOnTwoNumberComparisons) {
   Tally tally;
-  run_rounds(true, 20261218, tally);
+  // 500 sets: the Z3 reference asks up to 32 queries per set, and the test must stay well inside
+  // ctest's 300 s on a loaded machine (1,500 numeric sets in all with the grid test).
+  run_rounds(true, 500, 20261218, tally);
   EXPECT_GT(tally.conflicts, 100);
   EXPECT_GT(tally.findings, 100);
 }
