@@ -39,6 +39,8 @@ constexpr std::size_t kMaxNodes = 200'000;
 const char* const kPreNames[] = {"_failureIf", "_successIf", "_skipIf", "_while"};
 const char* const kPostNames[] = {"_onHalted", "_onFailure", "_onSuccess", "_post"};
 
+}  // namespace
+
 bool is_blackboard_pointer(const std::string& raw, std::string& key) {
   auto first = raw.find_first_not_of(' ');
   auto last = raw.find_last_not_of(' ');
@@ -47,8 +49,6 @@ bool is_blackboard_pointer(const std::string& raw, std::string& key) {
   key = raw.substr(first + 1, last - first - 1);
   return true;
 }
-
-}  // namespace
 
 Builder::Builder(const Document& doc, const BuildOptions& options,
                  std::vector<logic::Diagnostic>& diags)
@@ -173,6 +173,14 @@ void Builder::classify(const Element& e, Node& node) {
     node.kind = *kind;
     return;
   }
+  if (const NodeModel* model = doc_.find_model(type); !model && doc_.find_tree(type)) {
+    // BT.CPP registers a BehaviorTree under no node name: "Node not recognized".
+    return error(codes::kTreeUnknownNode, e.location,
+                 "'" + type +
+                     "' names a BehaviorTree, not a node; BT.CPP does not recognize it "
+                     "here: include the tree with <SubTree ID=\"" +
+                     type + "\"/>");
+  }
   if (const NodeModel* model = doc_.find_model(type)) {
     if (model->category == "Condition") {
       node.kind = NodeKind::Condition;
@@ -200,6 +208,22 @@ void Builder::classify(const Element& e, Node& node) {
   node.kind = generic && e.tag == "Condition" ? NodeKind::Condition : NodeKind::Action;
   if (node.kind == NodeKind::Condition) node.leaf.outcomes = kConditionOutcomes;
   node.declared = false;
+}
+
+// BT.CPP 4.10 looks up each child tag of a ReactiveSequence among the registered node names
+// (to count its async children); the explicit form's tags <Action ID=...>, <Condition ID=...>
+// are none, so it refuses the tree ("Unknown node type").
+void Builder::check_reactive_children(const Element& e) {
+  if (doc_.format < 4) return;
+  for (const Element& child : e.children) {
+    if (child.tag == "Action" || child.tag == "Condition" || child.tag == "Control" ||
+        child.tag == "Decorator")
+      error(codes::kTreeUnknownNode, child.location,
+            "<" + child.tag +
+                " ID=...> under a ReactiveSequence: BT.CPP 4.10 checks these children by tag "
+                "and refuses it (\"Unknown node type: " +
+                child.tag + "\"); write the ID as the tag");
+  }
 }
 
 void Builder::read_attributes(const Element& e, Scope& scope, Node& node) {
@@ -316,6 +340,7 @@ int Builder::expand(const Element& e, Scope& scope, int parent, const std::strin
     } else {
       const std::size_t before = diags_.size();
       classify(e, node);
+      if (node.kind == NodeKind::ReactiveSequence) check_reactive_children(e);
       for (std::size_t i = before; i < diags_.size(); ++i) {
         if (diags_[i].severity == logic::Severity::Error) return self;  // reported; skip the rest
       }
@@ -395,6 +420,13 @@ bool Builder::build(Tree& tree) {
     root_.keys[key] = b;
   }
   const TreeDefinition* main = doc_.main();
+  if (!main && doc_.trees.size() > 1) {
+    error(codes::kTreeNoTree, {doc_.file, 1, 1},
+          "the document defines " + std::to_string(doc_.trees.size()) +
+              " BehaviorTrees and no main_tree_to_execute; BT.CPP 4.10 refuses to choose one "
+              "(\"[main_tree_to_execute] was not specified correctly\")");
+    return false;
+  }
   if (!main) {
     error(codes::kTreeNoTree, {doc_.file, 1, 1}, "the document has no tree to execute");
     return false;

@@ -1,5 +1,6 @@
 #pragma once
 // Internals of build_tree shared by its translation units.
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -50,10 +51,13 @@ class Builder {
   int expand(const Element& e, Scope& scope, int parent, const std::string& tree_id, int depth);
   void join_paths(const std::string& main_id);
   void classify(const Element& e, Node& node);
+  void check_reactive_children(const Element& e);
   void read_attributes(const Element& e, Scope& scope, Node& node);
   int expand_subtree(const Element& e, Scope& scope, int self, int depth);
   void remap_subtree(const Element& e, Scope& parent, Scope& child);
   void type_slots();
+  bool type_loop_slots(int mission_variables, const std::function<void(int)>& type);
+  void type_watched_slots(int mission_variables, const std::function<void(int)>& type);
 
   const Document& doc_;
   const BuildOptions& options_;
@@ -71,6 +75,8 @@ class Builder {
   std::map<int, std::string> literal_slots_;  // slots made for literal remappings: the text
 };
 
+/// True when `raw` is `{key}` (spaces around allowed); `key` is then what the braces hold.
+bool is_blackboard_pointer(const std::string& raw, std::string& key);
 /// Parses the kind's parameters from its ports into node.params (errors through the builder).
 void parse_params(Builder& b, Scope& scope, Node& node);
 /// Words of per-node memory the executor needs for this kind.

@@ -13,7 +13,15 @@ namespace {
 Step loop(Context& c, Frame& f, bool repeat) {
   const int n = f.node;
   std::int32_t* m = c.mem(n);  // [0] completed iterations
-  const int limit = c.node(n).params[0];
+  // A count from the blackboard is read once per tick, when it starts (f.i keeps it); a
+  // missing one throws (BT.CPP).
+  if (f.pc == 0) {
+    f.i = c.node(n).params[0];
+    if (const int key = c.node(n).params[1]; key > 0 && !blackboard_int(c, key - 1, f.i))
+      return done(c.fail(n, repeat ? "Missing parameter [num_cycles] in RepeatNode"
+                                   : "Missing parameter [num_attempts] in RetryNode"));
+  }
+  const std::int32_t limit = f.i;
   const int child = c.child(n, 0);
   const Status again = repeat ? Status::Success : Status::Failure;
   const Status done_on = repeat ? Status::Failure : Status::Success;
@@ -83,7 +91,10 @@ Step run_once(Context& c, Frame& f) {
   std::int32_t* m = c.mem(n);  // [0] already ticked, [1] the status it returned
   const int child = c.child(n, 0);
   if (f.pc == 0) {
-    if (m[0]) return done(c.node(n).params[0] ? Status::Skipped : static_cast<Status>(m[1]));
+    bool skip = c.node(n).params[0] != 0;  // a then_skip that does not read keeps the default
+    if (const int key = c.node(n).params[1]; key > 0 && !blackboard_bool(c, key - 1, skip))
+      skip = true;
+    if (m[0]) return done(skip ? Status::Skipped : static_cast<Status>(m[1]));
     c.set_status(n, Status::Running);
     return c.call(f, child, 1);
   }
@@ -273,6 +284,15 @@ Step tick_decorator(Context& c, Frame& f) {
       return single_trigger(c, f);
     case NodeKind::BlackboardCheck:
       return blackboard_check(c, f);
+    case NodeKind::LoopInt:
+    case NodeKind::LoopDouble:
+    case NodeKind::LoopString:
+    case NodeKind::LoopBool:
+      return tick_queue_loop(c, f);
+    case NodeKind::SkipUnlessUpdated:
+      return tick_entry_updated(c, f, Status::Skipped);
+    case NodeKind::WaitValueUpdate:
+      return tick_entry_updated(c, f, Status::Running);
     case NodeKind::Sequence:
     case NodeKind::SequenceWithMemory:
     case NodeKind::ReactiveSequence:
@@ -291,6 +311,8 @@ Step tick_decorator(Context& c, Frame& f) {
     case NodeKind::ScriptCondition:
     case NodeKind::SetBlackboard:
     case NodeKind::Sleep:
+    case NodeKind::WasEntryUpdated:
+    case NodeKind::UnsetBlackboard:
     case NodeKind::Action:
     case NodeKind::Condition:
     case NodeKind::AsyncSequence:

@@ -37,13 +37,20 @@ const NodeModel* Document::find_model(const std::string& id) const {
 
 const TreeDefinition* Document::main() const {
   if (!main_tree.empty()) return find_tree(main_tree);
-  if (trees.empty()) return nullptr;
-  // BT.CPP: without main_tree_to_execute, a file with a single tree executes it; with several,
-  // the first one defined in the top-level file.
+  // BT.CPP 4.10's createTreeFromFile: without main_tree_to_execute, the only <BehaviorTree> of
+  // the top-level file, else the only tree the load added (from its includes); with several it
+  // throws "[main_tree_to_execute] was not specified correctly".
+  const TreeDefinition* only = nullptr;
+  int in_file = 0;
   for (const auto& tree : trees) {
-    if (tree.origin == file) return &tree;
+    if (tree.origin == file) {
+      only = &tree;
+      ++in_file;
+    }
   }
-  return &trees.front();
+  if (in_file == 1) return only;
+  if (in_file == 0 && trees.size() == 1) return &trees.front();
+  return nullptr;
 }
 
 }  // namespace pdbt::bt

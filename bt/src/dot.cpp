@@ -52,6 +52,14 @@ const char* symbol(NodeKind kind) {
     case NodeKind::Precondition:
     case NodeKind::SubTree:
     case NodeKind::BlackboardCheck:
+    case NodeKind::LoopInt:
+    case NodeKind::LoopDouble:
+    case NodeKind::LoopString:
+    case NodeKind::LoopBool:
+    case NodeKind::SkipUnlessUpdated:
+    case NodeKind::WaitValueUpdate:
+    case NodeKind::WasEntryUpdated:
+    case NodeKind::UnsetBlackboard:
     case NodeKind::RateController:
     case NodeKind::DistanceController:
     case NodeKind::SpeedController:

@@ -42,6 +42,10 @@ ScriptBlackboard Context::script_blackboard() {
   b.strings = &tree->strings;
   b.keys = &tree->keys;
   b.enums = &tree->enums;
+  if (tree->sequence_words > 0) {
+    b.sequence_words = b.type_words + tree->type_init.size();
+    b.sequenced = &tree->key_sequence;
+  }
   return b;
 }
 
@@ -84,12 +88,18 @@ Status Context::set_blackboard(int n) {
     return Status::Success;
   }
   ScriptBlackboard entries = script_blackboard();
+  if (nd.params[1] == 2) {  // a literal into an entry declared without a converter: empty
+    entries.put(nd.params[0], {ScriptType::Empty, 0, 0});
+    entries.touch(nd.params[0]);
+    return Status::Success;
+  }
   ScriptValue v = nd.params[1] ? entries.get(nd.params[2]) : ScriptValue::string(nd.params[2]);
   if (v.type == ScriptType::Absent)
     return fail(n,
                 ("SetBlackboard " + nd.path + ": Can't find the port referred by [value]").c_str());
   if (v.type == ScriptType::Empty) return Status::Failure;
   entries.put(nd.params[0], v);
+  entries.touch(nd.params[0]);
   return Status::Success;
 }
 

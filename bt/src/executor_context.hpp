@@ -133,6 +133,8 @@ class Context {
   Status set_blackboard(int n);
   Status fail(int n, const char* message);
   bool aborted() const { return aborted_; }
+  /// The typed blackboard of this state, as scripts see it.
+  ScriptBlackboard script_blackboard();
 
   const Tree* tree;
   std::int32_t* w;
@@ -149,7 +151,6 @@ class Context {
   void finish(Status s);
   std::optional<Status> check_pre(int n, Status prev);
   void check_post(int n, Status s);
-  ScriptBlackboard script_blackboard();
   ScriptOutcome evaluate(int script);  // a throw becomes the tick's error
   void script_error(int script, const std::string& reason);
   std::vector<Frame>* stack_;
@@ -169,6 +170,17 @@ void end_tick(Context& c);
 Step tick_control(Context& c, Frame& f);
 Step tick_decorator(Context& c, Frame& f);
 Step tick_leaf(Context& c, Frame& f);
+/// LoopInt, LoopDouble, LoopString, LoopBool (loop_queue.cpp).
+Step tick_queue_loop(Context& c, Frame& f);
+/// getInput<int> / getInput<bool> of a port that names blackboard slot `slot`, as BT.CPP converts
+/// the entry's value (port_values.cpp); false when the entry is missing or does not convert.
+bool blackboard_int(Context& c, int slot, std::int32_t& out);
+bool blackboard_bool(Context& c, int slot, bool& out);
+/// SkipUnlessUpdated and WaitValueUpdate (entry_updated.cpp): `if_not_updated` is their return
+/// when the entry was not written since the node last looked.
+Step tick_entry_updated(Context& c, Frame& f, Status if_not_updated);
+/// WasEntryUpdated's test, which also records the sequence number it saw.
+bool entry_was_updated(Context& c, int n);
 /// Kind-specific memory reset of halt() (children are reset by the caller).
 void halt_memory(Context& c, int n);
 /// TryCatch::halt with catch_on_halt: halts the try children and ticks the catch child once

@@ -83,6 +83,11 @@ Step tick_leaf(Context& c, Frame& f) {
       return done(c.set_blackboard(n));
     case NodeKind::Sleep:
       return done(tick_sleep(c, n));
+    case NodeKind::WasEntryUpdated:
+      return done(entry_was_updated(c, n) ? Status::Success : Status::Failure);
+    case NodeKind::UnsetBlackboard:
+      c.script_blackboard().unset(nd.params[0]);
+      return done(Status::Success);
     case NodeKind::Sequence:
     case NodeKind::SequenceWithMemory:
     case NodeKind::ReactiveSequence:
@@ -107,6 +112,12 @@ Step tick_leaf(Context& c, Frame& f) {
     case NodeKind::Precondition:
     case NodeKind::SubTree:
     case NodeKind::BlackboardCheck:
+    case NodeKind::LoopInt:
+    case NodeKind::LoopDouble:
+    case NodeKind::LoopString:
+    case NodeKind::LoopBool:
+    case NodeKind::SkipUnlessUpdated:
+    case NodeKind::WaitValueUpdate:
     case NodeKind::RateController:
     case NodeKind::DistanceController:
     case NodeKind::SpeedController:

@@ -83,7 +83,20 @@ class Linter {
         c.fail = true;
         break;
       case NodeKind::ScriptCondition:
+      case NodeKind::WasEntryUpdated:
         c.succeed = c.fail = true;
+        break;
+      case NodeKind::UnsetBlackboard:
+        c.succeed = true;
+        c.fail = nd.params[0] < 0;  // no key: BT.CPP throws on the tick
+        break;
+      case NodeKind::SkipUnlessUpdated:
+        c = kids;
+        c.skip = true;
+        break;
+      case NodeKind::WaitValueUpdate:
+        c = kids;
+        c.run = true;
         break;
       case NodeKind::Sleep:
         c.succeed = true;
@@ -117,6 +130,19 @@ class Linter {
         c = kids;
         c.run = c.succeed = c.fail = c.skip = true;
         break;
+      case NodeKind::LoopInt:
+      case NodeKind::LoopDouble:
+      case NodeKind::LoopString:
+      case NodeKind::LoopBool: {
+        // A child's return other than FAILURE is RUNNING; only an empty queue gives if_empty.
+        const auto if_empty = static_cast<Status>(nd.params[1]);
+        const bool pops = nd.params[2] != 0;  // a non-empty literal queue, or the blackboard's
+        c.run = (pops && (kids.run || kids.succeed || kids.skip)) || if_empty == Status::Running;
+        c.fail = (pops && kids.fail) || if_empty == Status::Failure || nd.params[2] < 0;
+        c.succeed = if_empty == Status::Success;
+        c.skip = if_empty == Status::Skipped;
+        break;
+      }
       case NodeKind::Repeat:
       case NodeKind::RetryUntilSuccessful:
       case NodeKind::SequenceWithMemory:
@@ -250,6 +276,14 @@ class Linter {
     return options_.models ? find(*options_.models) : nullptr;
   }
 
+  // The built-ins' ports are inputs, except a Loop's `value` (its output) and `queue` (BT.CPP
+  // declares it bidirectional: it pops the queue an entry holds).
+  static PortDirection builtin_direction(const Node& nd, const std::string& port) {
+    if (!is_queue_loop(nd.kind)) return PortDirection::Input;
+    if (port == "value") return PortDirection::Output;
+    return port == "queue" ? PortDirection::InOut : PortDirection::Input;
+  }
+
   void keys() {
     struct Use {
       std::vector<int> readers, writers;
@@ -267,7 +301,7 @@ class Linter {
           unknown.insert(p.slot);
           continue;
         }
-        PortDirection dir = model ? model->direction : PortDirection::Input;
+        PortDirection dir = model ? model->direction : builtin_direction(nd, p.name);
         if (dir != PortDirection::Output) uses[p.slot].readers.push_back(n);
         if (dir != PortDirection::Input) uses[p.slot].writers.push_back(n);
       }

@@ -43,6 +43,12 @@ constexpr std::array kKinds = {
     KindInfo{NodeKind::Precondition, "Precondition", C::Decorator, 1, 1},
     KindInfo{NodeKind::SubTree, "SubTree", C::SubTree, 0, 1},
     KindInfo{NodeKind::BlackboardCheck, "BlackboardCheckString", C::Decorator, 1, 1},
+    KindInfo{NodeKind::LoopInt, "LoopInt", C::Decorator, 1, 1},
+    KindInfo{NodeKind::LoopDouble, "LoopDouble", C::Decorator, 1, 1},
+    KindInfo{NodeKind::LoopString, "LoopString", C::Decorator, 1, 1},
+    KindInfo{NodeKind::LoopBool, "LoopBool", C::Decorator, 1, 1},
+    KindInfo{NodeKind::SkipUnlessUpdated, "SkipUnlessUpdated", C::Decorator, 1, 1},
+    KindInfo{NodeKind::WaitValueUpdate, "WaitValueUpdate", C::Decorator, 1, 1},
     KindInfo{NodeKind::RateController, "RateController", C::Decorator, 1, 1},
     KindInfo{NodeKind::DistanceController, "DistanceController", C::Decorator, 1, 1},
     KindInfo{NodeKind::SpeedController, "SpeedController", C::Decorator, 1, 1},
@@ -56,6 +62,9 @@ constexpr std::array kKinds = {
     KindInfo{NodeKind::ScriptCondition, "ScriptCondition", C::Condition, 0, 0},
     KindInfo{NodeKind::SetBlackboard, "SetBlackboard", C::Action, 0, 0},
     KindInfo{NodeKind::Sleep, "Sleep", C::Action, 0, 0},
+    // BT.CPP registers WasEntryUpdated as a SyncActionNode.
+    KindInfo{NodeKind::WasEntryUpdated, "WasEntryUpdated", C::Action, 0, 0},
+    KindInfo{NodeKind::UnsetBlackboard, "UnsetBlackboard", C::Action, 0, 0},
     KindInfo{NodeKind::Action, "Action", C::Action, 0, 0},
     KindInfo{NodeKind::Condition, "Condition", C::Condition, 0, 0},
     KindInfo{NodeKind::OpaqueControl, "OpaqueControl", C::Control, 0, kMany},
@@ -106,6 +115,12 @@ bool is_builtin(NodeKind kind) {
     case NodeKind::Precondition:
     case NodeKind::SubTree:
     case NodeKind::BlackboardCheck:
+    case NodeKind::LoopInt:
+    case NodeKind::LoopDouble:
+    case NodeKind::LoopString:
+    case NodeKind::LoopBool:
+    case NodeKind::SkipUnlessUpdated:
+    case NodeKind::WaitValueUpdate:
     case NodeKind::RateController:
     case NodeKind::DistanceController:
     case NodeKind::SpeedController:
@@ -119,6 +134,8 @@ bool is_builtin(NodeKind kind) {
     case NodeKind::ScriptCondition:
     case NodeKind::SetBlackboard:
     case NodeKind::Sleep:
+    case NodeKind::WasEntryUpdated:
+    case NodeKind::UnsetBlackboard:
       return true;
     case NodeKind::Action:
     case NodeKind::Condition:
@@ -189,8 +206,16 @@ bool halt_clears_memory(NodeKind kind) {
     case NodeKind::Delay:
     case NodeKind::Timeout:
     case NodeKind::Sleep:
+    case NodeKind::LoopInt:
+    case NodeKind::LoopDouble:
+    case NodeKind::LoopString:
+    case NodeKind::LoopBool:
       return true;
     case NodeKind::SequenceWithMemory:
+    case NodeKind::SkipUnlessUpdated:
+    case NodeKind::WaitValueUpdate:
+    case NodeKind::WasEntryUpdated:
+    case NodeKind::UnsetBlackboard:
     case NodeKind::ReactiveSequence:
     case NodeKind::ReactiveFallback:
     case NodeKind::WhileDoElse:
@@ -278,6 +303,12 @@ bool is_nav2_gated(NodeKind kind) {
     case NodeKind::Precondition:
     case NodeKind::SubTree:
     case NodeKind::BlackboardCheck:
+    case NodeKind::LoopInt:
+    case NodeKind::LoopDouble:
+    case NodeKind::LoopString:
+    case NodeKind::LoopBool:
+    case NodeKind::SkipUnlessUpdated:
+    case NodeKind::WaitValueUpdate:
     case NodeKind::GoalUpdater:
     case NodeKind::SingleTrigger:
     case NodeKind::AlwaysSuccess:
@@ -286,6 +317,8 @@ bool is_nav2_gated(NodeKind kind) {
     case NodeKind::ScriptCondition:
     case NodeKind::SetBlackboard:
     case NodeKind::Sleep:
+    case NodeKind::WasEntryUpdated:
+    case NodeKind::UnsetBlackboard:
     case NodeKind::Action:
     case NodeKind::Condition:
     case NodeKind::AsyncSequence:
@@ -300,6 +333,16 @@ bool is_nav2_gated(NodeKind kind) {
       break;
   }
   return false;
+}
+
+bool is_queue_loop(NodeKind kind) {
+  return kind == NodeKind::LoopInt || kind == NodeKind::LoopDouble ||
+         kind == NodeKind::LoopString || kind == NodeKind::LoopBool;
+}
+
+bool watches_entry(NodeKind kind) {
+  return kind == NodeKind::SkipUnlessUpdated || kind == NodeKind::WaitValueUpdate ||
+         kind == NodeKind::WasEntryUpdated;
 }
 
 int switch_cases(NodeKind kind) {
@@ -340,6 +383,12 @@ bool has_script_param(NodeKind kind) {
     case NodeKind::Timeout:
     case NodeKind::SubTree:
     case NodeKind::BlackboardCheck:
+    case NodeKind::LoopInt:
+    case NodeKind::LoopDouble:
+    case NodeKind::LoopString:
+    case NodeKind::LoopBool:
+    case NodeKind::SkipUnlessUpdated:
+    case NodeKind::WaitValueUpdate:
     case NodeKind::RateController:
     case NodeKind::DistanceController:
     case NodeKind::SpeedController:
@@ -351,6 +400,8 @@ bool has_script_param(NodeKind kind) {
     case NodeKind::AlwaysFailure:
     case NodeKind::SetBlackboard:
     case NodeKind::Sleep:
+    case NodeKind::WasEntryUpdated:
+    case NodeKind::UnsetBlackboard:
     case NodeKind::Action:
     case NodeKind::Condition:
     case NodeKind::AsyncSequence:

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "builder.hpp"
+#include "loop_queue.hpp"
 
 namespace pdbt::bt::detail {
 namespace {
@@ -50,6 +51,19 @@ struct ParamReader {
       b.error(codes::kTreePort, node.location,
               "'" + node.id + "' port " + p->name + " must be an integer, not '" + text + "'");
     }
+  }
+  // A port BT.CPP reads on every tick (RunOnce's then_skip, Repeat's num_cycles, Retry's
+  // num_attempts): a literal goes to params[index] through `parse`; a blackboard key makes
+  // params[1] its slot + 1 (params[index] then holds `unbounded`, for memory_maxima).
+  template <typename Parse>
+  void literal_or_key(const char* name, int index, std::int32_t unbounded, Parse parse) {
+    const Port* p = find({name});
+    if (p && p->is_key) {
+      node.params[static_cast<std::size_t>(index)] = unbounded;
+      node.params[1] = p->slot + 1;
+      return;
+    }
+    parse();
   }
   void ticks(const char* name, int index, bool seconds = false) {
     const Port* p = find({name});
@@ -145,6 +159,53 @@ struct ParamReader {
     node.params[1] = static_cast<std::int32_t>(b.tree_->switches.size());
     b.tree_->switches.push_back(std::move(ports));
   }
+  // LoopInt/Double/String/Bool: params[0] indexes Tree::loops, params[1] is if_empty, params[2]
+  // the literal queue's length (-1: a blackboard queue). A literal
+  // queue is converted here, as BT.CPP's constructor converts it (a bad element fails the load).
+  void loop_ports() {
+    status("if_empty", 1, Status::Success);
+    const Port* queue = find({"queue"});
+    if (!queue)
+      return b.error(codes::kTreePort, node.location, "'" + node.id + "' needs the port queue");
+    LoopQueue loop;
+    if (queue->is_key) {
+      loop.queue_slot = queue->slot;
+    } else {
+      for (std::string_view part : split_queue(queue->value)) {
+        ScriptValue v;
+        std::string why;
+        if (node.kind == NodeKind::LoopString)
+          v = ScriptValue::string(b.intern(std::string(part)));
+        else if (!queue_number(node.kind, part, v, why))
+          return b.error(codes::kTreePort, node.location,
+                         "'" + node.id + "' port queue=\"" + queue->raw + "\": " + why);
+        loop.items.push_back(v);
+      }
+    }
+    if (const Port* value = find({"value"}); value && value->is_key) loop.value_slot = value->slot;
+    node.params[0] = static_cast<std::int32_t>(b.tree_->loops.size());
+    node.params[2] = queue->is_key ? -1 : static_cast<std::int32_t>(loop.items.size());
+    b.tree_->loops.push_back(std::move(loop));
+  }
+  // SkipUnlessUpdated, WaitValueUpdate, WasEntryUpdated: params[0] is the slot of `entry`,
+  // which names the key with or without braces (BT.CPP strips them and looks the key up in the
+  // node's own blackboard, not through the port).
+  void watched_entry() {
+    const Port* entry = find({"entry"});
+    if (!entry || entry->raw.empty())
+      return b.error(codes::kTreePort, node.location, "Missing port 'entry' in " + node.id);
+    std::string key = entry->raw;
+    is_blackboard_pointer(entry->raw, key);
+    node.params[0] = b.slot_of(scope, key);
+  }
+  // UnsetBlackboard: params[0] is the slot of `key`, -1 without the port (BT.CPP then throws on
+  // the tick).
+  void unset_key() {
+    node.params[0] = -1;
+    const Port* key = find({"key"});
+    std::string text;
+    if (key && literal(key, text)) node.params[0] = b.slot_of(scope, text);
+  }
   void set_blackboard() {
     const Port* key = find({"output_key"});
     const Port* value = find({"value"});
@@ -176,16 +237,17 @@ void parse_params(Builder& b, Scope& scope, Node& node) {
       r.integer({"max_failures"}, 0, 1);
       break;
     case NodeKind::Repeat:
-      r.integer({"num_cycles"}, 0, std::nullopt);
+      r.literal_or_key("num_cycles", 0, -1, [&] { r.integer({"num_cycles"}, 0, std::nullopt); });
       break;
     case NodeKind::RetryUntilSuccessful:
-      r.integer({"num_attempts"}, 0, std::nullopt);
+      r.literal_or_key("num_attempts", 0, -1,
+                       [&] { r.integer({"num_attempts"}, 0, std::nullopt); });
       break;
     case NodeKind::RecoveryNode:
       r.integer({"number_of_retries"}, 0, 1);
       break;
     case NodeKind::RunOnce:
-      r.boolean("then_skip", 0, true);
+      r.literal_or_key("then_skip", 0, 1, [&] { r.boolean("then_skip", 0, true); });
       break;
     case NodeKind::Delay:
       r.ticks("delay_msec", 0);
@@ -219,6 +281,20 @@ void parse_params(Builder& b, Scope& scope, Node& node) {
       break;
     case NodeKind::TryCatch:
       r.boolean("catch_on_halt", 0, false);
+      break;
+    case NodeKind::LoopInt:
+    case NodeKind::LoopDouble:
+    case NodeKind::LoopString:
+    case NodeKind::LoopBool:
+      r.loop_ports();
+      break;
+    case NodeKind::SkipUnlessUpdated:
+    case NodeKind::WaitValueUpdate:
+    case NodeKind::WasEntryUpdated:
+      r.watched_entry();
+      break;
+    case NodeKind::UnsetBlackboard:
+      r.unset_key();
       break;
     case NodeKind::AsyncSequence:
     case NodeKind::AsyncFallback:
@@ -268,6 +344,15 @@ int memory_words(NodeKind kind, int child_count) {
       return 1;  // the running child + 1, 0: none
     case NodeKind::TryCatch:
       return 3;  // current child, skipped count, in the catch child
+    case NodeKind::LoopInt:
+    case NodeKind::LoopDouble:
+    case NodeKind::LoopString:
+    case NodeKind::LoopBool:
+      return 3;  // elements popped, child running, the blackboard queue's string handle + 1
+    case NodeKind::SkipUnlessUpdated:
+    case NodeKind::WaitValueUpdate:
+    case NodeKind::WasEntryUpdated:
+      return 1;  // the entry's sequence number seen last
     case NodeKind::Parallel:
       return 2 + child_count;  // successes, failures, completed flags
     case NodeKind::ParallelAll:
@@ -313,6 +398,7 @@ int memory_words(NodeKind kind, int child_count) {
     case NodeKind::Script:
     case NodeKind::ScriptCondition:
     case NodeKind::SetBlackboard:
+    case NodeKind::UnsetBlackboard:
     case NodeKind::Action:
     case NodeKind::Condition:
     case NodeKind::OpaqueControl:
@@ -343,6 +429,16 @@ std::vector<std::int64_t> memory_maxima(const Node& n) {
       return {size};
     case NodeKind::TryCatch:
       return {size, size, 1};
+    case NodeKind::LoopInt:
+    case NodeKind::LoopDouble:
+    case NodeKind::LoopString:
+    case NodeKind::LoopBool:
+      if (n.params[2] < 0) return {-1, 1, -1};  // a blackboard queue: a string read at run time
+      return {n.params[2], 1, 0};
+    case NodeKind::SkipUnlessUpdated:
+    case NodeKind::WaitValueUpdate:
+    case NodeKind::WasEntryUpdated:
+      return {-1};  // the count of writes has no bound
     case NodeKind::Parallel: {
       std::vector<std::int64_t> m{size, size};
       m.resize(static_cast<std::size_t>(2 + size), 1);
@@ -393,6 +489,7 @@ std::vector<std::int64_t> memory_maxima(const Node& n) {
     case NodeKind::Script:
     case NodeKind::ScriptCondition:
     case NodeKind::SetBlackboard:
+    case NodeKind::UnsetBlackboard:
     case NodeKind::Action:
     case NodeKind::Condition:
     case NodeKind::OpaqueControl:

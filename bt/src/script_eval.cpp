@@ -420,6 +420,7 @@ class Machine {
       return;
     }
     bb_.put(slot, v);
+    bb_.touch(slot);
     top() = v;
   }
 
@@ -468,6 +469,25 @@ void ScriptBlackboard::put(int slot, const ScriptValue& v) {
   tw[0] = static_cast<std::int32_t>(v.type);
   tw[1] =
       v.type == Type::Str ? 0 : static_cast<std::int32_t>(static_cast<std::uint32_t>(bits >> 32));
+}
+
+void ScriptBlackboard::touch(int slot) {
+  if (!sequenced) return;
+  const int i = (*sequenced)[static_cast<std::size_t>(slot)];
+  if (i >= 0) sequence_words[i] = static_cast<std::int32_t>(std::uint32_t(sequence_words[i]) + 1u);
+}
+
+std::int32_t ScriptBlackboard::sequence(int slot) const {
+  if (!sequenced) return 0;
+  const int i = (*sequenced)[static_cast<std::size_t>(slot)];
+  return i >= 0 ? sequence_words[i] : 0;
+}
+
+void ScriptBlackboard::unset(int slot) {
+  put(slot, {ScriptType::Absent, 0, 0});
+  if (!sequenced) return;
+  const int i = (*sequenced)[static_cast<std::size_t>(slot)];
+  if (i >= 0) sequence_words[i] = 0;
 }
 
 bool script_string_number(std::string_view s,

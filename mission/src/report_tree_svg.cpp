@@ -59,6 +59,14 @@ std::string symbol(const bt::Node& node) {
     case K::Precondition:
     case K::SubTree:
     case K::BlackboardCheck:
+    case K::LoopInt:
+    case K::LoopDouble:
+    case K::LoopString:
+    case K::LoopBool:
+    case K::SkipUnlessUpdated:
+    case K::WaitValueUpdate:
+    case K::WasEntryUpdated:
+    case K::UnsetBlackboard:
     case K::RateController:
     case K::DistanceController:
     case K::SpeedController:

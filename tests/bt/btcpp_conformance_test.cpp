@@ -20,27 +20,7 @@ const std::filesystem::path kCases = PDBT_SOURCE_DIR "/../shared/conformance/btc
 // scripts) or kind ("group/Kind" for the trees "group/Kind__*"). (a) pdbt rejects the tree or
 // lacks a built-in, (b) pdbt's semantics differ. Every case a key covers must differ.
 const std::map<std::string, std::string>& expected_failures() {
-  static const std::map<std::string, std::string> list = {
-      {"hand/explicit_form_in_reactive",
-       "(b) load: BT.CPP 4.10 checks a ReactiveSequence's children by tag and refuses <Condition "
-       "ID=...>; pdbt loads the explicit form there as BT.CPP does elsewhere"},
-      {"edge/runonce_bb",
-       "(a) pdbt needs a literal then_skip; BT.CPP reads {t} from the blackboard"},
-      {"builtins/LoopBool", "(a) no node kind LoopBool"},
-      {"builtins/LoopDouble", "(a) no node kind LoopDouble"},
-      {"builtins/LoopInt", "(a) no node kind LoopInt"},
-      {"builtins/LoopString", "(a) no node kind LoopString"},
-      {"builtins/SkipUnlessUpdated", "(a) no node kind SkipUnlessUpdated"},
-      {"builtins/WaitValueUpdate", "(a) no node kind WaitValueUpdate"},
-      {"builtins/UnsetBlackboard",
-       "(a) no leaf kind UnsetBlackboard: it loads as an opaque action"},
-      {"builtins/WasEntryUpdated__init_first",
-       "(a) no leaf kind WasEntryUpdated: it loads as an opaque action"},
-      {"builtins/WasEntryUpdated__unset_first",
-       "(a) no leaf kind WasEntryUpdated: it loads as an opaque action"},
-      {"builtins/WasEntryUpdated__random0.s0",
-       "(a) no leaf kind WasEntryUpdated: it loads as an opaque action"},
-  };
+  static const std::map<std::string, std::string> list = {};
   return list;
 }
 

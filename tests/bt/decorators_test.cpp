@@ -169,7 +169,7 @@ TEST(Precondition, ReturnsElseWhenFalseAndDoesNotRecheckWhileRunning) {
 }
 
 TEST(SubTree, IsTransparentAndRemapsLiteralPorts) {
-  auto tree = tree_from(R"(<root BTCPP_format="4">
+  auto tree = tree_from(R"(<root BTCPP_format="4" main_tree_to_execute="Main">
     <BehaviorTree ID="Main"><Sequence><SubTree ID="Go" target="Room1"/><SubTree ID="Go" target="Room2"/></Sequence></BehaviorTree>
     <BehaviorTree ID="Go"><Move name="m" goal="{target}"/></BehaviorTree></root>)");
   ASSERT_EQ(tree.nodes.size(), 5u);
@@ -179,7 +179,7 @@ TEST(SubTree, IsTransparentAndRemapsLiteralPorts) {
 }
 
 TEST(SubTree, BlackboardRemappingAndAutoremap) {
-  auto tree = tree_from(R"(<root BTCPP_format="4">
+  auto tree = tree_from(R"(<root BTCPP_format="4" main_tree_to_execute="Main">
     <BehaviorTree ID="Main"><Sequence>
       <SubTree ID="W" out="{result}"/><SubTree ID="W2" _autoremap="true"/></Sequence></BehaviorTree>
     <BehaviorTree ID="W"><Script code="out := 7"/></BehaviorTree>
@@ -196,7 +196,7 @@ TEST(SubTree, BlackboardRemappingAndAutoremap) {
 }
 
 TEST(SubTree, APrivateScopeDoesNotSeeTheParentsEntries) {
-  auto tree = tree_from(R"(<root BTCPP_format="4">
+  auto tree = tree_from(R"(<root BTCPP_format="4" main_tree_to_execute="Main">
     <BehaviorTree ID="Main"><Sequence>
       <Script code="result := 7"/><SubTree ID="W2"/></Sequence></BehaviorTree>
     <BehaviorTree ID="W2"><Script code="result += 1"/></BehaviorTree></root>)");

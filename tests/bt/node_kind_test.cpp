@@ -70,6 +70,10 @@ Tree tree_of(NodeKind kind) {
   if (has_script_param(kind)) root.params[0] = -1;
   if (kind == NodeKind::Repeat || kind == NodeKind::RetryUntilSuccessful) root.params[0] = 1;
   if (kind == NodeKind::BlackboardCheck) root.params[2] = static_cast<int>(Status::Failure);
+  if (is_queue_loop(kind)) {  // a one-element literal queue, if_empty SUCCESS
+    tree.loops.push_back({{ScriptValue::integer(1)}, -1, -1});
+    root.params = {0, static_cast<int>(Status::Success), 1};
+  }
   if (kind == NodeKind::SetBlackboard) {
     tree.keys = {"x"};
     tree.key_init = {0};

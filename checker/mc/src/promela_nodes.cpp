@@ -627,6 +627,14 @@ void TreeWriter::decorator(Code& c, int n) {
     case NodeKind::Switch5:
     case NodeKind::Switch6:
     case NodeKind::TryCatch:
+    case NodeKind::LoopInt:
+    case NodeKind::LoopDouble:
+    case NodeKind::LoopString:
+    case NodeKind::LoopBool:
+    case NodeKind::SkipUnlessUpdated:
+    case NodeKind::WaitValueUpdate:
+    case NodeKind::WasEntryUpdated:
+    case NodeKind::UnsetBlackboard:
     case NodeKind::OpaqueControl:
       return fail(c, n);  // "not a decorator"
   }

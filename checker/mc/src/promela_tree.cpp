@@ -122,6 +122,26 @@ std::vector<logic::Diagnostic> TreeWriter::check() const {
       refuse(n,
              "a loop without a bound has a counter that grows forever; give num_cycles / "
              "num_attempts a value >= 0");
+    if (bt::is_queue_loop(n.kind))
+      refuse(n, std::string("node kind ") + bt::kind_info(n.kind).name +
+                    ": its queue elements are BT.CPP typed values (integers, reals, strings from a "
+                    "queue that may be read from the blackboard); the export does not translate "
+                    "it");
+    if ((n.kind == NodeKind::Repeat || n.kind == NodeKind::RetryUntilSuccessful ||
+         n.kind == NodeKind::RunOnce) &&
+        n.params[1] > 0)
+      refuse(n, std::string("node kind ") + bt::kind_info(n.kind).name +
+                    " reads its parameter from the blackboard on every tick; the export "
+                    "translates literal parameters only");
+    if (bt::watches_entry(n.kind))
+      refuse(n, std::string("node kind ") + bt::kind_info(n.kind).name +
+                    ": it compares a blackboard entry's count of writes (BT.CPP's "
+                    "Entry::sequence_id), a counter without bound; the export does not "
+                    "translate it");
+    if (n.kind == NodeKind::UnsetBlackboard)
+      refuse(n,
+             "node kind UnsetBlackboard: it removes a blackboard entry; the export does not "
+             "translate entries that may not exist");
     if (n.kind == NodeKind::TryCatch && n.params[0])
       refuse(n,
              "TryCatch with catch_on_halt=\"true\" ticks its catch child while halting; the "
@@ -252,6 +272,14 @@ void TreeWriter::tick_kind(Code& c, int n) {
       case NodeKind::Precondition:
       case NodeKind::SubTree:
       case NodeKind::BlackboardCheck:
+      case NodeKind::LoopInt:
+      case NodeKind::LoopDouble:
+      case NodeKind::LoopString:
+      case NodeKind::LoopBool:
+      case NodeKind::SkipUnlessUpdated:
+      case NodeKind::WaitValueUpdate:
+      case NodeKind::WasEntryUpdated:
+      case NodeKind::UnsetBlackboard:
       case NodeKind::RateController:
       case NodeKind::DistanceController:
       case NodeKind::SpeedController:
@@ -320,6 +348,14 @@ void TreeWriter::leaf(Code& c, int n) {
     case NodeKind::Precondition:
     case NodeKind::SubTree:
     case NodeKind::BlackboardCheck:
+    case NodeKind::LoopInt:
+    case NodeKind::LoopDouble:
+    case NodeKind::LoopString:
+    case NodeKind::LoopBool:
+    case NodeKind::SkipUnlessUpdated:
+    case NodeKind::WaitValueUpdate:
+    case NodeKind::WasEntryUpdated:
+    case NodeKind::UnsetBlackboard:
     case NodeKind::RateController:
     case NodeKind::DistanceController:
     case NodeKind::SpeedController:

@@ -82,6 +82,14 @@ Expr TickEncoder::invert_or_force(int n, const Expr& g) {
     case NodeKind::Precondition:
     case NodeKind::SubTree:
     case NodeKind::BlackboardCheck:
+    case NodeKind::LoopInt:
+    case NodeKind::LoopDouble:
+    case NodeKind::LoopString:
+    case NodeKind::LoopBool:
+    case NodeKind::SkipUnlessUpdated:
+    case NodeKind::WaitValueUpdate:
+    case NodeKind::WasEntryUpdated:
+    case NodeKind::UnsetBlackboard:
     case NodeKind::RateController:
     case NodeKind::DistanceController:
     case NodeKind::SpeedController:
@@ -319,6 +327,14 @@ Expr TickEncoder::tick_decorator(int n, const Expr& prev, const Expr& g) {
     case NodeKind::Switch5:
     case NodeKind::Switch6:
     case NodeKind::TryCatch:
+    case NodeKind::LoopInt:
+    case NodeKind::LoopDouble:
+    case NodeKind::LoopString:
+    case NodeKind::LoopBool:
+    case NodeKind::SkipUnlessUpdated:
+    case NodeKind::WaitValueUpdate:
+    case NodeKind::WasEntryUpdated:
+    case NodeKind::UnsetBlackboard:
     case NodeKind::OpaqueControl:
       break;
   }

@@ -158,6 +158,37 @@ std::string script_refusal(const bt::Tree& tree) {
          ": the symbolic engine does not encode BT.CPP's typed script values (real "
          "arithmetic, 64-bit integers, entry types and script errors); use --engine explicit";
 }
+
+// The symbolic engines' refusal of a Repeat, RetryUntilSuccessful or RunOnce whose count or
+// then_skip names a blackboard entry, located at the node.
+std::string port_refusal(const bt::Node& n) {
+  return n.location.file + ":" + std::to_string(n.location.line) + ":" +
+         std::to_string(n.location.column) + ": node kind " + bt::kind_info(n.kind).name + " ('" +
+         n.path +
+         "') reads its parameter from the blackboard on every tick; the symbolic engine encodes "
+         "literal parameters only; use --engine explicit";
+}
+
+// The symbolic engines' refusal of a node whose kind they do not encode, located at the node.
+std::string kind_refusal(const bt::Node& n) {
+  std::string at = n.location.file + ":" + std::to_string(n.location.line) + ":" +
+                   std::to_string(n.location.column) + ": ";
+  std::string why = " has no symbolic encoding";
+  if (bt::is_queue_loop(n.kind))
+    why =
+        ": its queue elements are BT.CPP typed values (integers, reals, strings from a queue "
+        "that may be read from the blackboard) that the symbolic engine does not encode";
+  if (bt::watches_entry(n.kind))
+    why =
+        ": it compares a blackboard entry's count of writes (BT.CPP's Entry::sequence_id), a "
+        "counter without bound that the symbolic engine does not encode";
+  if (n.kind == NodeKind::UnsetBlackboard)
+    why =
+        ": it removes a blackboard entry; the symbolic engine does not encode entries that "
+        "may not exist";
+  return at + "node kind " + bt::kind_info(n.kind).name + " ('" + n.path + "')" + why +
+         "; use --engine explicit";
+}
 }  // namespace
 
 // --- Encoder ---------------------------------------------------------------------------------
@@ -216,6 +247,15 @@ bool encodable(NodeKind kind) {
     case NodeKind::TryCatch:
     case NodeKind::OpaqueControl:
       return true;
+    case NodeKind::LoopInt:
+    case NodeKind::LoopDouble:
+    case NodeKind::LoopString:
+    case NodeKind::LoopBool:
+    case NodeKind::SkipUnlessUpdated:
+    case NodeKind::WaitValueUpdate:
+    case NodeKind::WasEntryUpdated:
+    case NodeKind::UnsetBlackboard:
+      return false;  // refused with a located error (kind_refusal)
   }
   return false;
 }
@@ -233,8 +273,7 @@ TickEncoder::TickEncoder(z3::context& ctx, const bt::Tree& tree, int atom_count,
   for (const bt::Node& n : tree.nodes) {
     if (!unsupported_.empty()) break;
     if (!encodable(n.kind)) {
-      unsupported_ = "node kind " + std::string(bt::kind_info(n.kind).name) + " ('" + n.path +
-                     "') has no symbolic encoding yet; use --engine explicit";
+      unsupported_ = kind_refusal(n);
       break;
     }
     if (n.kind == NodeKind::TryCatch && n.params[0]) {
@@ -244,6 +283,10 @@ TickEncoder::TickEncoder(z3::context& ctx, const bt::Tree& tree, int atom_count,
       break;
     }
     bool loop = n.kind == NodeKind::Repeat || n.kind == NodeKind::RetryUntilSuccessful;
+    if ((loop || n.kind == NodeKind::RunOnce) && n.params[1] > 0) {
+      unsupported_ = port_refusal(n);
+      break;
+    }
     // BTCPP_format 3 loops do not yield: a whole loop runs inside one tick. Unrolled when short.
     if (loop && n.child_count == 1 && tree.format < 4 && (n.params[0] < 0 || n.params[0] > 16)) {
       unsupported_ = "node kind " + std::string(bt::kind_info(n.kind).name) + " ('" + n.path +
@@ -581,6 +624,14 @@ Expr TickEncoder::tick_leaf(int n, const Expr& prev, const Expr& g) {
     case NodeKind::Precondition:
     case NodeKind::SubTree:
     case NodeKind::BlackboardCheck:
+    case NodeKind::LoopInt:
+    case NodeKind::LoopDouble:
+    case NodeKind::LoopString:
+    case NodeKind::LoopBool:
+    case NodeKind::SkipUnlessUpdated:
+    case NodeKind::WaitValueUpdate:
+    case NodeKind::WasEntryUpdated:
+    case NodeKind::UnsetBlackboard:
     case NodeKind::RateController:
     case NodeKind::DistanceController:
     case NodeKind::SpeedController:

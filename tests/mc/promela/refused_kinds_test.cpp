@@ -48,5 +48,27 @@ TEST(PromelaExport, WritesTryCatchWithoutCatchOnHalt) {
   EXPECT_TRUE(mc::to_promela(spec, "plain").ok());
 }
 
+TEST(PromelaExport, RefusesEveryQueueLoopKindWhereItIsWritten) {
+  for (const char* kind : {"LoopInt", "LoopDouble", "LoopString", "LoopBool"}) {
+    auto doc =
+        bt::load_xml_text(std::string("<root BTCPP_format=\"4\"><BehaviorTree ID=\"T\">\n<") +
+                              kind + " queue=\"1\"><A/></" + kind + "></BehaviorTree></root>",
+                          "loop.xml");
+    ASSERT_TRUE(doc.ok());
+    auto tree = bt::build_tree(*doc.value);
+    ASSERT_TRUE(tree.ok()) << kind;
+    logic::PolicySet policies;
+    bt::PropertySet properties;
+    mc::McSpec spec{&*tree.value, &policies, &properties, {}, false};
+    auto pml = mc::to_promela(spec, "loop");
+    ASSERT_FALSE(pml.ok()) << kind;
+    const std::string text = logic::format(pml.diagnostics.at(0));
+    EXPECT_NE(text.find("loop.xml:2:"), std::string::npos) << text;
+    EXPECT_NE(text.find("promela export: node 'T/" + std::string(kind) + "'"), std::string::npos)
+        << text;
+    EXPECT_NE(text.find(std::string("node kind ") + kind), std::string::npos) << text;
+  }
+}
+
 }  // namespace
 }  // namespace pdbt::promela_test

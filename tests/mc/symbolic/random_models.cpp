@@ -184,6 +184,14 @@ class TreeWriter {
         return 2;
       case K::SubTree:        // needs a second BehaviorTree to refer to
       case K::OpaqueControl:  // needs a TreeNodesModel that declares it
+      case K::LoopInt:        // the loops: refused by the Z3 encoding and the Promela export
+      case K::LoopDouble:
+      case K::LoopString:
+      case K::LoopBool:
+      case K::SkipUnlessUpdated:
+      case K::WaitValueUpdate:
+      case K::WasEntryUpdated:
+      case K::UnsetBlackboard:
         return 0;
     }
     return 0;
@@ -323,6 +331,14 @@ class TreeWriter {
       case K::Action:
       case K::SubTree:        // weight 0: never drawn
       case K::OpaqueControl:  // weight 0: never drawn
+      case K::LoopInt:        // weight 0: never drawn
+      case K::LoopDouble:
+      case K::LoopString:
+      case K::LoopBool:
+      case K::SkipUnlessUpdated:
+      case K::WaitValueUpdate:
+      case K::WasEntryUpdated:
+      case K::UnsetBlackboard:
         break;
     }
     return leaf("Action ID=\"Act\"", "");

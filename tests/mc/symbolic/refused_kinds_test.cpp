@@ -37,5 +37,18 @@ TEST(SymbolicEncoding, EncodesTryCatchWithoutCatchOnHalt) {
   EXPECT_EQ(probe.unsupported(), "");
 }
 
+TEST(SymbolicEncoding, RefusesEveryQueueLoopKindWithALocatedError) {
+  for (const char* kind : {"LoopInt", "LoopDouble", "LoopString", "LoopBool"}) {
+    bt::Tree tree = tree_of(std::string("\n<") + kind + " queue=\"1\"><A/></" + kind + ">");
+    logic::PolicySet policies;
+    mc::SymbolicTickProbe probe(tree, policies);
+    const std::string& why = probe.unsupported();
+    EXPECT_NE(why.find("t.xml:2:"), std::string::npos) << why;
+    EXPECT_NE(why.find(std::string("node kind ") + kind + " ('T/" + kind + "')"), std::string::npos)
+        << why;
+    EXPECT_NE(why.find("symbolic engine"), std::string::npos) << why;
+  }
+}
+
 }  // namespace
 }  // namespace pdbt::symbolic_test

@@ -61,7 +61,8 @@ struct Document {
 
   const TreeDefinition* find_tree(const std::string& id) const;
   const NodeModel* find_model(const std::string& id) const;
-  /// The tree to execute: main_tree_to_execute, else the only tree, else the first one.
+  /// The tree to execute, as BT.CPP 4.10 chooses it: main_tree_to_execute, else the only tree
+  /// of the top-level file, else the only tree of its includes; nullptr when there are several.
   const TreeDefinition* main() const;
 };
 

@@ -51,6 +51,13 @@ enum class NodeKind : std::uint8_t {
   Precondition,             // if / else
   SubTree,                  // inlined subtree; transparent for statuses
   BlackboardCheck,          // v3 BlackboardCheckString/Int/Double: value_A == value_B gates
+  LoopInt,                  // queue: pops one element per child run into `value`; if_empty
+  LoopDouble,
+  LoopString,
+  LoopBool,
+  SkipUnlessUpdated,  // entry: ticks the child when the entry was written since last seen, else
+                      // SKIPPED
+  WaitValueUpdate,    // as SkipUnlessUpdated, RUNNING instead of SKIPPED
   // Nav2 decorators. Their time/distance/message gate is an input chosen per tick.
   RateController,         // hz: the child is (re)started only when the gate opens
   DistanceController,     // distance
@@ -66,6 +73,8 @@ enum class NodeKind : std::uint8_t {
   ScriptCondition,  // code: a boolean expression; SUCCESS iff true
   SetBlackboard,    // output_key := value; SUCCESS
   Sleep,            // msec, in ticks: RUNNING until elapsed, then SUCCESS
+  WasEntryUpdated,  // entry: SUCCESS iff the entry was written since this node last looked
+  UnsetBlackboard,  // key: removes the entry; SUCCESS
   // Leaves whose meaning comes from the mission's bindings.
   Action,
   Condition,
@@ -110,6 +119,12 @@ inline constexpr std::array kAllNodeKinds = {
     NodeKind::Precondition,
     NodeKind::SubTree,
     NodeKind::BlackboardCheck,
+    NodeKind::LoopInt,
+    NodeKind::LoopDouble,
+    NodeKind::LoopString,
+    NodeKind::LoopBool,
+    NodeKind::SkipUnlessUpdated,
+    NodeKind::WaitValueUpdate,
     NodeKind::RateController,
     NodeKind::DistanceController,
     NodeKind::SpeedController,
@@ -123,6 +138,8 @@ inline constexpr std::array kAllNodeKinds = {
     NodeKind::ScriptCondition,
     NodeKind::SetBlackboard,
     NodeKind::Sleep,
+    NodeKind::WasEntryUpdated,
+    NodeKind::UnsetBlackboard,
     NodeKind::Action,
     NodeKind::Condition,
     NodeKind::OpaqueControl,
@@ -166,6 +183,12 @@ constexpr bool is_node_kind(NodeKind kind) {
     case NodeKind::Precondition:
     case NodeKind::SubTree:
     case NodeKind::BlackboardCheck:
+    case NodeKind::LoopInt:
+    case NodeKind::LoopDouble:
+    case NodeKind::LoopString:
+    case NodeKind::LoopBool:
+    case NodeKind::SkipUnlessUpdated:
+    case NodeKind::WaitValueUpdate:
     case NodeKind::RateController:
     case NodeKind::DistanceController:
     case NodeKind::SpeedController:
@@ -179,6 +202,8 @@ constexpr bool is_node_kind(NodeKind kind) {
     case NodeKind::ScriptCondition:
     case NodeKind::SetBlackboard:
     case NodeKind::Sleep:
+    case NodeKind::WasEntryUpdated:
+    case NodeKind::UnsetBlackboard:
     case NodeKind::Action:
     case NodeKind::Condition:
     case NodeKind::OpaqueControl:
@@ -221,6 +246,11 @@ const std::vector<std::string>& builtin_names();
 bool is_nav2_gated(NodeKind kind);
 /// The number of cases of Switch2..Switch6 (2..6); 0 for every other kind.
 int switch_cases(NodeKind kind);
+/// True for LoopInt, LoopDouble, LoopString and LoopBool.
+bool is_queue_loop(NodeKind kind);
+/// True for SkipUnlessUpdated, WaitValueUpdate and WasEntryUpdated, whose params[0] is the slot
+/// of the entry whose update sequence they watch.
+bool watches_entry(NodeKind kind);
 /// True for the kinds whose params[0] is a script index (-1: none): Script's and
 /// ScriptCondition's code, Precondition's `if`.
 bool has_script_param(NodeKind kind);

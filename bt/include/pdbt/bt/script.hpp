@@ -116,9 +116,18 @@ struct ScriptBlackboard {
   const std::vector<std::string>* strings = nullptr;
   const std::vector<std::string>* keys = nullptr;  // slot names, for the errors
   const std::vector<std::pair<std::string, std::int32_t>>* enums = nullptr;
+  /// The update-sequence words (Tree::key_sequence); null: no slot is watched.
+  std::int32_t* sequence_words = nullptr;
+  const std::vector<int>* sequenced = nullptr;
 
   ScriptValue get(int slot) const;
   void put(int slot, const ScriptValue& v);
+  /// Counts a write of the entry (BT.CPP's Blackboard::set increments Entry::sequence_id).
+  void touch(int slot);
+  /// The entry's update sequence number; 0 for a slot no node watches.
+  std::int32_t sequence(int slot) const;
+  /// Blackboard::unset: the entry no longer exists; a new one starts its count at 0.
+  void unset(int slot);
 };
 
 /// The value of a script's last statement, or why the script threw (then `error` is set and

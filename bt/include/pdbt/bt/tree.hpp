@@ -88,6 +88,15 @@ struct SwitchPorts {
   std::vector<SwitchOperand> cases;
 };
 
+/// The ports of a LoopInt/LoopDouble/LoopString/LoopBool node (Node::params[0] indexes them):
+/// its queue, either a literal converted when the tree is built (as BT.CPP's constructor does)
+/// or a blackboard slot read while the node runs, and the slot each element is written to.
+struct LoopQueue {
+  std::vector<ScriptValue> items;  // the literal queue's elements, in order
+  int queue_slot = -1;             // >= 0: the queue is the string in this slot
+  int value_slot = -1;             // -1: no `value` port (BT.CPP's setOutput then fails silently)
+};
+
 struct Tree {
   int format = 4;
   int tick_period_ms = 100;
@@ -99,9 +108,14 @@ struct Tree {
   /// untyped slot. Slots that scripts read or write are typed, except mission variables.
   std::vector<int> key_typed;
   std::vector<std::int32_t> type_init;  // initial type words, two per typed slot
+  /// Per slot: the index of its update-sequence word (BT.CPP's Entry::sequence_id, counting the
+  /// writes of the entry since it was created), -1 for a slot no node watches.
+  std::vector<int> key_sequence;
+  int sequence_words = 0;  // = the number of watched slots; their words start at 0
   std::vector<Script> scripts;
   std::vector<std::string> strings;   // interned string literals; value = kStringBase + index
   std::vector<SwitchPorts> switches;  // per Switch node, in the order they were built
+  std::vector<LoopQueue> loops;       // per Loop* node, in the order they were built
   /// The mission's enum names and values (BuildOptions::enums): Switch compares names by value,
   /// and scripts parse a string that names one as its value, as BT.CPP's StringToDouble does.
   std::vector<std::pair<std::string, std::int32_t>> enums;
@@ -115,9 +129,11 @@ struct Tree {
     const Node& n = nodes[static_cast<std::size_t>(node)];
     return {child_ids.data() + n.first_child, static_cast<std::size_t>(n.child_count)};
   }
-  /// Words of TreeState: statuses, then node memory, then blackboard, then type words.
+  /// Words of TreeState: statuses, then node memory, then blackboard, then type words, then
+  /// update-sequence words.
   std::size_t state_words() const {
-    return std::size_t(status_words + memory_words) + keys.size() + type_init.size();
+    return std::size_t(status_words + memory_words + sequence_words) + keys.size() +
+           type_init.size();
   }
   std::optional<int> find_path(const std::string& path) const;
   std::optional<int> find_key(const std::string& key) const;
