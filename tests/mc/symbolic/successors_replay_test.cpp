@@ -120,10 +120,14 @@ void check_state(const RandomModel& m, const bt::Executor& executor, const bt::T
   }
 }
 
-// Both tick modes: in mode once the machine continues into tickOnce's inner ticks.
+// Both tick modes: in mode once the machine continues into tickOnce's inner ticks. Mode once
+// draws bounded loops only: a Repeat num_cycles="-1" over a leaf that may succeed at once wakes
+// the tree after every cycle, and its tick has one successor per cycle count up to the
+// non-termination ceiling (2^20 returns), too many to replay here.
 Compared check_generated_trees(bt::TickMode mode) {
   std::mt19937 rng(20261216);
   ModelShape shape;
+  shape.bounded = mode == bt::TickMode::Once;
   Compared compared;
   for (int i = 0; i < 600 && !::testing::Test::HasFailure(); ++i) {
     RandomModel m;
