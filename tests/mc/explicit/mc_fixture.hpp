@@ -46,7 +46,9 @@ struct TestMission {
         "test.xml");
     for (auto& d : doc.diagnostics) ADD_FAILURE() << logic::format(d);
     if (!doc.ok()) return;
-    auto t = bt::build_tree(*doc.value);
+    bt::BuildOptions options;
+    options.nav2 = bt::Nav2Distribution::Main;  // generated bodies use RoundRobin's wrap_around
+    auto t = bt::build_tree(*doc.value, options);
     for (auto& d : t.diagnostics) {
       if (d.severity == logic::Severity::Error) ADD_FAILURE() << logic::format(d);
     }
