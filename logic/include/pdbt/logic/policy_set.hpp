@@ -13,10 +13,10 @@
 namespace pdbt::logic {
 
 enum class AtomKind {
-  Class,      // an ontology class C: "a C is present / in sight"
-  Attribute,  // a boolean attribute C.a of a class ("Bomb.aboutToExplode")
-  Free,       // a declared atom (operator order, sensor flag)
-  Comparison, // a linear comparison of numbers ("battery < 20"); named as written, normalised
+  Class,       // an ontology class C: "a C is present / in sight"
+  Attribute,   // a boolean attribute C.a of a class ("Bomb.aboutToExplode")
+  Free,        // a declared atom (operator order, sensor flag)
+  Comparison,  // a linear comparison of numbers ("battery < 20"); named as written, normalised
 };
 
 struct AtomInfo {
@@ -85,9 +85,9 @@ struct PolicySet {
   std::string file;
   std::vector<AtomInfo> atoms;
   std::vector<ActionInfo> actions;
-  std::vector<NumberVar> numbers;          // the `numbers { ... }` block, in order
-  std::vector<NumericAtom> comparisons;    // one per AtomKind::Comparison atom, by atom index
-  std::vector<LevelInfo> levels;  // lowest first; never empty
+  std::vector<NumberVar> numbers;        // the `numbers { ... }` block, in order
+  std::vector<NumericAtom> comparisons;  // one per AtomKind::Comparison atom, by atom index
+  std::vector<LevelInfo> levels;         // lowest first; never empty
   std::vector<OntologyClass> classes;
   std::vector<Axiom> axioms;
   std::vector<Constraint> constraints;

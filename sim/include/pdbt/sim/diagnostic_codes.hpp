@@ -17,6 +17,7 @@ inline constexpr char kWorldInvalidValue[] = "world/invalid-value";
 inline constexpr char kSimNoWorld[] = "sim/no-world";
 inline constexpr char kSimUnknownName[] = "sim/unknown-name";
 inline constexpr char kSimInvalidValue[] = "sim/invalid-value";
+inline constexpr char kSimNoNumericFacts[] = "sim/no-numeric-facts";
 
 // Campaign files and shards (campaign.hpp).
 inline constexpr char kCampaignFormat[] = "campaign/format";
