@@ -229,6 +229,20 @@ class TreeWriter {
     return named(tag, attrs) + ">" + children(depth, count) + "</" + name + ">";
   }
 
+  // BT.CPP 4.10 refuses the explicit form <Action ID=...> as a ReactiveSequence's child: such a
+  // leaf goes under a one-child Sequence, which returns what its child returns.
+  std::string reactive_sequence(int depth) {
+    std::string name = "ReactiveSequence";
+    std::string body;
+    for (int i = 0, n = many(); i < n; ++i) {
+      std::string child = node(depth + 1);
+      if (child.rfind("<Action ID=", 0) == 0 || child.rfind("<Condition ID=", 0) == 0)
+        child = "<Sequence name=\"n" + std::to_string(counter_++) + "\">" + child + "</Sequence>";
+      body += child;
+    }
+    return named(name, "") + ">" + body + "</" + name + ">";
+  }
+
   std::string leaf(const std::string& tag, const std::string& attrs) {
     return named(tag, attrs) + "/>";
   }
@@ -243,11 +257,12 @@ class TreeWriter {
     switch (kind) {
       case K::Sequence:
       case K::SequenceWithMemory:
-      case K::ReactiveSequence:
       case K::Fallback:
       case K::ReactiveFallback:
       case K::PipelineSequence:
         return wrap(bt::kind_info(kind).name, "", depth, many());
+      case K::ReactiveSequence:
+        return reactive_sequence(depth);
       case K::RoundRobin:  // the trees are built for Nav2 main, which has the port
         return wrap("RoundRobin", chance(rng_, 50) ? " wrap_around=\"true\"" : "", depth, many());
       case K::Parallel: {
