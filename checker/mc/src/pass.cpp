@@ -182,6 +182,24 @@ std::vector<int> PassModel::store_widths() const {
   return widths;
 }
 
+bool PassModel::successors_within_limits() {
+  if (limits_.deadline.passed()) {
+    timed_out_ = true;
+    return false;
+  }
+  // A successor's words, node returns, oracle answers and vector headers.
+  const std::uint64_t each = sizeof(PassSuccessor) + 4 * static_cast<std::uint64_t>(tree_words_) +
+                             2 * model_->spec().tree->nodes.size() + 64;
+  const std::uint64_t bytes = pool_used_ * each;
+  if (limits_.max_bytes > 0 && bytes > limits_.max_bytes) {
+    cap_reason_ = "stopped at " + std::to_string(bytes >> 20) +
+                  " MB of the successors of one state (--max-memory " +
+                  std::to_string(limits_.max_bytes >> 20) + ")";
+    return false;
+  }
+  return true;
+}
+
 std::size_t PassModel::class_of(const std::vector<std::int32_t>& state, const PassChoice& choice) {
   const std::uint64_t v = choice.valuation;
   const std::uint64_t key = choice.blocked;
@@ -198,6 +216,8 @@ std::size_t PassModel::class_of(const std::vector<std::int32_t>& state, const Pa
                          &choice.situation->statuses,
                          [&](const bt::TreeState& next, const bt::TickResult& r,
                              const std::vector<bt::OracleChoice>& oracle) {
+                           if ((pool_used_ & 255) == 255 && !successors_within_limits())
+                             return false;
                            if (pool_used_ == pool_.size()) pool_.emplace_back();
                            PassSuccessor& s = pool_[pool_used_++];
                            s.tree_words.assign(next.words.begin(), next.words.end());
@@ -304,6 +324,7 @@ bool PassModel::expand(const std::vector<std::int32_t>& state, PassVisitor& visi
     }
     const Situation& sit = *choice.situation;
     TickClass* k = &classes_[class_of(state, choice)];
+    if (timed_out_ || !cap_reason_.empty()) return false;  // the class is incomplete
     transitions_ += k->count;
     // The property signature: everything the pass's formulas see besides the tick's result.
     const PropertySignature signature{

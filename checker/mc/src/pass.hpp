@@ -137,6 +137,9 @@ class PassModel {
 
   /// Counts one enumerated valuation (and `kept` choices) against the limits; false to stop.
   bool within_limits(std::uint64_t enumerated, std::size_t kept);
+  /// The same for the successors of one state kept in pool_ (one per oracle answer sequence of
+  /// each class): a tick of k leaves that may each return any status has 3^k of them.
+  bool successors_within_limits();
 
   const McModel* model_;
   ExpansionLimits limits_;

@@ -95,6 +95,49 @@ TEST(McLimits, TheDeadlineStopsTheEnumerationOfOneState) {
   EXPECT_EQ(r.properties[0].message, "timed out after 0.2 s at depth 0");
 }
 
+// One environment choice, but a Parallel of 16 leaves that may each return any status: 3^16
+// answer sequences in one tick, all of them successors of the initial state.
+TestMission many_answers_mission() {
+  std::string body = "<Parallel success_count=\"16\" failure_count=\"16\">";
+  std::map<std::string, LeafSpec> leaves;
+  for (int i = 0; i < 16; ++i) {
+    body += "<X name=\"L" + std::to_string(i) + "\"/>";
+    leaves["L" + std::to_string(i)] = LeafSpec{"", bt::kAnyOutcome, "", false, {}};
+  }
+  return TestMission(wide_policies(), body + "</Parallel>", leaves, {{"a0", Dynamics::Free}},
+                     {always("ok", "true")}, no_builtins(), true);
+}
+
+TEST(McLimits, TheDeadlineStopsTheOracleAnswersOfOneTick) {
+  TestMission m = many_answers_mission();
+  ASSERT_TRUE(m.ok);
+  ExplicitOptions options;
+  options.max_states = 0;
+  options.max_memory_mb = 0;
+  options.deadline = Deadline::after(0.2);
+  auto start = std::chrono::steady_clock::now();
+  McResult r = check_explicit(*m.model, options);
+  EXPECT_LT(seconds_since(start), 2.0);
+  ASSERT_EQ(r.properties.size(), 1u);
+  EXPECT_EQ(r.properties[0].verdict, Verdict::Unknown);
+  EXPECT_EQ(r.properties[0].message.rfind("timed out after 0.2 s at depth ", 0), 0u)
+      << r.properties[0].message;
+}
+
+TEST(McLimits, TheMemoryCapCountsTheOracleAnswersOfOneTick) {
+  TestMission m = many_answers_mission();
+  ASSERT_TRUE(m.ok);
+  ExplicitOptions options;
+  options.max_states = 0;
+  options.max_memory_mb = 8;
+  McResult r = check_explicit(*m.model, options);
+  ASSERT_EQ(r.properties.size(), 1u);
+  EXPECT_EQ(r.properties[0].verdict, Verdict::Unknown);
+  EXPECT_NE(r.properties[0].message.find("MB of the successors of one state (--max-memory 8)"),
+            std::string::npos)
+      << r.properties[0].message;
+}
+
 TEST(McLimits, ADeadlineThatIsNotReachedChangesNoVerdict) {
   TestMission m(wide_policies(), R"(<X name="C"/>)",
                 {{"C", LeafSpec{"", bt::kAnyOutcome, "a1", true, {}}}}, {{"a1", Dynamics::Free}},
