@@ -78,6 +78,10 @@ int run_verify(VerifyArgs args) {
       bt::compile_properties(m.mission.properties, m.property_scope(), m.mission.builtins);
   print(properties.diagnostics);
   if (!properties.ok()) return kExitInput;
+  // Said, not silently skipped: they are answered by another command line.
+  if (const std::size_t n = m.mission.probabilistic_properties.size(); n > 0)
+    std::cerr << "pdbt verify: note: " << n << " probabilistic propert"
+              << (n == 1 ? "y is" : "ies are") << " checked only with --probabilistic\n";
   args.options.engine = engine_of(args.engine);
   InterruptScope interrupt;
   args.options.interrupt = interrupt.flag();

@@ -5,9 +5,23 @@
 
 #include "command.hpp"
 #include "pdbt/prob/check.hpp"
+#include "pdbt/prob/diagnostic_codes.hpp"
 #include "pdbt/prob/report.hpp"
 
 namespace pdbt::cli {
+
+namespace {
+// A cap or the deadline leaves the answer open (exit 3), never an input error; a builder that
+// contradicted itself is a bug (exit 4).
+int exit_of_failure(const std::vector<logic::Diagnostic>& diagnostics) {
+  for (const auto& d : diagnostics) {
+    if (d.severity != logic::Severity::Error) continue;
+    if (d.code == prob::codes::kInternal) return kExitInternal;
+    if (d.code != prob::codes::kLimit) return kExitInput;
+  }
+  return kExitUnknown;
+}
+}  // namespace
 
 int run_probabilistic(const bt::LoadedMission& mission, const ProbabilisticArgs& args) {
   if (mission.mission.probabilistic_properties.empty()) {
@@ -23,7 +37,7 @@ int run_probabilistic(const bt::LoadedMission& mission, const ProbabilisticArgs&
   options.seed = args.seed;
   auto checked = prob::check_probabilistic(mission, options);
   for (const auto& d : checked.diagnostics) std::cerr << logic::format(d) << "\n";
-  if (!checked.ok()) return kExitInput;
+  if (!checked.ok()) return exit_of_failure(checked.diagnostics);
   if (args.format == "json")
     std::cout << prob::report_json(*checked.value).dump(2) << "\n";
   else

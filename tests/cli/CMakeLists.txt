@@ -61,6 +61,9 @@ set_tests_properties(cli.SarifPassesTheMultitoolValidator PROPERTIES SKIP_REGULA
 # replace a file, and the scaffold of every corpus tree that loads verifying without an input
 # error (small limits: only "no input error" is asserted).
 pdbt_golden(init.refuses_to_replace EXIT 2 STDERR OUTPUT golden/init_refuses_to_replace.txt ARGS init specs/house_search/tree.xml --out specs/house_search/mission.json)
+
+# pdbt verify: probabilistic properties are named on stderr, not silently skipped
+pdbt_golden(verify.probabilistic_note EXIT 1 STDERR OUTPUT golden/verify_probabilistic_note.txt ARGS verify examples/probabilistic/mission.json)
 if(EXISTS ${PDBT_CORPUS_DIR})
   pdbt_golden(init.nav2_recovery EXIT 0 OUTPUT golden/init_nav2_recovery.json ARGS init ../shared/corpus/nav2/navigate_to_pose_w_replanning_and_recovery.xml --models ../shared/corpus/nav2/nav2_tree_nodes.xml --policies tests/cli/init/nav2_recovery.policy)
   pdbt_golden(init.groot_crossdoor EXIT 0 OUTPUT golden/init_groot_crossdoor.json ARGS init ../shared/corpus/groot/crossdoor_with_subtree.xml --policies tests/cli/init/door.policy)
