@@ -26,7 +26,7 @@ struct SimArgs {
   bool no_force = false;
   bool check_conformance = false;
   std::uint64_t max_memory_mb = 4096;  // per process, for runs and campaigns
-  std::string tick_mode;  // empty: the mission's
+  std::string tick_mode;               // empty: the mission's
 };
 
 /// Prints diagnostics to stderr, one per line.

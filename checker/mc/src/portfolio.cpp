@@ -27,7 +27,7 @@ struct Leg {
   std::atomic<bool> stop{false};
   std::thread thread;
   McResult result;
-  double seconds = 0;  // how long it ran
+  double seconds = 0;    // how long it ran
   bool done = false;     // guarded by Board::mutex
   bool merged = false;   // coordinator only
   bool stopped = false;  // coordinator only: stopped because the others had decided all

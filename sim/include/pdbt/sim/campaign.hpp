@@ -19,8 +19,8 @@ struct CampaignOptions {
   std::uint64_t first_seed = 1;
   int runs = 100;
   int jobs = 1;
-  int shard = 0;                    // this shard, 0-based ...
-  int shard_count = 1;              // ... of this many: runs i with i % shard_count == shard
+  int shard = 0;        // this shard, 0-based ...
+  int shard_count = 1;  // ... of this many: runs i with i % shard_count == shard
   /// Called from worker threads (serialised) after each run: (done, total).
   std::function<void(int, int)> progress;
   /// When set, every run records its trace and this is called with it from the worker thread
