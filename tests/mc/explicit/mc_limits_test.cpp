@@ -80,9 +80,8 @@ TEST(McLimits, TheMemoryCapCountsTheEnvironmentChoicesOfOneState) {
       << r.properties[0].message;
 }
 
-TEST(McLimits, TheDeadlineStopsTheEnumerationOfOneState) {
-  TestMission m = wide_mission();
-  ASSERT_TRUE(m.ok);
+// The explicit search with no cap but a 0.2 s deadline, which must stop it within 2 s.
+static McResult check_with_short_deadline(const TestMission& m) {
   ExplicitOptions options;
   options.max_states = 0;
   options.max_memory_mb = 0;
@@ -90,6 +89,13 @@ TEST(McLimits, TheDeadlineStopsTheEnumerationOfOneState) {
   auto start = std::chrono::steady_clock::now();
   McResult r = check_explicit(*m.model, options);
   EXPECT_LT(seconds_since(start), 2.0);
+  return r;
+}
+
+TEST(McLimits, TheDeadlineStopsTheEnumerationOfOneState) {
+  TestMission m = wide_mission();
+  ASSERT_TRUE(m.ok);
+  McResult r = check_with_short_deadline(m);
   ASSERT_EQ(r.properties.size(), 1u);
   EXPECT_EQ(r.properties[0].verdict, Verdict::Unknown);
   EXPECT_EQ(r.properties[0].message, "timed out after 0.2 s at depth 0");
@@ -97,7 +103,7 @@ TEST(McLimits, TheDeadlineStopsTheEnumerationOfOneState) {
 
 // One environment choice, but a Parallel of 16 leaves that may each return any status: 3^16
 // answer sequences in one tick, all of them successors of the initial state.
-TestMission many_answers_mission() {
+static TestMission many_answers_mission() {
   std::string body = "<Parallel success_count=\"16\" failure_count=\"16\">";
   std::map<std::string, LeafSpec> leaves;
   for (int i = 0; i < 16; ++i) {
@@ -111,13 +117,7 @@ TestMission many_answers_mission() {
 TEST(McLimits, TheDeadlineStopsTheOracleAnswersOfOneTick) {
   TestMission m = many_answers_mission();
   ASSERT_TRUE(m.ok);
-  ExplicitOptions options;
-  options.max_states = 0;
-  options.max_memory_mb = 0;
-  options.deadline = Deadline::after(0.2);
-  auto start = std::chrono::steady_clock::now();
-  McResult r = check_explicit(*m.model, options);
-  EXPECT_LT(seconds_since(start), 2.0);
+  McResult r = check_with_short_deadline(m);
   ASSERT_EQ(r.properties.size(), 1u);
   EXPECT_EQ(r.properties[0].verdict, Verdict::Unknown);
   EXPECT_EQ(r.properties[0].message.rfind("timed out after 0.2 s at depth ", 0), 0u)
