@@ -1,8 +1,9 @@
 # Runs `pdbt mission` on the bundled house search (2 simulation runs) and checks the JSON summary:
 # every step of the pipeline in its order, the exit code, that the report files exist, that the
 # simulation lists only properties that some run violated, and that every counterexample got a
-# replay result, and that the probabilistic properties are answered (a DTMC: one value each) with
-# the curve of the bounded one. Called by ctest with -DPDBT=<pdbt> -DOUT=<folder>.
+# replay result, that the probabilistic properties are answered (a DTMC: one value each) with the
+# curve of the bounded one, and that docs/report.md documents every key. Called by ctest with
+# -DPDBT=<pdbt> -DOUT=<folder>.
 execute_process(
   COMMAND ${PDBT} mission specs/house_search/mission.json --runs 2 --jobs 2 --format json --out ${OUT}
   RESULT_VARIABLE exit_code OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -75,3 +76,15 @@ string(JSON points LENGTH "${out}" probabilistic curves 0 max)
 if(NOT points EQUAL within)
   message(FATAL_ERROR "the curve has ${points} points, expected one per k = 1..${within}")
 endif()
+
+# docs/report.md documents the report: every top-level key written is one of its headings.
+file(READ docs/report.md doc)
+string(JSON keys LENGTH "${out}")
+math(EXPR last "${keys} - 1")
+foreach(i RANGE ${last})
+  string(JSON key MEMBER "${out}" ${i})
+  string(FIND "${doc}" "\n## `${key}`\n" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "report key '${key}' has no section in docs/report.md")
+  endif()
+endforeach()
