@@ -203,7 +203,7 @@ void expect_agrees(const char* engine, const RandomMission& m, const Reference& 
     auto [verdict, tick] = expected(props[i], ref, i);
     SCOPED_TRACE(std::string(engine) + " on '" + props[i].name + "': " + r.message + "\n" +
                  m.model.xml + "\n" + m.model.policy);
-    ASSERT_EQ(mc::to_string(r.verdict), mc::to_string(verdict));
+    ASSERT_STREQ(mc::to_string(r.verdict), mc::to_string(verdict));
     if (tick) {
       ASSERT_TRUE(r.trace.has_value());
       EXPECT_EQ(static_cast<int>(r.trace->steps.size()), tick) << "not a shortest trace";
@@ -317,7 +317,7 @@ void expect_same(const mc::McResult& reference, const mc::McResult& result,
     const auto& got = result.properties[i];
     SCOPED_TRACE("auto on '" + got.name + "' (" + got.engine + "): " + got.message + "\n" +
                  m.model.xml + "\n" + m.model.policy);
-    ASSERT_EQ(mc::to_string(got.verdict), mc::to_string(want.verdict));
+    ASSERT_STREQ(mc::to_string(got.verdict), mc::to_string(want.verdict));
     ASSERT_EQ(got.trace.has_value(), want.trace.has_value());
     if (want.trace) {
       EXPECT_EQ(got.trace->steps.size(), want.trace->steps.size());
@@ -357,7 +357,7 @@ TEST(Portfolio, GivesTheVerdictsAndTraceLengthsOfTheExplicitEngineAlone) {
       if (got.verdict == Verdict::Unknown) continue;
       by_symbolic += got.engine == "kind";
       SCOPED_TRACE("starved auto on '" + got.name + "' (" + got.engine + "): " + got.message);
-      ASSERT_EQ(mc::to_string(got.verdict), mc::to_string(want.verdict));
+      ASSERT_STREQ(mc::to_string(got.verdict), mc::to_string(want.verdict));
       ASSERT_EQ(got.trace.has_value(), want.trace.has_value());
       if (want.trace) {
         EXPECT_EQ(got.trace->steps.size(), want.trace->steps.size());
