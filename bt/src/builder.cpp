@@ -431,10 +431,13 @@ bool Builder::build(Tree& tree) {
   }
   const TreeDefinition* main = doc_.main();
   if (!main && doc_.trees.size() > 1) {
+    std::string ids;
+    for (const auto& t : doc_.trees) ids += (ids.empty() ? "" : ", ") + t.id;
     error(codes::kTreeNoTree, {doc_.file, 1, 1},
           "the document defines " + std::to_string(doc_.trees.size()) +
               " BehaviorTrees and no main_tree_to_execute; BT.CPP 4.10 refuses to choose one "
-              "(\"[main_tree_to_execute] was not specified correctly\")");
+              "(\"[main_tree_to_execute] was not specified correctly\"); its trees: " +
+              ids + " (a mission names one with \"main_tree\")");
     return false;
   }
   if (!main) {

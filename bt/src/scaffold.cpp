@@ -131,6 +131,7 @@ std::string scaffold_mission(const ScaffoldRequest& request) {
   mission["//"] = top_comment(request);
   if (request.policies) mission["policies"] = request.policies_path;
   mission["tree"] = request.tree_path;
+  if (!request.main_tree.empty()) mission["main_tree"] = request.main_tree;
   mission["tick_period_ms"] = 100;
   mission["repeat"] = false;
   mission["obligation_deadline"] = 5;

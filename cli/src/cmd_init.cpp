@@ -1,4 +1,5 @@
-// `pdbt init TREE [--policies P] [--models M] [--out mission.json]`: a first mission for a tree
+// `pdbt init TREE [--policies P] [--models M] [--main-tree ID] [--out mission.json]`: a first
+// mission for a tree
 // that has none (bt/include/pdbt/bt/scaffold.hpp). The mission is printed, or written to a file
 // that must not exist yet; either way it is loaded back before it is shown, and one that does not
 // load is pdbt's bug (exit 4), never output.
@@ -16,6 +17,7 @@
 #include "pdbt/bt/xml.hpp"
 #include "pdbt/logic/confine.hpp"
 #include "pdbt/logic/parser.hpp"
+#include "pdbt/logic/suggest.hpp"
 #include "pdbt/mission/mission_file.hpp"
 
 namespace pdbt::cli {
@@ -27,6 +29,7 @@ struct InitArgs {
   std::string tree;
   std::string policies;
   std::string models;
+  std::string main_tree;
   std::string out;
 };
 
@@ -74,6 +77,29 @@ bool loads_back(const std::string& text, const fs::path& folder, const InitArgs&
   return false;
 }
 
+// --main-tree: the <BehaviorTree> to run, as the mission's "main_tree" will name it. A name
+// the file does not define is an error at the option, with the trees it does define.
+bool choose_main_tree(const InitArgs& args, bt::Document& document) {
+  if (args.main_tree.empty()) return true;
+  if (document.find_tree(args.main_tree)) {
+    document.main_tree = args.main_tree;
+    return true;
+  }
+  std::vector<std::string> ids;
+  std::string listed;
+  for (const auto& t : document.trees) {
+    ids.push_back(t.id);
+    listed += (listed.empty() ? "" : ", ") + t.id;
+  }
+  print({{logic::Severity::Error,
+          {args.tree, 1, 1},
+          "--main-tree names '" + args.main_tree +
+              "', which the file does not define (its trees: " + listed + ")",
+          logic::closest_name(args.main_tree, ids),
+          bt::codes::kMissionUnknownName}});
+  return false;
+}
+
 bool write_new_file(const std::string& path, const std::string& text) {
   // "x": never replace a file, even one created after the option was checked.
   std::FILE* file = std::fopen(path.c_str(), "wx");
@@ -102,11 +128,16 @@ int run_init(const InitArgs& args) {
     print(document.diagnostics);
     return kExitInput;
   }
+  if (!choose_main_tree(args, *document.value)) return kExitInput;
   bt::BuildOptions options;
   options.symbols = &policies;
   auto tree = bt::build_tree(*document.value, options);
   if (!tree.ok()) {
     print(tree.diagnostics);
+    for (const auto& d : tree.diagnostics) {
+      if (std::string_view(d.code) == bt::codes::kTreeNoTree && document.value->trees.size() > 1)
+        std::cerr << "note: choose the tree to run with --main-tree ID\n";
+    }
     return kExitInput;
   }
   fs::path folder = mission_folder(args);
@@ -117,6 +148,7 @@ int run_init(const InitArgs& args) {
   request.policies = args.policies.empty() ? nullptr : &policies;
   request.tree_path = named_from(folder, args.tree);
   request.policies_path = args.policies.empty() ? "" : named_from(folder, args.policies);
+  request.main_tree = args.main_tree;
   std::vector<std::string> outside;
   for (const auto& [named, given] :
        {std::pair{request.tree_path, args.tree}, std::pair{request.policies_path, args.policies}}) {
@@ -152,6 +184,8 @@ const CommandRegistration registration{
       app.add_option("--models", args->models,
                      "XML file with a <TreeNodesModel> (e.g. Nav2's nav2_tree_nodes.xml)")
           ->check(CLI::ExistingFile);
+      app.add_option("--main-tree", args->main_tree,
+                     "the <BehaviorTree> ID to run, for a file that defines several");
       app.add_option("--out", args->out, "write the mission to this new file instead of stdout")
           ->check(new_output_file());
       return [args] { return run_init(*args); };

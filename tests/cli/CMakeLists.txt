@@ -72,6 +72,10 @@ if(EXISTS ${PDBT_CORPUS_DIR})
   pdbt_golden(init.nav2_recovery EXIT 0 OUTPUT golden/init_nav2_recovery.json ARGS init ../shared/corpus/nav2/navigate_to_pose_w_replanning_and_recovery.xml --models ../shared/corpus/nav2/nav2_tree_nodes.xml --policies tests/cli/init/nav2_recovery.policy)
   pdbt_golden(init.groot_crossdoor EXIT 0 OUTPUT golden/init_groot_crossdoor.json ARGS init ../shared/corpus/groot/crossdoor_with_subtree.xml --policies tests/cli/init/door.policy)
   pdbt_golden(init.turtlebot3_queue EXIT 0 OUTPUT golden/init_turtlebot3_queue.json ARGS init ../shared/corpus/turtlebot3_behavior_demos/nav_tree_queue.xml)
+  # A file with two trees: refused without --main-tree (the error lists them), scaffolded with it.
+  pdbt_golden(init.needs_main_tree EXIT 2 STDERR OUTPUT golden/init_needs_main_tree.txt ARGS init ../shared/corpus/btcpp/test_files/log_test.xml)
+  pdbt_golden(init.main_tree EXIT 0 OUTPUT golden/init_main_tree.json ARGS init ../shared/corpus/btcpp/test_files/log_test.xml --main-tree Main)
+  pdbt_golden(init.unknown_main_tree EXIT 2 STDERR OUTPUT golden/init_unknown_main_tree.txt ARGS init ../shared/corpus/btcpp/test_files/log_test.xml --main-tree Mian)
 endif()
 add_test(NAME cli.InitScaffoldsOfCorpusTreesVerify
          COMMAND ${CMAKE_COMMAND} -DPDBT=$<TARGET_FILE:pdbt> -DCORPUS=${PDBT_CORPUS_DIR}

@@ -28,6 +28,9 @@ struct ScaffoldRequest {
   const logic::PolicySet* policies = nullptr;  // nullptr: the mission gates nothing
   std::string tree_path;                       // the "tree" value, relative to the mission's folder
   std::string policies_path;                   // the "policies" value; ignored without `policies`
+  /// The "main_tree" value (the <BehaviorTree> to run), or empty to leave the key out. The
+  /// caller has checked that the document defines it and set `document`'s main tree to it.
+  std::string main_tree;
 };
 
 /// What the scaffold says about one leaf ID.
