@@ -88,11 +88,19 @@ std::int32_t Builder::intern(const std::string& text) {
   return Tree::kStringBase + static_cast<std::int32_t>(it - strings.begin());
 }
 
+namespace {
+// BT.CPP 4.10 never autoremaps a private key (one that starts with '_'): it stays the
+// SubTree's own (Blackboard::getEntry, createEntryImpl).
+bool autoremaps(const Scope& scope, const std::string& key) {
+  return scope.autoremap && scope.parent && !(!key.empty() && key[0] == '_');
+}
+}  // namespace
+
 Binding& Builder::lookup(Scope& scope, const std::string& key) {
   if (!key.empty() && key[0] == '@') return lookup(root_, key.substr(1));
   auto it = scope.keys.find(key);
   if (it != scope.keys.end()) return it->second;
-  if (scope.autoremap && scope.parent) return lookup(*scope.parent, key);
+  if (autoremaps(scope, key)) return lookup(*scope.parent, key);
   Binding b;
   b.slot = static_cast<int>(tree_->keys.size());
   tree_->keys.push_back(scope.prefix + key);
@@ -115,7 +123,7 @@ int Builder::slot_of(Scope& scope, const std::string& key) {
 bool Builder::owns_entry(const Scope& scope, const std::string& key) const {
   if (!key.empty() && key[0] == '@') return false;
   auto it = scope.keys.find(key);
-  if (it == scope.keys.end()) return !(scope.autoremap && scope.parent);
+  if (it == scope.keys.end()) return !autoremaps(scope, key);
   const Binding& b = it->second;
   return b.literal ||
          (b.slot >= 0 && tree_->keys[static_cast<std::size_t>(b.slot)] == scope.prefix + key);
