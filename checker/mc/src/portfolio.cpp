@@ -116,6 +116,9 @@ double thread_cpu_seconds(std::thread& thread) {
 
 void Portfolio::add_leg(const std::string& engine) {
   Leg& leg = legs_.emplace_back();
+  // A leg added after an interrupt starts stopped: the coordinator's loop, which passes the
+  // interrupt on, may not run before a small model is searched to the end.
+  leg.stop = options_.deadline.interrupted();
   leg.engine = engine;
   if (engine != "explicit") {
     auto own = McModel::create(model_.spec());
