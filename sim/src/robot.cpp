@@ -91,7 +91,13 @@ void Robot::clear_goal() {
 }
 
 void Robot::replan() {
-  if (goals_.empty() || climbing_) return;
+  if (goals_.empty()) return;
+  if (climbing_) {
+    // The stairs are left only at their other end: the climb ends first, then plans (climb()).
+    path_.reset();
+    status_ = NavStatus::Moving;
+    return;
+  }
   path_ = graph_->plan(floor_, position(), goals_);
   next_ = 1;
   blocking_door_ = -1;
@@ -101,7 +107,14 @@ void Robot::replan() {
     return;
   }
   status_ = NavStatus::Moving;
-  if (next_ >= path_->steps.size()) status_ = NavStatus::Arrived;
+  if (next_ >= path_->steps.size()) {
+    status_ = NavStatus::Arrived;
+  } else if (path_->steps[next_].via == Via::Stairs) {
+    // Planned from the stairs' end (the climb that reached it was replanned): climb at once,
+    // since a climb starts only where a step enters the stairs.
+    next_ = 0;
+    advance_waypoint();
+  }
   best_remaining_m_ = remaining_m();
 }
 
@@ -183,6 +196,9 @@ void Robot::climb(double dt) {
   body_->SetEnabled(true);
   last_position_ = c.to;
   climbing_.reset();
+  // No path: the goal was cleared or replaced on the stairs (the tree halted the move that
+  // climbed them).
+  if (!path_) return replan();
   advance_waypoint();
   best_remaining_m_ = remaining_m();
 }

@@ -60,3 +60,22 @@ TEST(HouseRoute, GraphLinksEveryRoom) {
         << room;
   }
 }
+
+// A goal given while the robot is on the stairs (the tree halted the move that climbed them and
+// started another, e.g. the return home on a low battery) is reached: the climb ends on the
+// floor it was heading for and the robot plans from there, down the stairs again.
+TEST(HouseRoute, GoalSetOnTheStairsIsReachedAfterTheClimb) {
+  test::Rig rig(house_text());
+  ASSERT_GE(go(rig, "Stairs"), 0);
+  rig.robot.set_goal("Room6", rig.graph.goals_for(*rig.world.find_place("Room6")));
+  for (int step = 0; step < 60 * 20 && !rig.robot.on_stairs(); ++step) {
+    step_physics(rig.world, rig.robot, 1.0 / 60);
+  }
+  ASSERT_TRUE(rig.robot.on_stairs());
+  rig.robot.clear_goal();
+  rig.robot.set_drive(Drive::Stop);
+  for (int step = 0; step < 60; ++step) step_physics(rig.world, rig.robot, 1.0 / 60);
+  ASSERT_GE(go(rig, "StartPoint"), 0);
+  EXPECT_EQ(rig.robot.floor(), rig.world.find_place("StartPoint")->floor);
+  EXPECT_FALSE(rig.robot.on_stairs());
+}
