@@ -57,11 +57,31 @@ std::string summary_section(const json& r) {
   return section("summary", "Summary", body + "</table>");
 }
 
+// A number's interval in a witness ({"min", "min_open", "max", "max_open", "except"}), written
+// as `pdbt check` writes it: "[0, 24]", "(1.5, +inf) except 2".
+std::string interval_words(const json& interval) {
+  auto value = [](const json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); };
+  std::string out = interval.contains("min")
+                        ? (interval.value("min_open", false) ? "(" : "[") + value(interval["min"])
+                        : "(-inf";
+  out += ", ";
+  out += interval.contains("max")
+             ? value(interval["max"]) + (interval.value("max_open", false) ? ")" : "]")
+             : "+inf)";
+  const json except = interval.value("except", json::array());
+  for (std::size_t k = 0; k < except.size(); ++k) out += (k ? ", " : " except ") + value(except[k]);
+  return out;
+}
+
 std::string witness_words(const json& witness) {
   std::string out;
   for (auto it = witness.begin(); it != witness.end(); ++it) {
     if (!out.empty()) out += " and ";
-    out += (it.value().get<bool>() ? "" : "not ") + it.key();
+    if (it.value().is_object()) {
+      out += it.key() + " in " + interval_words(it.value());
+    } else {
+      out += (it.value().is_boolean() && it.value().get<bool>() ? "" : "not ") + it.key();
+    }
   }
   return out.empty() ? "in every situation" : "when " + out;
 }

@@ -43,6 +43,16 @@ TEST(ReportHtml, ExplainsWitnessesInWords) {
   EXPECT_NE(page.find("when Boobytrap and not operatorSaysMove"), std::string::npos);
 }
 
+TEST(ReportHtml, ExplainsNumericWitnessesAsIntervals) {
+  nlohmann::json report = sample_report();
+  auto& witness = report["policies"]["check"]["conflicts"][0]["witness"];
+  witness["battery"] = {{"min", 0}, {"max", 24}};
+  witness["distance"] = {{"min", 1.5}, {"min_open", true}, {"except", {2}}};
+  std::string page = render_report_html(report);
+  EXPECT_NE(page.find("battery in [0, 24]"), std::string::npos);
+  EXPECT_NE(page.find("distance in (1.5, +inf) except 2"), std::string::npos);
+}
+
 TEST(ReportHtml, ShowsCounterexampleTickByTickWithReplay) {
   std::string page = render_report_html(sample_report());
   EXPECT_NE(page.find("counterexample"), std::string::npos);
