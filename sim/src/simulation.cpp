@@ -263,8 +263,12 @@ void Simulation::Impl::record_trace(const SimTick& rec, const bt::TickResult& tr
     return out;
   };
   if (!rec.sighted.empty()) extra["sighted"] = names(rec.sighted);
-  for (std::size_t i = 0; i < rec.numbers.size(); ++i) {
-    extra["numbers"][mission->policies->numbers[i].name] = rec.numbers[i].to_double();
+  // The values only while they give the comparison atoms their truth: a replay that forced an
+  // atom against them (the counterexample's low battery) records no values at that tick.
+  if (!rec.numbers.empty() && evaluator.with_numbers(rec.facts, rec.numbers) == rec.facts) {
+    for (std::size_t i = 0; i < rec.numbers.size(); ++i) {
+      extra["numbers"][mission->policies->numbers[i].name] = rec.numbers[i].to_double();
+    }
   }
   for (int m : rec.messages) {
     extra["messages"].push_back({{"from", op.message(m).from}, {"text", op.message(m).text}});

@@ -5,19 +5,40 @@
   specs/house_search/mission.json binds them to the policy actions move, communicate and search.
 
   Entry (figure 16): a Fallback whose first child is the whole mission (the "Behavior Tree
-  Reference" MoveThroughRooms) and whose second child is the fail-safe ("Scenario aborted -
-  returning to starting point"), which runs only when the mission fails.
+  Reference" MoveThroughRooms) and whose last child is the fail-safe ("Scenario aborted -
+  returning to starting point"), which runs only when the mission fails. Between them, the
+  return home: the mission runs while the battery lasts (a ReactiveSequence re-reads the
+  battery on every tick and halts the mission when it is low); then the robot announces its
+  return and moves to the starting point, as the policy ReturnWhenLow obliges (it forbids
+  search and obliges move below 25 %), instead of failing into the fail-safe.
 -->
 <root BTCPP_format="4" main_tree_to_execute="HouseSearch">
 
   <BehaviorTree ID="HouseSearch">
     <Fallback name="Entry">
-      <SubTree ID="MoveThroughRooms" name="BehaviorTreeReference"/>
+      <ReactiveSequence name="WhileBatteryLasts">
+        <Inverter name="BatteryNotLow">
+          <BatteryLow name="BatteryLowDuringMission"/>
+        </Inverter>
+        <SubTree ID="MoveThroughRooms" name="BehaviorTreeReference"/>
+      </ReactiveSequence>
+      <SubTree ID="ReturnHome" name="ReturnHomeBehavior"/>
       <Sequence name="FailSafe">
         <HumanInstructions name="AnnounceAbort" message="Scenario aborted - returning to starting point" button="OK"/>
         <MoveTowardsLocation name="MoveTowardsStartingPoint" target="StartPoint"/>
       </Sequence>
     </Fallback>
+  </BehaviorTree>
+
+  <!-- The battery is low (under 25 %): tell the operator and drive back to the starting point.
+       A mission that failed for another reason finds the battery not low and goes on to the
+       fail-safe. -->
+  <BehaviorTree ID="ReturnHome">
+    <Sequence name="ReturnHome">
+      <BatteryLow name="BatteryLow"/>
+      <HumanInstructions name="AnnounceReturn" message="Battery low - returning to the starting point" button="OK"/>
+      <MoveTowardsLocation name="MoveHome" target="StartPoint"/>
+    </Sequence>
   </BehaviorTree>
 
   <!-- Figure 17 and chapter 3.2: front door, hallway, the stairs check, rooms 1-5 on the
@@ -179,6 +200,7 @@
       <input_port name="targetTag" type="std::string">Ontology class that must be in sight</input_port>
     </Condition>
     <Condition ID="IsDoorOpen"/>
+    <Condition ID="BatteryLow"/>
     <Action ID="OpenDoor"/>
     <Action ID="PickUp">
       <input_port name="target" type="std::string">Tag of the object to pick up</input_port>

@@ -111,7 +111,7 @@ TEST(HouseSearch, TreeRoundTripsThroughJson) {
   auto doc = load_xml_file(path);
   ASSERT_TRUE(doc.ok());
   EXPECT_EQ(doc.value->format, 4);
-  EXPECT_EQ(doc.value->models.size(), 11u);
+  EXPECT_EQ(doc.value->models.size(), 12u);
   auto json = load_json_text(to_json(*doc.value).dump(), path);
   ASSERT_TRUE(json.ok());
   EXPECT_EQ(write_xml(*json.value), write_xml(*doc.value));

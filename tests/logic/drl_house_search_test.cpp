@@ -2,6 +2,7 @@
 // specs/house_search/policies.policy, and the policy writer's round trip.
 #include <gtest/gtest.h>
 
+#include "../house_thesis_policies.hpp"
 #include "pdbt/logic/drl.hpp"
 #include "pdbt/logic/parser.hpp"
 #include "pdbt/logic/policy_writer.hpp"
@@ -26,7 +27,7 @@ struct HouseSearch {
 
 HouseSearch load(bool with_mapping) {
   HouseSearch h;
-  auto ontology = parse_policy_file(kDir + "policies.policy");
+  auto ontology = pdbt::test::parse_house_thesis_policies();
   EXPECT_TRUE(ontology.ok()) << messages(ontology.diagnostics);
   h.ontology = *ontology.value;
   ImportOptions options;

@@ -236,7 +236,9 @@ TEST(PolicyParser, ParsesTheHouseSearchSpec) {
       parse_policy_file(std::string(PDBT_SOURCE_DIR) + "/specs/house_search/policies.policy");
   ASSERT_TRUE(result.ok());
   const PolicySet& set = *result.value;
-  EXPECT_EQ(set.policies.size(), 9u);
+  EXPECT_EQ(set.policies.size(), 10u);
+  EXPECT_EQ(set.numbers.size(), 1u);
+  EXPECT_EQ(set.policies[*set.find_policy("ReturnWhenLow")].level, 1);
   EXPECT_EQ(set.levels.size(), 2u);
   EXPECT_EQ(set.policies[*set.find_policy("Boobytrap")].level, 1);
   EXPECT_EQ(set.policies[*set.find_policy("ObligateMove")].level, 0);

@@ -1,12 +1,13 @@
-// The thesis's formulas (4.1.3, specs/house_search/policies.policy) against the literal reading
-// of its Drools rules (appendix A, specs/house_search/rules.drl), with the expected differences
-// written out. Every expected region is checked against both concrete evaluators over all
-// situations of the atoms the policies mention, and the diff's regions must cover exactly the
-// differing situations with the same statuses.
+// The thesis's formulas (4.1.3, specs/house_search/policies.policy without its battery rule)
+// against the literal reading of its Drools rules (appendix A, specs/house_search/rules.drl),
+// with the expected differences written out. Every expected region is checked against both concrete
+// evaluators over all situations of the atoms the policies mention, and the diff's regions must
+// cover exactly the differing situations with the same statuses.
 #include <gtest/gtest.h>
 
 #include <sstream>
 
+#include "../house_thesis_policies.hpp"
 #include "diff_reference.hpp"
 #include "pdbt/logic/drl.hpp"
 #include "pdbt/logic/parser.hpp"
@@ -50,7 +51,7 @@ policy::Difference expected_difference(const Expected& e) {
 }
 
 logic::PolicySet thesis_formulas() {
-  auto set = logic::parse_policy_file(kDir + "policies.policy");
+  auto set = test::parse_house_thesis_policies();
   EXPECT_TRUE(set.ok());
   return *set.value;
 }

@@ -143,8 +143,9 @@ TEST(Measurements, AFireOnAnUnknownFloorIsALocatedError) {
 
 namespace {
 
-// The house mission of tests/sim/data with `extra_policies` appended to the house policies and
-// `numbers` added to the house world, written where the build puts test files.
+// The house mission of tests/sim/data with `extra_policies` appended to the house policies (which
+// declare `battery: int [0, 100] unit "%"`) and `numbers` as the house world's measurements,
+// written where the build puts test files.
 std::string house_variant(const std::string& name, const std::string& extra_policies,
                           const nlohmann::json& numbers, const nlohmann::json& operator_events) {
   std::string dir = PDBT_BINARY_DIR "/tests/sim/variants/" + name;
@@ -190,9 +191,7 @@ int first_forbidden(const SimResult& r) {
 
 TEST(Measurements, TheBatteryDrainsWithTheDistanceDrivenUntilThePolicyStopsTheRobot) {
   auto path = house_variant(
-      "battery",
-      "numbers { battery: real [0, 100] unit \"%\"; }\n"
-      "policy LowBattery at safety: battery < 90 -> F move;\n",
+      "battery", "policy LowBattery at safety: battery < 90 -> F move;\n",
       {{"battery", {{"source", "battery"}, {"initial", 100}, {"drain_per_m", 1.0}}}}, nullptr);
   SimResult r = run_house(path);
   int at = first_forbidden(r);
@@ -210,7 +209,7 @@ TEST(Measurements, TheBatteryDrainsWithTheDistanceDrivenUntilThePolicyStopsTheRo
 TEST(Measurements, TheOperatorRaisesAThresholdAndTheRobotStops) {
   auto path =
       house_variant("reserve",
-                    "numbers { battery: int [0, 100]; reserve: int [0, 100]; }\n"
+                    "numbers { reserve: int [0, 100] unit \"%\"; }\n"
                     "policy Reserve at safety: battery < reserve -> F move;\n",
                     {{"battery", {{"source", "battery"}, {"initial", 100}, {"drain_per_s", 0.1}}},
                      {"reserve", {{"source", "constant"}, {"value", 0}}}},
@@ -222,9 +221,7 @@ TEST(Measurements, TheOperatorRaisesAThresholdAndTheRobotStops) {
 }
 
 TEST(Measurements, TheOperatorCannotSetAMeasuredNumber) {
-  auto path = house_variant("set_battery",
-                            "numbers { battery: int [0, 100]; }\n"
-                            "policy Low at safety: battery < 20 -> F move;\n",
+  auto path = house_variant("set_battery", "policy Low at safety: battery < 20 -> F move;\n",
                             {{"battery", {{"source", "battery"}, {"initial", 100}}}},
                             {{{"at_s", 20.0}, {"orders", {{"battery", 10}}}}});
   auto r = load_sim_mission(path);

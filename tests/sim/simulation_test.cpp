@@ -93,7 +93,7 @@ TEST(Simulation, SameSeedGivesByteIdenticalTrace) {
   std::uint64_t h = 1469598103934665603ull;
   for (unsigned char ch : a) h = (h ^ ch) * 1099511628211ull;
   RecordProperty("trace_hash", std::to_string(h));
-  EXPECT_EQ(h, 10696755410961376731ull) << "trace hash of seed 42: " << h;
+  EXPECT_EQ(h, 9740231931531833470ull) << "trace hash of seed 42: " << h;
 }
 
 TEST(Simulation, ForbiddingMoveStopsTheRobotWithinOneTick) {

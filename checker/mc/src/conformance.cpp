@@ -12,6 +12,8 @@
 #include "pdbt/bt/executor.hpp"
 #include "pdbt/logic/evaluator.hpp"
 
+#include "conformance_numbers.hpp"
+
 namespace pdbt::mc {
 
 namespace {
@@ -129,6 +131,7 @@ class Checker {
         executor_(mission.tree, static_cast<int>(mission.policies.actions.size())),
         state_(bt::initial_state(mission.tree)),
         recorder_(mission, "model"),
+        numbers_(mission.policies),
         atoms_(mission.policies.atoms.size()) {
     const auto& p = mission.policies;
     for (std::size_t i = 0; i < p.policies.size(); ++i) policy_index_[p.policies[i].name] = i;
@@ -168,6 +171,7 @@ class Checker {
   bt::TickResult result_;
   bt::TraceRecorder recorder_;
   RunOracle oracle_;
+  detail::NumberConformance numbers_;
   std::size_t atoms_;
   logic::Valuation after_;  // the previous tick's facts with its effects (empty before tick 1)
   std::unordered_map<std::string, std::size_t> policy_index_, action_index_;
@@ -219,6 +223,10 @@ std::optional<logic::Valuation> Checker::facts_of(const bt::TraceTick& run) {
   read(run.facts, false);
   read(run.orders, true);
   if (!ok) return std::nullopt;
+  for (auto& f : numbers_.check(run.extra, facts)) {
+    deviate(run.tick, std::move(f.field), "", std::move(f.expected), std::move(f.actual),
+            std::move(f.message));
+  }
   return facts;
 }
 

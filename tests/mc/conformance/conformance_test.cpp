@@ -148,12 +148,86 @@ TEST(Conformance, AnotherTreesRunIsRejectedByItsNodeTable) {
   EXPECT_EQ(r.ticks_checked, 0);
 }
 
+// The run's ticks with `battery` measured at `value` (as the simulation records it).
+void measure_battery(bt::Trace& run, const nlohmann::json& value) {
+  for (auto& t : run.ticks) t.extra["numbers"]["battery"] = value;
+}
+
+std::vector<std::string> fields(const ConformanceResult& r) {
+  std::vector<std::string> out;
+  for (const auto& d : r.deviations) out.push_back(std::to_string(d.tick) + " " + d.field);
+  return out;
+}
+
+TEST(Conformance, MeasuredNumbersInTheModelsRegionsConform) {
+  bt::LoadedMission house = load(kHouse + "mission.json");
+  bt::Trace run = scripted(house, "boobytrap.json");
+  measure_battery(run, 80);
+  ConformanceResult r = check_conformance(house, run);
+  EXPECT_TRUE(r.conforms()) << describe(r.deviations.front());
+  EXPECT_EQ(r.ticks_checked, static_cast<int>(run.ticks.size()));
+}
+
+TEST(Conformance, AValueTheModelNeverTakesIsReportedAndCheckingGoesOn) {
+  bt::LoadedMission house = load(kHouse + "mission.json");
+  bt::Trace run = scripted(house, "boobytrap.json");
+  ASSERT_GE(run.ticks.size(), 5u);
+  measure_battery(run, 80);
+  run.ticks[0].extra["numbers"]["battery"] = 120;     // above the range [0, 100]
+  run.ticks[1].extra["numbers"]["battery"] = 50.5;    // battery is an int
+  run.ticks[2].extra["numbers"]["battery"] = "full";  // not a number
+  run.ticks[3].extra["numbers"]["battery"] = 1e300;   // beyond exact arithmetic
+  run.ticks[4].extra["numbers"].erase("battery");     // numbers without the battery
+  ConformanceResult r = check_conformance(house, run);
+  EXPECT_EQ(fields(r), (std::vector<std::string>{"1 numbers", "2 numbers", "3 numbers", "4 numbers",
+                                                 "5 numbers"}));
+  EXPECT_NE(r.deviations[0].message.find("outside its declared range int [0, 100]"),
+            std::string::npos)
+      << r.deviations[0].message;
+  EXPECT_FALSE(r.stopped);
+  EXPECT_EQ(r.ticks_checked, static_cast<int>(run.ticks.size()));
+}
+
+TEST(Conformance, MeasuredValuesDecideTheComparisonAtomsTheTickLists) {
+  bt::LoadedMission house = load(kHouse + "mission.json");
+  bt::Trace run = scripted(house, "boobytrap.json");
+  measure_battery(run, 80);
+  run.ticks[1].facts.push_back("battery < 25");  // listed, but 80 makes it false
+  ConformanceResult r = check_conformance(house, run);
+  // The model reads the value: its tree does not see a low battery, as the run's did not.
+  ASSERT_EQ(fields(r), (std::vector<std::string>{"2 numbers"})) << describe(r.deviations.front());
+  EXPECT_EQ(r.deviations[0].expected, "battery < 25 false");
+  EXPECT_EQ(r.deviations[0].actual, "battery < 25 true");
+  EXPECT_FALSE(r.stopped);
+}
+
+TEST(Conformance, ComparisonAtomsOfNoValueAreReported) {
+  bt::LoadedMission house = load(kHouse + "mission.json");
+  bt::Trace run = scripted(house, "boobytrap.json");
+  // A second threshold: `battery < 10` without `battery < 25` holds for no value.
+  std::string policies = read(kHouse + "policies.policy") +
+                         "policy CriticalBattery at safety: battery < 10 -> O communicate;\n";
+  std::string path = std::string(PDBT_BINARY_DIR) + "/conformance_two_thresholds.policy";
+  std::ofstream(path) << policies;
+  bt::LoadedMission two =
+      house_variant("two_thresholds", [&](nlohmann::json& j) { j["policies"] = path; });
+  run.ticks[1].facts.push_back("battery < 10");
+  ConformanceResult r = check_conformance(two, run);
+  ASSERT_NE(find(r, "regions"), nullptr) << (r.conforms() ? "" : describe(r.deviations.front()));
+  EXPECT_EQ(find(r, "regions")->tick, 2);
+  EXPECT_EQ(find(r, "regions")->actual, "[battery < 10]");
+  measure_battery(run, 5);  // a value gives both atoms their truth: in a region again
+  run.ticks[1].facts.push_back("battery < 25");
+  EXPECT_EQ(find(check_conformance(two, run), "regions"), nullptr);
+}
+
 // The simulation's own runs of the house search are steps of its model (the bindings and the
 // environment dynamics describe what the physics world does).
 TEST(Conformance, SimulatedHouseSearchRunsConform) {
   auto mission = sim::load_sim_mission(kHouse + "mission.json");
   ASSERT_TRUE(mission.ok()) << logic::format(mission.diagnostics.front());
-  for (std::uint64_t seed : {42u}) {
+  // Seed 2: the battery runs low on the upper floor and the robot returns home.
+  for (std::uint64_t seed : {42u, 2u}) {
     sim::Simulation simulation((*mission.value)->model(), (*mission.value)->config(seed));
     sim::SimResult run = simulation.run();
     ConformanceResult r = check_conformance((*mission.value)->loaded, run.trace);

@@ -8,7 +8,11 @@
 //      and nothing else is; the valuation is a situation (axioms and constraints hold, which the
 //      model requires of every environment choice); atoms with dynamics `never`, `fixed`,
 //      `sticky` keep the value the model gives them (their value after the previous tick's
-//      effects; `never` false at tick 1; `fixed` chosen at tick 1);
+//      effects; `never` false at tick 1; `fixed` chosen at tick 1); a run that measured the
+//      policies' numbers (`extra.numbers`, as the simulation records them) gives the comparison
+//      atoms their truth, and each value must lie in its declared range, agree with the atoms
+//      the tick lists and, like every tick's comparison atoms, fall in one of the regions the
+//      model gives the number (docs/verification.md, "Numbers");
 //   2. the policy evaluator's fired policies, effective statuses and conflicts on those facts;
 //   3. the bt/ executor ticks the root once from the model's tree state with the gate, its
 //      oracle answering each open leaf with the outcome the run's trace shows for it; an outcome
@@ -35,7 +39,8 @@ namespace pdbt::mc {
 /// One way a tick of the run is not a step of the model.
 struct ConformanceDeviation {
   int tick = 0;          // the run's tick (1, 2, ...)
-  std::string field;     // "facts", "orders", "dynamics", "situation", "fired", "statuses",
+  std::string field;     // "facts", "orders", "numbers", "regions", "dynamics", "situation",
+                         // "fired", "statuses",
                          // "conflicts", "outcome", "nodes", "root", "executed", "gated",
                          // "halted", "variables", "error", "length", "node-table"
   std::string node;      // the node's path when one node is concerned
