@@ -29,7 +29,18 @@ Answer reach_probability(const Chain& chain, std::uint32_t target, const SolveOp
   const detail::Undecided u = detail::undecided(zero, one);
   const std::vector<double> x = detail::solve_dtmc_reach(chain, target, one, u, options, answer);
   answer.min = answer.max = x[static_cast<std::size_t>(u.index[s0])];
-  return answer;
+  if (answer.converged) return answer;
+  // The solve could not be certified: interval iteration's bounds are sound at every step,
+  // within a work budget (its iterations can be many on an ill-conditioned chain).
+  constexpr std::size_t kFallbackEdgeVisits = 4'000'000'000;
+  SolveOptions capped = options;
+  capped.max_iterations = std::min(
+      options.max_iterations, kFallbackEdgeVisits / std::max<std::size_t>(1, chain.edges.size()));
+  Answer fallback;
+  const auto [lo, hi] = detail::interval_iteration(chain, target, false, capped, fallback);
+  fallback.min = fallback.max = (lo + hi) / 2;
+  fallback.error_bound = std::nextafter(std::max(hi - fallback.min, fallback.min - lo), kInfinity);
+  return fallback;
 }
 
 Answer bounded_reach_probability(const Chain& chain, std::uint32_t target, int k) {

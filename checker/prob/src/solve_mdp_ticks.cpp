@@ -66,6 +66,7 @@ std::vector<double> evaluate(const Chain& chain, std::uint32_t target, const Sta
                              const std::vector<std::size_t>& pick, const Undecided& u,
                              Answer& answer) {
   Chain induced;
+  induced.initial = chain.initial;  // the solve's error bound is the one at the initial state
   for (std::size_t s = 0; s < chain.states(); ++s) {
     if (one[s])
       induced.add_choice(std::vector<Edge>(chain.begin(pick[s]), chain.end(pick[s])));
@@ -91,7 +92,7 @@ std::pair<double, double> policy_iteration_ticks(const Chain& chain, std::uint32
   answer.method = "policy iteration";
   answer.converged = false;
   std::vector<double> x;
-  double residual = 0, delta = 0;  // LU residual; largest one-step improvement left
+  double residual = 0, delta = 0;  // v's certified bound; largest one-step improvement left
   constexpr std::size_t kMaxRounds = 10'000;
   for (std::size_t round = 0; round < std::min(kMaxRounds, options.max_iterations); ++round) {
     Answer solved;
@@ -121,7 +122,7 @@ std::pair<double, double> policy_iteration_ticks(const Chain& chain, std::uint32
   }
   // The last scheduler's value is attained; with every one-step improvement at most delta, the
   // optimum differs by at most delta per expected tick: V* <= V / (1 - delta) for max, and
-  // V* >= V / (1 + delta) for min (x is exact up to the LU residual, added on both sides).
+  // V* >= V / (1 + delta) for min (v is exact up to its certified bound, added on both sides).
   const double v = x[static_cast<std::size_t>(chain.initial)];
   answer.error_bound = residual;
   if (maximise) return {v - residual, delta < 1 ? v / (1 - delta) + residual : kInfinity};

@@ -18,12 +18,15 @@ struct Undecided {
 Undecided undecided(const StateSet& zero, const StateSet& one);
 
 /// Solves x = b + P x over the undecided states of a DTMC, where b collects the probability of
-/// hitting the target or moving to a `one` state. Returns x per undecided state.
+/// hitting the target or moving to a `one` state. Returns x per undecided state (the midpoint of
+/// a certified enclosure, fixpoint.hpp); answer.error_bound is its half-width at the initial
+/// state, infinite with answer.converged false when no enclosure was certified.
 std::vector<double> solve_dtmc_reach(const Chain& chain, std::uint32_t target, const StateSet& one,
                                      const Undecided& u, const SolveOptions& options,
                                      Answer& answer);
 
-/// Solves x = 1 + P x over the `one` states of a DTMC (expected ticks; P without target hits).
+/// Solves x = 1 + P x over the `one` states of a DTMC (expected ticks; P without target hits),
+/// certified as solve_dtmc_reach; chain.initial must be among them.
 std::vector<double> solve_dtmc_ticks(const Chain& chain, std::uint32_t target, const Undecided& u,
                                      Answer& answer);
 
@@ -42,7 +45,7 @@ std::pair<double, double> interval_iteration(const Chain& chain, std::uint32_t t
 /// iteration: per round the exact value V of one scheduler (SparseLU on its DTMC), then states
 /// switch to a clearly better choice. Returns [lower, upper] at the initial state: V is attained
 /// by a scheduler, and with δ the largest one-step improvement left, the optimum lies within
-/// V / (1 - δ) (max) or V / (1 + δ) (min); both widened by the LU residual.
+/// V / (1 - δ) (max) or V / (1 + δ) (min); both widened by V's certified error bound.
 std::pair<double, double> policy_iteration_ticks(const Chain& chain, std::uint32_t target,
                                                  bool maximise, const StateSet& one,
                                                  const SolveOptions& options, Answer& answer);

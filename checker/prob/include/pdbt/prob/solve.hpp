@@ -4,7 +4,11 @@
 // pre-computation (graph.hpp); the solvers see only the others.
 //   DTMC, unbounded:  (I - P) x = b over the undecided states, by Eigen's SparseLU; BiCGSTAB
 //                     when there are more than SolveOptions::direct_limit of them or LU fails.
-//                     error_bound: the residual max |(I - P) x - b| of the solution.
+//                     The solution is refined (long double residuals) and certified: a box
+//                     [x - eps w, x + eps w] checked, with rounding margins, to be mapped into
+//                     itself by v -> b + P v, so the exact value lies in it. error_bound: the
+//                     box's half-width at the initial state; when no box certifies, interval
+//                     iteration answers instead.
 //   bounded (within K): K products x <- g + P x (exact up to rounding; per-choice min / max for
 //                     an MDP). error_bound: 0.
 //   MDP, unbounded:   interval iteration (Haddad & Monmege 2014; Baier et al. 2017): a lower
@@ -13,11 +17,12 @@
 //                     every undecided state. Both are sound bounds at every step; the answer is
 //                     their midpoint and error_bound their half-distance at the initial state.
 //   expected ticks:   infinite when the target is hit with probability < 1 (for max: under
-//                     some scheduler); else a SparseLU solve of (I - P) x = 1 (DTMC), or for
+//                     some scheduler); else a SparseLU solve of (I - P) x = 1 (DTMC;
+//                     certified as above, error_bound infinite when it does not), or for
 //                     an MDP policy iteration: each round solves one scheduler's DTMC exactly,
 //                     and with δ the largest one-step improvement left the optimum lies in
 //                     [V, V / (1 - δ)] (max) or [V / (1 + δ), V] (min), V that scheduler's
-//                     value (widened by the LU residual). The answer is the interval's
+//                     value (widened by that solve's certified bound). The answer is the interval's
 //                     midpoint and error_bound its half-width: a sound bound.
 #include <cstdint>
 #include <limits>
