@@ -1,8 +1,9 @@
 # Runs `pdbt mission` on a copy of the house search whose only probabilistic property has a
 # threshold below its probability (0.77 > 0.5): the probabilistic step is violated, the property
 # is named in the verdict line, and the exit code is 1. With `--samples`: the house search's
-# Monte Carlo runs cannot draw a valid valuation (docs/verification.md), and the step still
-# reports the exact answer. Called by ctest with -DPDBT=<pdbt> -DSOURCE_DIR=<repository>
+# Monte Carlo runs draw from the conditioned distribution (only 3.4e-7 of independent draws
+# satisfy its ontology, docs/verification.md), and the step reports their estimate beside the
+# exact answer. Called by ctest with -DPDBT=<pdbt> -DSOURCE_DIR=<repository>
 # -DOUT=<folder>.
 file(MAKE_DIRECTORY ${OUT})
 foreach(file policies.policy tree.xml world.json)
@@ -44,6 +45,7 @@ if(NOT out MATCHES "verdict: violated \\(exit 1\\): [^\n]*probabilistic checking
   message(FATAL_ERROR "the verdict line does not name the probabilistic property:\n${out}")
 endif()
 file(READ ${OUT}/report/report.json report)
-if(NOT report MATCHES "again without the Monte Carlo runs")
-  message(FATAL_ERROR "the failed Monte Carlo runs are not in the log")
+string(JSON runs ERROR_VARIABLE no_estimate GET "${report}" probabilistic properties 0 monte_carlo runs)
+if(no_estimate OR NOT runs EQUAL 2)
+  message(FATAL_ERROR "the property has no Monte Carlo estimate of 2 runs: ${no_estimate}")
 endif()

@@ -6,6 +6,7 @@
 
 #include "pdbt/bt/property_monitor.hpp"
 #include "pdbt/prob/diagnostic_codes.hpp"
+#include "valuation_sampler.hpp"
 
 namespace pdbt::prob {
 namespace {
@@ -57,23 +58,6 @@ class RandomOracle final : public bt::Oracle {
   std::vector<std::pair<int, int>> answered_;
 };
 
-// One valuation of the environment, conditioned on validity by rejection; nullopt after 10^6.
-std::optional<std::uint64_t> draw_valuation(const mc::McModel& model, const ProbSpec& spec,
-                                            const mc::McModel::Environment& env,
-                                            std::mt19937_64& random) {
-  std::uniform_real_distribution<double> uniform(0, 1);
-  for (int attempt = 0; attempt < 1'000'000; ++attempt) {
-    std::uint64_t v = env.base;
-    for (int i = 0; i < 64; ++i) {
-      if (!((env.open >> i) & 1)) continue;
-      const auto& p = spec.atoms[static_cast<std::size_t>(i)];
-      if (uniform(random) < (p ? *p : 0.5)) v |= std::uint64_t{1} << i;
-    }
-    if (model.situation(v).valid) return v;
-  }
-  return std::nullopt;
-}
-
 }  // namespace
 
 logic::Result<Samples> sample_runs(const mc::McModel& model, const ProbSpec& spec,
@@ -85,6 +69,7 @@ logic::Result<Samples> sample_runs(const mc::McModel& model, const ProbSpec& spe
   const mc::McSpec& ms = model.spec();
   std::mt19937_64 random(options.seed);
   RandomOracle oracle(spec, random);
+  detail::ValuationSampler valuations(model, spec);
   bt::TickResult tick_result;
   bt::MonitorResult outcomes;
   std::vector<bool> executing;
@@ -97,13 +82,12 @@ logic::Result<Samples> sample_runs(const mc::McModel& model, const ProbSpec& spe
     for (auto& t : samples.targets) t.first_hit.push_back(0);
     for (int tick = 1; tick <= options.max_ticks && open_targets > 0; ++tick) {
       const auto env = model.environment(tick == 1, persistent);
-      const auto v = draw_valuation(model, spec, env, random);
+      const auto v = valuations.draw(env, random);
       if (!v) {
         result.diagnostics.push_back(
             {logic::Severity::Error,
              {},
-             "at tick " + std::to_string(tick) +
-                 " of a sampled run, no valid valuation was drawn in 10^6 attempts",
+             "at tick " + std::to_string(tick) + " of a sampled run, no valuation is valid",
              {},
              codes::kModel});
         return result;

@@ -2,9 +2,10 @@
 // Monte Carlo cross-check of the exact solvers: random runs of the abstract model through the
 // bt/ executor, independent of the model construction (build.hpp). Per tick the environment
 // draws every open atom (quantified ones by their probability, the others with probability
-// 1/2) and redraws until the valuation satisfies the axioms and constraints (rejection sampling
-// is exactly the conditioning of the model); a leaf with weights draws its outcome each time it
-// is asked, any other leaf or gate answers uniformly, once per tick. For a DTMC the estimates
+// 1/2) conditioned on the axioms and constraints: directly from the valid valuations and their
+// renormalised weights (redrawing until valid would be the same distribution, but some
+// missions' valid valuations have a mass of 10^-7); a leaf with weights draws its outcome each time
+// it is asked, any other leaf or gate answers uniformly, once per tick. For a DTMC the estimates
 // are of the exact values; for an MDP of one randomised scheduler, inside [Pmin, Pmax].
 #include <cstdint>
 #include <vector>
@@ -35,7 +36,7 @@ struct Samples {
 };
 
 /// Samples `options.runs` runs, each up to options.max_ticks ticks or until every target was
-/// hit. Error: a tick where 10^6 draws found no valid valuation.
+/// hit. Error: a tick where no valuation is valid.
 logic::Result<Samples> sample_runs(const mc::McModel& model, const ProbSpec& spec,
                                    const std::vector<Target>& targets,
                                    const SampleOptions& options);
