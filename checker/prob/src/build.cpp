@@ -81,6 +81,11 @@ class Builder {
   bool expand(int s);
   bool enumerate(const std::vector<std::int32_t>& state, const detail::Draws& draws, Expansion& x);
   bool add_distributions(const detail::Draws& draws, Expansion& x);
+  int open_question(const std::vector<detail::RepresentativeMass>& draw, const Expansion& x,
+                    const std::vector<int>& answers) const;
+  bool branch(const std::vector<detail::RepresentativeMass>& draw, Expansion& x,
+              std::vector<int>& answers, std::vector<std::vector<Edge>>& seen,
+              std::size_t& branches);
   void distribution_of(const std::vector<detail::RepresentativeMass>& draw, Expansion& x,
                        const std::vector<int>& answers,
                        std::map<std::pair<int, std::uint32_t>, double>& out);
@@ -172,34 +177,72 @@ void Builder::distribution_of(const std::vector<detail::RepresentativeMass>& dra
   }
 }
 
+// The first question (index into x.questions) that some outcome of `draw` consistent with the
+// answers so far asks and that has no answer yet; -1 when none does.
+int Builder::open_question(const std::vector<detail::RepresentativeMass>& draw, const Expansion& x,
+                           const std::vector<int>& answers) const {
+  int open = -1;
+  for (const auto& [rep, mass] : draw) {
+    for (const Outcome& o : x.by_representative[static_cast<std::size_t>(rep)]) {
+      int unanswered = -1;
+      bool consistent = true;
+      for (const auto& [q, a] : o.answers) {
+        const auto at = static_cast<int>(
+            std::lower_bound(x.questions.begin(), x.questions.end(), q) - x.questions.begin());
+        const int given = answers[static_cast<std::size_t>(at)];
+        if (given >= 0 && given != a) consistent = false;
+        if (given < 0 && (unanswered < 0 || at < unanswered)) unanswered = at;
+      }
+      if (consistent && unanswered >= 0 && (open < 0 || unanswered < open)) open = unanswered;
+    }
+  }
+  return open;
+}
+
+// The scheduler's choices for one draw, answering only the questions a consistent outcome
+// still asks (a leaf asked only after another failed needs no answer when it succeeded): each
+// branch ends when every consistent outcome is fully answered, and then has one distribution
+// whatever the unasked questions' answers would be.
+bool Builder::branch(const std::vector<detail::RepresentativeMass>& draw, Expansion& x,
+                     std::vector<int>& answers, std::vector<std::vector<Edge>>& seen,
+                     std::size_t& branches) {
+  const int open = open_question(draw, x, answers);
+  if (open >= 0) {
+    for (int a : x.domains[static_cast<std::size_t>(open)]) {
+      answers[static_cast<std::size_t>(open)] = a;
+      if (!branch(draw, x, answers, seen, branches)) return false;
+    }
+    answers[static_cast<std::size_t>(open)] = -1;
+    return true;
+  }
+  if (++branches > options_.max_choices)
+    return error("a state offers the scheduler more than " + std::to_string(options_.max_choices) +
+                     " choices",
+                 codes::kLimit);
+  std::map<std::pair<int, std::uint32_t>, double> d;
+  distribution_of(draw, x, answers, d);
+  std::vector<Edge> edges;
+  double total = 0;
+  for (const auto& [key, p] : d) {
+    edges.push_back({p, key.first, key.second});
+    total += p;
+  }
+  // Every branch must be a whole distribution: else the executor asked a question outside the
+  // answers seen for it (a bug, not an input error).
+  if (std::abs(total - 1) > 1e-9)
+    return error(
+        "internal: a scheduler choice's successor probabilities sum to " + std::to_string(total),
+        codes::kInternal);
+  if (std::find(seen.begin(), seen.end(), edges) == seen.end()) seen.push_back(std::move(edges));
+  return true;
+}
+
 bool Builder::add_distributions(const detail::Draws& draws, Expansion& x) {
   std::vector<std::vector<Edge>> seen;
-  std::vector<int> answers(x.questions.size(), 0);
-  std::vector<std::size_t> pick(x.questions.size(), 0);
+  std::vector<int> answers(x.questions.size(), -1);  // -1: not answered (not asked)
+  std::size_t branches = 0;
   for (const auto& draw : draws.per_choice) {
-    std::fill(pick.begin(), pick.end(), 0);
-    while (true) {
-      for (std::size_t i = 0; i < pick.size(); ++i) answers[i] = x.domains[i][pick[i]];
-      std::map<std::pair<int, std::uint32_t>, double> d;
-      distribution_of(draw, x, answers, d);
-      std::vector<Edge> edges;
-      double total = 0;
-      for (const auto& [key, p] : d) {
-        edges.push_back({p, key.first, key.second});
-        total += p;
-      }
-      // Every draw of the scheduler's answers must be a whole distribution: else the executor
-      // asked a question outside the answers seen for it (a bug, not an input error).
-      if (std::abs(total - 1) > 1e-9)
-        return error("internal: a scheduler choice's successor probabilities sum to " +
-                         std::to_string(total),
-                     codes::kInternal);
-      if (std::find(seen.begin(), seen.end(), edges) == seen.end())
-        seen.push_back(std::move(edges));
-      std::size_t i = 0;  // the next combination of answers (odometer)
-      while (i < pick.size() && ++pick[i] == x.domains[i].size()) pick[i++] = 0;
-      if (i == pick.size()) break;
-    }
+    if (!branch(draw, x, answers, seen, branches)) return false;
   }
   for (const auto& edges : seen) chain_.add_choice(edges);
   return true;
@@ -221,12 +264,6 @@ bool Builder::expand(int s) {
                  "model has no next tick");
   Expansion& x = expansion_;
   if (!enumerate(state, draws, x)) return false;
-  double combinations = static_cast<double>(draws.per_choice.size());
-  for (const auto& d : x.domains) combinations *= static_cast<double>(d.size());
-  if (combinations > static_cast<double>(options_.max_choices))
-    return error("a state offers the scheduler more than " + std::to_string(options_.max_choices) +
-                     " choices",
-                 codes::kLimit);
   if (!add_distributions(draws, x)) return false;
   chain_.end_state();
   return true;

@@ -3,7 +3,10 @@
 // (mc::McModel: same ticks, valuations and gate). Per tick from a state:
 //   1. the scheduler fixes the unquantified open atoms (u) and the answer of every unquantified
 //      leaf and Nav2 gate that may be asked (f): one choice per (u, f) that leaves a valid
-//      valuation (identical distributions are kept once);
+//      valuation (identical distributions are kept once). Only the questions the tick can ask
+//      under u and the answers already given are enumerated (a leaf asked after another failed
+//      needs no answer when that one succeeded), so the choices enumerated are the distinct
+//      answer sequences, not the product of every question's answers;
 //   2. the quantified open atoms are drawn independently, then conditioned on the ontology
 //      axioms and constraints (invalid valuations removed, the rest renormalised);
 //   3. every quantified leaf asked draws its outcome by its weights, each time it is asked.
@@ -29,7 +32,7 @@ struct Target {
 
 struct BuildOptions {
   std::uint64_t max_states = 5'000'000;  // 0: no cap
-  std::size_t max_choices = 4096;        // scheduler choices enumerated per state
+  std::size_t max_choices = 4096;        // scheduler choices enumerated per state (a limit)
   mc::Deadline deadline;
 };
 
