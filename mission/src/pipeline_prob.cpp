@@ -80,9 +80,7 @@ void run_probabilistic(PipelineRun& run, const bt::LoadedMission& loaded) {
   json report = prob::report_json(*checked.value);
   for (const auto& p : report["properties"])
     run.log("probability " + p["name"].get<std::string>() + ": " + probabilistic_summary(p));
-  auto curves = bounded_reach_curves(loaded, options.build);
-  for (const auto& d : curves.diagnostics) run.log(logic::format(d));
-  report["curves"] = curves.ok() ? curves_json(*curves.value) : json::array();
+  report["curves"] = curves_json(reach_curves(*checked.value));
   run.report["probabilistic"] = std::move(report);
   run.step("probabilistic checking", verdict_of(prob::overall_verdict(*checked.value)),
            ms_since(start), size_text(*checked.value));

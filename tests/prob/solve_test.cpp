@@ -47,6 +47,29 @@ TEST(BoundedReach, CountsOnlyTheFirstKTicks) {
   EXPECT_EQ(bounded_reach_probability(c, kGoal, 0).max, 0);
 }
 
+TEST(BoundedReach, ItsPointsAreTheAnswersForEveryKOnTheWay) {
+  // 0 loops with 1/2, hits with 1/4, ends with 1/4: P(within k) = (1 - 2^-k) / 2.
+  const Chain c = chain_of({{{to(0, 0.5), hit(0.25), end(0.25)}}});
+  ReachPoints points;
+  bounded_reach_probability(c, kGoal, 6, &points);
+  ASSERT_EQ(points.max.size(), 6u);
+  for (int k = 1; k <= 6; ++k) {
+    const Answer a = bounded_reach_probability(c, kGoal, k);
+    EXPECT_EQ(points.max[k - 1], a.max) << k;
+    EXPECT_EQ(points.min[k - 1], a.min) << k;
+    EXPECT_NEAR(a.max, 0.5 * (1 - std::pow(0.5, k)), 1e-15) << k;
+  }
+}
+
+TEST(BoundedReach, AnMdpsPointsAreTheWorstAndTheBestScheduler) {
+  // Tick 1 only moves to state 1; from there the best hits at once, the worst never does.
+  const Chain c = chain_of({{{to(1, 1)}}, {{hit(1)}, {to(1, 0.5), end(0.5)}}});
+  ReachPoints points;
+  bounded_reach_probability(c, kGoal, 4, &points);
+  EXPECT_EQ(points.max, (std::vector<double>{0, 1, 1, 1}));
+  EXPECT_EQ(points.min, (std::vector<double>{0, 0, 0, 0}));
+}
+
 TEST(IntervalIteration, MaxEscapesAnEndComponentByDeflation) {
   // States 0 and 1 can bounce between each other for ever (an end component); 0 may also
   // take a risky exit (hit 0.4, end 0.6), 1 a better one (hit 0.7, end 0.3). Pmax = 0.7,

@@ -68,10 +68,10 @@ Estimate estimate_of(const bt::ProbPropertySource& p, const TargetSamples& sampl
 }
 
 Answer solve(const Chain& chain, const bt::ProbPropertySource& p, std::uint32_t bit,
-             const SolveOptions& options) {
+             const SolveOptions& options, ReachPoints& curve) {
   if (p.form == bt::ProbForm::ExpectedTicks) return expected_ticks(chain, bit, options);
   if (p.form == bt::ProbForm::Reach && p.within >= 0)
-    return bounded_reach_probability(chain, bit, p.within);
+    return bounded_reach_probability(chain, bit, p.within, &curve);
   return reach_probability(chain, bit, options);
 }
 
@@ -156,7 +156,7 @@ logic::Result<ProbReport> check_probabilistic(const bt::LoadedMission& mission,
     a.source = &sources[i];
     a.mdp = report.mdp;
     const auto solve_start = std::chrono::steady_clock::now();
-    a.answer = solve(chain, sources[i], std::uint32_t{1} << target, options.solve);
+    a.answer = solve(chain, sources[i], std::uint32_t{1} << target, options.solve, a.curve);
     a.seconds = seconds_since(solve_start);
     a.verdict = verdict_of(sources[i], a.answer);
     if (a.verdict == Verdict::Violated)

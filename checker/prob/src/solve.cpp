@@ -43,7 +43,8 @@ Answer reach_probability(const Chain& chain, std::uint32_t target, const SolveOp
   return fallback;
 }
 
-Answer bounded_reach_probability(const Chain& chain, std::uint32_t target, int k) {
+Answer bounded_reach_probability(const Chain& chain, std::uint32_t target, int k,
+                                 ReachPoints* points) {
   // x_j(s): the probability (min / max) of hitting the target within j ticks from s.
   Answer answer;
   answer.method = "K products";
@@ -70,6 +71,10 @@ Answer bounded_reach_probability(const Chain& chain, std::uint32_t target, int k
     }
     lo.swap(next_lo);
     hi.swap(next_hi);
+    if (points) {
+      points->min.push_back(lo[static_cast<std::size_t>(chain.initial)]);
+      points->max.push_back(hi[static_cast<std::size_t>(chain.initial)]);
+    }
   }
   answer.iterations = static_cast<std::size_t>(std::max(k, 0));
   answer.min = lo[static_cast<std::size_t>(chain.initial)];

@@ -1,15 +1,12 @@
 #pragma once
 // The curve of a bounded reachability property for the mission report: P(the run reaches F at
-// a tick <= k) for k = 1..K, from the K matrix-vector products of the bounded solver
-// (docs/verification.md, "Probabilistic model checking"). Nothing here prints.
-#include <cstdint>
+// a tick <= k) for k = 1..K. prob::check_probabilistic computes the points along with the
+// answer (the K matrix-vector products of the bounded solver pass through every k), so the
+// report needs no model of its own. Nothing here prints.
 #include <string>
 #include <vector>
 
-#include "pdbt/bt/mission.hpp"
-#include "pdbt/logic/diagnostic.hpp"
-#include "pdbt/prob/build.hpp"
-#include "pdbt/prob/chain.hpp"
+#include "pdbt/prob/check.hpp"
 
 namespace pdbt::mission {
 
@@ -21,16 +18,8 @@ struct ReachCurve {
   std::vector<double> min, max;
 };
 
-/// The curve of the chain's `target` (a label bit) for k = 1..within, from the initial state:
-/// x_0 = 0, x_k(s) = sum over the edges of a choice of p * (1 if it hits, else x_{k-1}(succ),
-/// 0 at the end of the run), the min / max over the state's choices.
-ReachCurve reach_curve(const prob::Chain& chain, std::uint32_t target, int within);
-
 /// The curve of every bounded reach property (`"probability": F, "reach": true, "within": K`)
-/// of the mission, in the order of Mission::probabilistic_properties (the first
-/// prob::kMaxTargets of them), on a model that carries only their `reachable` monitors. Errors: a
-/// formula that does not parse, the model's errors.
-logic::Result<std::vector<ReachCurve>> bounded_reach_curves(const bt::LoadedMission& mission,
-                                                            const prob::BuildOptions& options);
+/// of a checked mission, in the order of Mission::probabilistic_properties.
+std::vector<ReachCurve> reach_curves(const prob::ProbReport& report);
 
 }  // namespace pdbt::mission

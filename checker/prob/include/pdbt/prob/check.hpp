@@ -53,6 +53,8 @@ struct PropertyAnswer {
   std::optional<Estimate> estimate;
   /// Set when the threshold of a reach or violation property is violated.
   std::optional<LikelyCounterexample> counterexample;
+  /// A bounded reach property (`within` K): P(within k) for k = 1..K, the last one the answer.
+  ReachPoints curve;
 };
 
 struct ProbReport {

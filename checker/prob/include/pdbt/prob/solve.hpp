@@ -27,6 +27,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "pdbt/prob/chain.hpp"
 
@@ -51,8 +52,15 @@ struct Answer {
 /// P(a transition with `target` in its labels happens) from the initial state.
 Answer reach_probability(const Chain& chain, std::uint32_t target,
                          const SolveOptions& options = {});
-/// The same, within the first `k` ticks.
-Answer bounded_reach_probability(const Chain& chain, std::uint32_t target, int k);
+/// P(hit within j ticks) from the initial state for j = 1..k: min[j - 1], max[j - 1] (equal
+/// for a DTMC). The K products of the bounded solver give every point on the way.
+struct ReachPoints {
+  std::vector<double> min, max;
+};
+
+/// The same, within the first `k` ticks; `points`, when given, receives every j <= k.
+Answer bounded_reach_probability(const Chain& chain, std::uint32_t target, int k,
+                                 ReachPoints* points = nullptr);
 /// The expected number of the first tick that hits `target` (ticks from 1).
 Answer expected_ticks(const Chain& chain, std::uint32_t target, const SolveOptions& options = {});
 
