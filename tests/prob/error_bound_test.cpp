@@ -53,5 +53,33 @@ TEST(ExpectedTicks, ErrorBoundHoldsTheTrueErrorOnAnIllConditionedChain) {
   EXPECT_LE(a.error_bound, 1e-6 * exact);
 }
 
+TEST(ReachProbability, AnUncertifiedSolveFallsBackToIntervalIterationsSoundBounds) {
+  // One BiCGSTAB iteration leaves x far from the solution: no box certifies, and interval
+  // iteration (here also cut after one sweep) answers with bounds that still hold.
+  const int n = 2000;
+  const Chain c = lazy_walk(n, 0.25, false, n / 2);
+  SolveOptions options;
+  options.direct_limit = 0;
+  options.max_iterations = 1;
+  const Answer a = reach_probability(c, kGoal, options);
+  EXPECT_EQ(a.method, "interval iteration");
+  EXPECT_FALSE(a.converged);
+  const long double exact = (n / 2 + 1.0L) / (n + 1.0L);
+  EXPECT_LE(std::fabs(a.max - exact), a.error_bound);
+}
+
+TEST(BoundedReach, ErrorBoundHoldsTheRoundingOfTheProducts) {
+  // 0 hits with 1/3, ends with 1/3, loops with 1/3 (none exact in binary): the long double
+  // recursion is a reference a thousand times finer than the bound.
+  const Chain c = chain_of({{{hit(1.0 / 3), end(1.0 / 3), to(0, 1.0 / 3)}}});
+  const int k = 200;
+  const Answer a = bounded_reach_probability(c, kGoal, k);
+  long double x = 0;
+  for (int j = 0; j < k; ++j) x = static_cast<long double>(1.0 / 3) * (1 + x);
+  EXPECT_GT(a.error_bound, 0);
+  EXPECT_LE(std::fabs(a.max - x), a.error_bound);
+  EXPECT_LE(a.error_bound, 1e-12);
+}
+
 }  // namespace
 }  // namespace pdbt::prob::test

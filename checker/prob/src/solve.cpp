@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "solvers.hpp"
 
@@ -43,6 +44,32 @@ Answer reach_probability(const Chain& chain, std::uint32_t target, const SolveOp
   return fallback;
 }
 
+namespace {
+
+// The rounding of k products: each new value is a sum of at most d rounded products of
+// numbers in [0, 1] (d the most edges of a choice), off by at most gamma_d = d u / (1 - d u)
+// times rho, the largest probability mass of a choice as stored; the errors carried from the
+// previous product are scaled by at most rho (min and max do not enlarge them). After k
+// products: gamma_d rho (1 + rho + ... + rho^(k - 1)).
+double products_rounding_bound(const Chain& chain, int k) {
+  std::size_t d = 1;
+  long double rho = 0;
+  for (std::size_t c = 0; c < chain.choices(); ++c) {
+    d = std::max<std::size_t>(d, static_cast<std::size_t>(chain.end(c) - chain.begin(c)));
+    long double mass = 0;
+    for (const Edge* e = chain.begin(c); e != chain.end(c); ++e) mass += e->p;
+    rho = std::max(rho, mass);
+  }
+  constexpr long double u = std::numeric_limits<double>::epsilon() / 2;
+  const long double gamma = static_cast<long double>(d) * u / (1 - static_cast<long double>(d) * u);
+  long double carried = 0;
+  for (int j = 0; j < k; ++j) carried = carried * rho + gamma * rho;
+  const auto bound = static_cast<double>(carried * (1 + 4 * u));
+  return k > 0 ? std::nextafter(bound, kInfinity) : 0.0;
+}
+
+}  // namespace
+
 Answer bounded_reach_probability(const Chain& chain, std::uint32_t target, int k,
                                  ReachPoints* points) {
   // x_j(s): the probability (min / max) of hitting the target within j ticks from s.
@@ -77,6 +104,7 @@ Answer bounded_reach_probability(const Chain& chain, std::uint32_t target, int k
     }
   }
   answer.iterations = static_cast<std::size_t>(std::max(k, 0));
+  answer.error_bound = products_rounding_bound(chain, k);
   answer.min = lo[static_cast<std::size_t>(chain.initial)];
   answer.max = hi[static_cast<std::size_t>(chain.initial)];
   return answer;

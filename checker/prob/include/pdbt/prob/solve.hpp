@@ -10,7 +10,8 @@
 //                     box's half-width at the initial state; when no box certifies, interval
 //                     iteration answers instead.
 //   bounded (within K): K products x <- g + P x (exact up to rounding; per-choice min / max for
-//                     an MDP). error_bound: 0.
+//                     an MDP). error_bound: a bound on the products' accumulated rounding
+//                     (K gamma_d for rows that sum to at most 1, d the most edges of a choice).
 //   MDP, unbounded:   interval iteration (Haddad & Monmege 2014; Baier et al. 2017): a lower
 //                     sequence from 0 and an upper one from 1, the upper one deflated on the
 //                     maximal end components for Pmax, until upper - lower <= 2 * epsilon at
