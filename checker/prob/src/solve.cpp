@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "solvers.hpp"
 
@@ -29,10 +30,48 @@ Answer reach_probability(const Chain& chain, std::uint32_t target, const SolveOp
   const detail::Undecided u = detail::undecided(zero, one);
   const std::vector<double> x = detail::solve_dtmc_reach(chain, target, one, u, options, answer);
   answer.min = answer.max = x[static_cast<std::size_t>(u.index[s0])];
-  return answer;
+  if (answer.converged) return answer;
+  // The solve could not be certified: interval iteration's bounds are sound at every step,
+  // within a work budget (its iterations can be many on an ill-conditioned chain).
+  constexpr std::size_t kFallbackEdgeVisits = 4'000'000'000;
+  SolveOptions capped = options;
+  capped.max_iterations = std::min(
+      options.max_iterations, kFallbackEdgeVisits / std::max<std::size_t>(1, chain.edges.size()));
+  Answer fallback;
+  const auto [lo, hi] = detail::interval_iteration(chain, target, false, capped, fallback);
+  fallback.min = fallback.max = (lo + hi) / 2;
+  fallback.error_bound = std::nextafter(std::max(hi - fallback.min, fallback.min - lo), kInfinity);
+  return fallback;
 }
 
-Answer bounded_reach_probability(const Chain& chain, std::uint32_t target, int k) {
+namespace {
+
+// The rounding of k products: each new value is a sum of at most d rounded products of
+// numbers in [0, 1] (d the most edges of a choice), off by at most gamma_d = d u / (1 - d u)
+// times rho, the largest probability mass of a choice as stored; the errors carried from the
+// previous product are scaled by at most rho (min and max do not enlarge them). After k
+// products: gamma_d rho (1 + rho + ... + rho^(k - 1)).
+double products_rounding_bound(const Chain& chain, int k) {
+  std::size_t d = 1;
+  long double rho = 0;
+  for (std::size_t c = 0; c < chain.choices(); ++c) {
+    d = std::max<std::size_t>(d, static_cast<std::size_t>(chain.end(c) - chain.begin(c)));
+    long double mass = 0;
+    for (const Edge* e = chain.begin(c); e != chain.end(c); ++e) mass += e->p;
+    rho = std::max(rho, mass);
+  }
+  constexpr long double u = std::numeric_limits<double>::epsilon() / 2;
+  const long double gamma = static_cast<long double>(d) * u / (1 - static_cast<long double>(d) * u);
+  long double carried = 0;
+  for (int j = 0; j < k; ++j) carried = carried * rho + gamma * rho;
+  const auto bound = static_cast<double>(carried * (1 + 4 * u));
+  return k > 0 ? std::nextafter(bound, kInfinity) : 0.0;
+}
+
+}  // namespace
+
+Answer bounded_reach_probability(const Chain& chain, std::uint32_t target, int k,
+                                 ReachPoints* points) {
   // x_j(s): the probability (min / max) of hitting the target within j ticks from s.
   Answer answer;
   answer.method = "K products";
@@ -59,8 +98,13 @@ Answer bounded_reach_probability(const Chain& chain, std::uint32_t target, int k
     }
     lo.swap(next_lo);
     hi.swap(next_hi);
+    if (points) {
+      points->min.push_back(lo[static_cast<std::size_t>(chain.initial)]);
+      points->max.push_back(hi[static_cast<std::size_t>(chain.initial)]);
+    }
   }
   answer.iterations = static_cast<std::size_t>(std::max(k, 0));
+  answer.error_bound = products_rounding_bound(chain, k);
   answer.min = lo[static_cast<std::size_t>(chain.initial)];
   answer.max = hi[static_cast<std::size_t>(chain.initial)];
   return answer;
