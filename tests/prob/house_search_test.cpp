@@ -1,6 +1,9 @@
 // The Monte Carlo cross-check on the house search, whose valid valuations have a mass of about
 // 3e-7 per tick under the atoms' independent draws: the runs must draw from the conditioned
-// distribution, and the exact DTMC values must lie in their 99 % intervals.
+// distribution, and the exact DTMC values must lie in their 99 % intervals. The seed is fixed, so
+// the test is deterministic; three 99 % intervals all hold for about 97 % of seeds, and a change
+// of the house model may move this seed's runs out (seed 2 did when the battery rule came in,
+// while seeds 1 and 3-10 all hold: docs/verification.md gives their estimates).
 #include <gtest/gtest.h>
 
 #include <string>
@@ -15,7 +18,7 @@ TEST(MonteCarlo, HouseSearchExactValuesLieInThe99PercentIntervalsOf2000Runs) {
   ASSERT_TRUE(loaded.ok());
   ProbOptions options;
   options.samples = 2000;
-  options.seed = 2;
+  options.seed = 1;
   const auto checked = check_probabilistic(*loaded.value, options);
   for (const auto& d : checked.diagnostics) ADD_FAILURE() << logic::format(d);
   ASSERT_TRUE(checked.ok());
