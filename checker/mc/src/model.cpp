@@ -104,12 +104,12 @@ McModel::McModel(const McSpec& spec)
   l.words = l.tick_word + 1;
   tree_relevant_ = atoms_read_by(*spec.tree);
   script_atoms_ = atoms_read_by_scripts(*spec.tree);
+  node_reads_.resize(spec.tree->nodes.size());
   for (std::size_t n = 0; n < spec.tree->nodes.size(); ++n) {
     const bt::LeafBehavior& leaf = spec.tree->nodes[n].leaf;
-    NodeReads r{static_cast<int>(n), 0, 0};
+    NodeReads& r = node_reads_[n];
     if (leaf.reads >= 0) r.atoms = bit(leaf.reads);
     if (leaf.performs >= 0 && leaf.gated) r.actions = std::uint32_t{1} << leaf.performs;
-    if (r.atoms || r.actions) node_reads_.push_back(r);
   }
   for (const auto& p : spec.properties->properties) {
     for (const bt::Formula* f : {&p.formula, &p.response}) {
@@ -215,6 +215,13 @@ void McModel::successors_for(const std::vector<std::int32_t>& state, std::uint64
                            s.ok = r.ok();
                            s.error = r.error;
                            s.choices.assign(choices.begin(), choices.end());
+                           s.read_atoms = 0;
+                           s.read_actions = 0;
+                           for (const bt::TickEvent& e : r.events) {
+                             const NodeReads& reads = node_reads_[static_cast<std::size_t>(e.node)];
+                             s.read_atoms |= reads.atoms;
+                             s.read_actions |= reads.actions;
+                           }
                            return true;
                          });
   executor_ticks_ += count;
@@ -361,11 +368,8 @@ void McModel::restrict_to_reads(Group& group) const {
   group.read_mask = script_atoms_ | persistent_mask_;
   group.blocked_mask = 0;
   for (auto s = group.successors.begin(); s != end; ++s) {
-    for (const NodeReads& r : node_reads_) {
-      if (s->returned[static_cast<std::size_t>(r.node)] == bt::Status::Idle) continue;
-      group.read_mask |= r.atoms;
-      group.blocked_mask |= r.actions;
-    }
+    group.read_mask |= s->read_atoms;
+    group.blocked_mask |= s->read_actions;
   }
 }
 

@@ -197,6 +197,10 @@ class McModel {
     bool ok = true;
     std::string error;
     std::vector<bt::OracleChoice> choices;
+    // What the tick read: node_reads_ of every node that returned (a node returned this tick
+    // iff it has an event, iff its TickResult::returned is not Idle).
+    std::uint64_t read_atoms = 0;
+    std::uint32_t read_actions = 0;
   };
   struct PairHash {
     std::size_t operator()(const std::pair<std::uint64_t, std::uint64_t>& p) const {
@@ -217,11 +221,10 @@ class McModel {
   std::uint64_t persistent_mask_ = 0;
   std::uint64_t property_atoms_ = 0;  // atoms some property formula reads
   std::uint64_t script_atoms_ = 0;    // atoms some script reads (always compared)
-  // Per node that reads the environment when ticked: its atom and its gated action.
+  // Per node: the atom it reads and its gated action when ticked (0 when none), indexed by node.
   struct NodeReads {
-    int node;
-    std::uint64_t atoms;
-    std::uint32_t actions;
+    std::uint64_t atoms = 0;
+    std::uint32_t actions = 0;
   };
   std::vector<NodeReads> node_reads_;
   // What the properties see of a valuation (property_observables.hpp).
