@@ -164,6 +164,7 @@ void Context::start(int root, bool asks) {
   asks_ = asks;
   asking_ = false;
   returns_ = 0;
+  first_returns_ = 0;
   inner_ticks_ = 0;
   aborted_ = false;
   child_status = Status::Idle;
@@ -207,6 +208,7 @@ void Context::finish(Status s) {
     if (is_completed(status(c))) set_status(c, Status::Idle);
   }
   out->events.push_back({n, s});
+  if (out->returned[static_cast<std::size_t>(n)] == Status::Idle) ++first_returns_;
   out->returned[static_cast<std::size_t>(n)] = s;
   if (n == 0 && !nested_) out->root_ticks.push_back(s);
   child_status = s;

@@ -88,6 +88,20 @@ class Context {
   }
   /// The root's return, once the tick ended.
   Status root_status() const { return child_status; }
+  /// Node returns so far this tick (checked against Executor::kMaxReturnsPerTick).
+  int returns() const { return returns_; }
+  /// Whether some node returned more than once so far this tick (a retry, a re-ticked
+  /// subtree): where different answer sequences commonly reach the same state of a tick.
+  bool repeated_returns() const { return out->events.size() > first_returns_; }
+  /// Appends every scalar of the machine that its continuation reads, except returns(), so
+  /// that two machines with equal words (and equal state, result and stack) tick alike up to
+  /// the returns limit.
+  void append_scalars(std::vector<std::int32_t>& words) const {
+    words.insert(words.end(),
+                 {inner_ticks_, nested_, question_.node, question_.gate, question_.allowed, asking_,
+                  asks_, aborted_, static_cast<std::int32_t>(child_status),
+                  static_cast<std::int32_t>(answer_status), answer_open});
+  }
 
   // --- Used by the kinds' tick() functions.
   Step call(Frame& f, int child, std::uint8_t resume) {
@@ -170,6 +184,7 @@ class Context {
   bool asking_ = false;
   bool asks_ = false;
   int returns_ = 0;
+  std::size_t first_returns_ = 0;  // nodes that returned this tick
   bool aborted_ = false;
 };
 

@@ -3,9 +3,13 @@
 // the machine, the last on the machine itself. The prefix of a tick is thus run once, not once
 // per answer sequence (a tick that can stop at any of k leaves costs O(k), not O(k^2)).
 #include <algorithm>
+#include <cstring>
 #include <deque>
+#include <utility>
 
+#include "branch_table.hpp"
 #include "executor_context.hpp"
+#include "pdbt/bt/distinct_successors.hpp"
 
 namespace pdbt::bt {
 namespace {
@@ -45,6 +49,34 @@ struct Branch {
     machine.rebind(state, result, &pending, frames);
   }
 
+  /// Everything the rest of the tick reads, and of what it returns the tree words, the root,
+  /// whether the `watched` nodes returned, the last returns of the `observed` nodes, the
+  /// executed actions and the effects (branch_table.hpp), as words. Not the answers, events,
+  /// halted / gated / executed lists, the root's inner returns so far, the other nodes' returns
+  /// or the count of returns.
+  void key(const DistinctBy& by, std::vector<std::int32_t>& out) const {
+    out.clear();
+    append(out, state.words.data(), state.words.size() * sizeof(std::int32_t));
+    out.push_back(static_cast<std::int32_t>(result.root));
+    append_bits(out, by.watched.size(), [&](std::size_t i) {
+      return result.returned[static_cast<std::size_t>(by.watched[i])] != Status::Idle;
+    });
+    for (int n : by.observed)
+      out.push_back(static_cast<std::int32_t>(result.returned[static_cast<std::size_t>(n)]));
+    append(out, result.executing.data(), result.executing.size());
+    append_bits(out, result.next_facts.size(), [&](std::size_t a) { return result.next_facts[a]; });
+    append(out, result.error.data(), result.error.size());
+    out.push_back(result.error_node);
+    for (const detail::PendingVar& p : pending) out.insert(out.end(), {p.slot, p.value});
+    out.push_back(static_cast<std::int32_t>(pending.size()));
+    for (const detail::Frame& f : frames) {
+      out.insert(out.end(), {f.node, f.pc, static_cast<std::int32_t>(f.prev),
+                             static_cast<std::int32_t>(f.before), f.flag, f.i, f.skipped});
+    }
+    out.push_back(static_cast<std::int32_t>(frames.size()));
+    machine.append_scalars(out);
+  }
+
   int options() const {
     const detail::Question& q = machine.question();
     return q.gate ? 2 : outcome_count(q.allowed);
@@ -65,6 +97,23 @@ struct Branch {
   }
 
  private:
+  // `count` bits, 32 to a word.
+  template <typename Bit>
+  static void append_bits(std::vector<std::int32_t>& out, std::size_t count, Bit bit) {
+    std::uint32_t word = 0;
+    for (std::size_t i = 0; i < count; ++i) {
+      word |= static_cast<std::uint32_t>(bit(i)) << (i & 31);
+      if ((i & 31) == 31 || i + 1 == count)
+        out.push_back(static_cast<std::int32_t>(std::exchange(word, 0)));
+    }
+  }
+  // `bytes` bytes as words (the last one zero-padded), preceded by their count.
+  static void append(std::vector<std::int32_t>& out, const void* data, std::size_t bytes) {
+    out.push_back(static_cast<std::int32_t>(bytes));
+    const std::size_t at = out.size();
+    out.resize(at + (bytes + 3) / 4, 0);
+    if (bytes) std::memcpy(out.data() + at, data, bytes);
+  }
   // Element-wise assignment keeps the buffers of a reused branch (no allocation per question).
   void copy_result(const TickResult& r) {
     result.root = r.root;
@@ -86,8 +135,11 @@ using Visit =
 
 class Enumeration {
  public:
-  Enumeration(const Tree& tree, const TickInput& input, const Visit& visit)
-      : tree_(tree), input_(input), visit_(visit) {}
+  /// `merged`: a table of continued branches (branch_table.hpp), or nullptr to visit every
+  /// answer sequence.
+  Enumeration(const Tree& tree, const TickInput& input, const Visit& visit,
+              detail::BranchTable* merged, const DistinctBy* by)
+      : tree_(tree), input_(input), visit_(visit), merged_(merged), by_(by) {}
 
   Branch& branch(std::size_t depth) {
     while (branches_.size() <= depth) branches_.emplace_back(tree_, input_);
@@ -97,7 +149,16 @@ class Enumeration {
   /// Explores every answer sequence from branch `depth`; false when `visit` asked to stop.
   bool explore(std::size_t depth) {
     Branch& b = branch(depth);
+    const std::size_t opened = merged_ ? merged_->open() : 0;
     while (b.machine.asking()) {
+      // Keys cost a copy of the branch: they are taken only where merges are common.
+      if (merged_ && b.machine.repeated_returns()) {
+        b.key(*by_, key_);
+        if (merged_->merge_or_open(key_, b.machine.returns())) {
+          merged_->close_to(opened);
+          return true;
+        }
+      }
       const int options = b.options();
       for (int option = 0; option + 1 < options; ++option) {
         Branch& copy = branch(depth + 1);
@@ -109,6 +170,10 @@ class Enumeration {
     }
     detail::end_tick(b.machine);
     ++count_;
+    if (merged_) {
+      merged_->ended(b.machine.returns(), b.machine.aborted());
+      merged_->close_to(opened);
+    }
     return visit_(b.state, b.result, b.choices);
   }
 
@@ -118,6 +183,9 @@ class Enumeration {
   const Tree& tree_;
   const TickInput& input_;
   const Visit& visit_;
+  detail::BranchTable* merged_;
+  const DistinctBy* by_;
+  std::vector<std::int32_t> key_;
   std::deque<Branch> branches_;
   std::size_t count_ = 0;
 };
@@ -191,16 +259,14 @@ std::size_t replay_successors(const Executor& executor, const TreeState& state,
   return count;
 }
 
-}  // namespace
-
-std::size_t for_each_successor(const Executor& executor, const TreeState& state,
-                               const logic::Valuation* facts,
-                               const std::vector<logic::ActionStatus>* statuses,
-                               const Visit& visit) {
+std::size_t enumerate(const Executor& executor, const TreeState& state,
+                      const logic::Valuation* facts,
+                      const std::vector<logic::ActionStatus>* statuses, const Visit& visit,
+                      detail::BranchTable* merged, const DistinctBy* by) {
   const Tree& tree = executor.tree();
   TickInput input{facts, statuses, nullptr};
   if (asks_while_halting(tree)) return replay_successors(executor, state, input, visit);
-  Enumeration enumeration(tree, input, visit);
+  Enumeration enumeration(tree, input, visit, merged, by);
   Branch& root = enumeration.branch(0);
   root.state = state;
   detail::begin_tick(tree, executor.action_count(), input, root.result);
@@ -213,6 +279,25 @@ std::size_t for_each_successor(const Executor& executor, const TreeState& state,
   root.machine.advance();
   enumeration.explore(0);
   return enumeration.count();
+}
+
+}  // namespace
+
+std::size_t for_each_successor(const Executor& executor, const TreeState& state,
+                               const logic::Valuation* facts,
+                               const std::vector<logic::ActionStatus>* statuses,
+                               const Visit& visit) {
+  return enumerate(executor, state, facts, statuses, visit, nullptr, nullptr);
+}
+
+std::size_t for_each_distinct_successor(const Executor& executor, const TreeState& state,
+                                        const logic::Valuation* facts,
+                                        const std::vector<logic::ActionStatus>* statuses,
+                                        const DistinctBy& by, const Visit& visit) {
+  // 2^25 key words (128 MB) at most: a tick with more distinct question states than that
+  // continues the rest without merging.
+  detail::BranchTable merged(std::size_t{1} << 25);
+  return enumerate(executor, state, facts, statuses, visit, &merged, &by);
 }
 
 }  // namespace pdbt::bt

@@ -24,11 +24,15 @@ std::uint64_t script_atoms(const bt::Tree& tree, int script) {
   return mask;
 }
 
-// Atoms a formula reads, and the largest `ticks` constant + 1.
-void scan_formula(const bt::Formula& f, std::uint64_t& atoms, int& tick_cap) {
+// Atoms a formula reads, the largest `ticks` constant + 1 and the nodes whose status it reads.
+void scan_formula(const bt::Formula& f, std::uint64_t& atoms, int& tick_cap,
+                  std::vector<int>& nodes) {
   for (const auto& node : f.nodes) {
     if (node.op == bt::FormulaOp::Atom) atoms |= bit(node.index);
     if (node.op == bt::FormulaOp::Ticks) tick_cap = std::max(tick_cap, node.value + 1);
+    if (node.op == bt::FormulaOp::NodeStatus &&
+        std::find(nodes.begin(), nodes.end(), node.index) == nodes.end())
+      nodes.push_back(node.index);
   }
 }
 }  // namespace
@@ -44,8 +48,8 @@ PassModel::PassModel(const McModel& model, std::vector<int> properties)
   for (int p : properties_) {
     const bt::Property& prop = spec.properties->properties[static_cast<std::size_t>(p)];
     if (prop.form == bt::PropertyForm::Respond) ++counter_count_;
-    scan_formula(prop.formula, formula_atoms_, tick_cap_);
-    scan_formula(prop.response, formula_atoms_, tick_cap_);
+    scan_formula(prop.formula, formula_atoms_, tick_cap_, distinct_by_.observed);
+    scan_formula(prop.response, formula_atoms_, tick_cap_, distinct_by_.observed);
     observables_.add(prop.formula);
     observables_.add(prop.response);
   }
@@ -65,6 +69,7 @@ PassModel::PassModel(const McModel& model, std::vector<int> properties)
     // A node may be halted without returning (no event): its on-halted script may read facts.
     halt_atoms_ |= script_atoms(tree, node.post[bt::kOnHalted]);
     if (node.leaf.performs >= 0 && node.leaf.gated) node_action_[n] = node.leaf.performs;
+    if (atoms != 0 || node_action_[n] >= 0) distinct_by_.watched.push_back(static_cast<int>(n));
   }
   rebuild_subset();
 }
@@ -212,36 +217,34 @@ std::size_t PassModel::class_of(const std::vector<std::int32_t>& state, const Pa
   k.atom_mask = model_->persistent_mask() | halt_atoms_;
   const std::size_t actions = model_->spec().policies->actions.size();
   tree_state_.words.assign(state.begin(), state.begin() + tree_words_);
-  bt::for_each_successor(model_->executor(), tree_state_, &choice.facts,
-                         &choice.situation->statuses,
-                         [&](const bt::TreeState& next, const bt::TickResult& r,
-                             const std::vector<bt::OracleChoice>& oracle) {
-                           if ((pool_used_ & 255) == 255 && !successors_within_limits())
-                             return false;
-                           if (pool_used_ == pool_.size()) pool_.emplace_back();
-                           PassSuccessor& s = pool_[pool_used_++];
-                           s.tree_words.assign(next.words.begin(), next.words.end());
-                           s.returned.assign(r.returned.begin(), r.returned.end());
-                           s.executing.assign(actions, false);
-                           for (std::size_t x = 0; x < actions && x < r.executing.size(); ++x)
-                             s.executing[x] = r.executing[x] != 0;
-                           s.next_persistent = 0;
-                           for (int a : model_->layout().persistent_atoms) {
-                             if (r.next_facts[static_cast<std::size_t>(a)])
-                               s.next_persistent |= bit(a);
-                           }
-                           s.root = r.root;
-                           s.ok = r.ok();
-                           s.choices.assign(oracle.begin(), oracle.end());
-                           s.emitted.clear();
-                           s.emitted_once = false;
-                           for (const bt::TickEvent& e : r.events) {
-                             const auto n = static_cast<std::size_t>(e.node);
-                             k.atom_mask |= node_atoms_[n];
-                             if (node_action_[n] >= 0) k.status_mask |= bit(node_action_[n]);
-                           }
-                           return true;
-                         });
+  bt::for_each_distinct_successor(
+      model_->executor(), tree_state_, &choice.facts, &choice.situation->statuses, distinct_by_,
+      [&](const bt::TreeState& next, const bt::TickResult& r,
+          const std::vector<bt::OracleChoice>& oracle) {
+        if ((pool_used_ & 255) == 255 && !successors_within_limits()) return false;
+        if (pool_used_ == pool_.size()) pool_.emplace_back();
+        PassSuccessor& s = pool_[pool_used_++];
+        s.tree_words.assign(next.words.begin(), next.words.end());
+        s.returned.assign(r.returned.begin(), r.returned.end());
+        s.executing.assign(actions, false);
+        for (std::size_t x = 0; x < actions && x < r.executing.size(); ++x)
+          s.executing[x] = r.executing[x] != 0;
+        s.next_persistent = 0;
+        for (int a : model_->layout().persistent_atoms) {
+          if (r.next_facts[static_cast<std::size_t>(a)]) s.next_persistent |= bit(a);
+        }
+        s.root = r.root;
+        s.ok = r.ok();
+        s.choices.assign(oracle.begin(), oracle.end());
+        s.emitted.clear();
+        s.emitted_once = false;
+        for (const bt::TickEvent& e : r.events) {
+          const auto n = static_cast<std::size_t>(e.node);
+          k.atom_mask |= node_atoms_[n];
+          if (node_action_[n] >= 0) k.status_mask |= bit(node_action_[n]);
+        }
+        return true;
+      });
   k.count = pool_used_ - k.first;
   executor_ticks_ += k.count;
   k.atoms = v & k.atom_mask;

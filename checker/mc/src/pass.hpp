@@ -17,12 +17,16 @@
 //    of those (bt/executor.hpp);
 //  * within a class, valuations with equal property signatures (atom-only sub-formulas,
 //    statuses, conflict) give equal outcomes and successors and are evaluated once; successors
-//    equal in (class, oracle answers, counters) are handed out once.
+//    equal in (class, oracle answers, counters) are handed out once;
+//  * the answer sequences of a tick that reach a question in the same state as an earlier one
+//    (as far as the pass looks: the returns of the nodes its formulas name) are not continued
+//    (bt/distinct_successors.hpp): their successors would repeat earlier ones.
 #include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "pdbt/bt/distinct_successors.hpp"
 #include "pdbt/mc/model.hpp"
 #include "pdbt/mc/property_observables.hpp"
 #include "pdbt/mc/result.hpp"
@@ -155,6 +159,9 @@ class PassModel {
                                            // formula_atoms_ only when it is not usable()
   std::vector<std::uint64_t> node_atoms_;  // per node: atoms its conditions and scripts read
   std::vector<int> node_action_;           // per node: the gated action it performs, or -1
+  // Nodes whose status the pass's formulas read (observed), nodes that read atoms or consult
+  // the gate when they return (watched: the tick classes' masks).
+  bt::DistinctBy distinct_by_;
   std::vector<std::pair<std::pair<std::uint64_t, std::uint64_t>, std::vector<PassChoice>>> cache_;
   std::vector<PassChoice> partial_;  // a stopped enumeration's choices
   std::vector<TickClass> classes_;
