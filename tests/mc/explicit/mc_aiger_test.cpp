@@ -13,6 +13,8 @@
 #include <memory>
 #include <random>
 
+#include <unistd.h>
+
 #include "pdbt/bt/property.hpp"
 #include "pdbt/mc/aiger.hpp"
 #include "pdbt/mc/explicit.hpp"
@@ -215,7 +217,10 @@ TEST(Aiger, AbcPdrGivesTheExplicitEnginesVerdictOnGeneratedMissions) {
   if (std::system("berkeley-abc -h >/dev/null 2>&1 < /dev/null") != 0 &&
       std::system("command -v berkeley-abc >/dev/null 2>&1") != 0)
     GTEST_SKIP() << "berkeley-abc is not installed (scripts/setup.sh --tests installs it)";
-  auto dir = std::filesystem::temp_directory_path() / "pdbt-aiger-test";
+  // A folder of this process's own: runs of the suite from several build trees at once would
+  // otherwise write and read each other's files.
+  auto dir = std::filesystem::temp_directory_path() /
+             ("pdbt-aiger-test-" + std::to_string(static_cast<long>(getpid())));
   std::filesystem::create_directories(dir);
   std::mt19937 rng(11);
   int checked = 0;
