@@ -2,6 +2,8 @@
 #include <algorithm>
 #include <set>
 
+#include "mission_comparisons.hpp"
+#include "number_resolve.hpp"
 #include "pdbt/bt/diagnostic_codes.hpp"
 #include "pdbt/bt/json_form.hpp"
 #include "pdbt/bt/mission.hpp"
@@ -98,6 +100,29 @@ struct Applier {
     if (slot) leaf.effects.push_back({Effect::Variable, *slot, value});
   }
 
+  void set_number(const NumberSetSpec& spec, LeafBehavior& leaf) {
+    auto n = policies.find_number(spec.number);
+    if (!n) {
+      std::vector<std::string> names;
+      for (const auto& v : policies.numbers) names.push_back(v.name);
+      return error(codes::kMissionUnknownName, spec.location,
+                   "\"sets\" names '" + spec.number + "', which is not a declared number",
+                   logic::closest_name(spec.number, names));
+    }
+    const logic::NumberVar& var = policies.numbers[static_cast<std::size_t>(*n)];
+    if (!var.admits(spec.value))
+      return error(codes::kMissionBinding, spec.location,
+                   spec.value.to_decimal() + " is not a value of '" + var.name + "' (" +
+                       logic::to_string(var.kind) +
+                       (var.min ? " from " + var.min->to_decimal() : "") +
+                       (var.max ? " to " + var.max->to_decimal() : "") + ")");
+    if (!detail::find_number_dynamics(mission, var.name))
+      return error(codes::kMissionBinding, spec.location,
+                   "'" + var.name + "' is free (any value at each tick), so a value a leaf sets " +
+                       "would be lost: hold it in \"environment\" ({ \"initial\": [lo, hi] })");
+    leaf.sets.push_back({*n, spec.value});
+  }
+
   void bind(Node& node, const BindingSpec& spec) {
     LeafBehavior leaf;
     leaf.bound = true;
@@ -122,6 +147,11 @@ struct Applier {
       auto name = resolve(node, spec.reads, spec.reads_location);
       if (!name) return;
       auto atom = policies.find_atom(*name);
+      if (!atom && detail::reads_a_comparison(*name)) {
+        // load_mission added the comparison to the policies; its name is normalised.
+        auto expr = logic::parse_expression(*name, policies, spec.reads_location);
+        if (expr.ok() && expr.value->op() == logic::Op::Atom) atom = expr.value->atom_index();
+      }
       if (!atom)
         return error(codes::kMissionUnknownName, spec.reads_location,
                      "unknown atom '" + *name + "'",
@@ -129,6 +159,7 @@ struct Applier {
       leaf.reads = *atom;
     }
     for (const auto& e : spec.effects) effect(node, e, leaf);
+    for (const auto& e : spec.sets) set_number(e, leaf);
     node.leaf = std::move(leaf);
   }
 
@@ -229,6 +260,7 @@ logic::Result<LoadedMission> load_mission(std::shared_ptr<const logic::JsonDocum
     if (!absorb(policies, diags)) return result;
     lm.policies = std::move(*policies.value);
   }
+  detail::add_mission_comparisons(m, lm.policies, diags);
   auto doc = m.tree.size() >= 5 && m.tree.compare(m.tree.size() - 5, 5, ".json") == 0
                  ? load_json_file(m.tree)
                  : load_xml_file(m.tree, XmlLoadOptions{m.dir, 16});
@@ -259,11 +291,22 @@ logic::Result<LoadedMission> load_mission(std::shared_ptr<const logic::JsonDocum
   auto tree = build_tree(lm.document, options);
   if (!absorb(tree, diags)) return result;
   lm.tree = std::move(*tree.value);
+  lm.numbers = detail::resolve_number_dynamics(m, lm.policies, diags);
   apply_bindings(m, lm.policies, lm.tree, diags);
   lm.dynamics.assign(lm.policies.atoms.size(), Dynamics::Free);
   for (std::size_t i = 0; i < m.environment.size(); ++i) {
     const auto& [atom, dynamics] = m.environment[i];
     auto index = lm.policies.find_atom(atom);
+    if (!index && lm.policies.find_number(atom)) {
+      if (dynamics != Dynamics::Free)
+        diags.push_back({logic::Severity::Error,
+                         m.environment_locations[i],
+                         "'" + atom + "' is a number: it is \"free\" or held, " +
+                             "{ \"decreasing\": [a, b], \"initial\": [lo, hi] }",
+                         {},
+                         codes::kMissionBinding});
+      continue;
+    }
     if (!index) {
       diags.push_back(
           {logic::Severity::Error, m.environment_locations[i], "unknown atom '" + atom + "'",

@@ -37,8 +37,9 @@ const std::vector<std::string> kTopKeys = {"policies",
                                            "builtin_properties",
                                            "probabilities",
                                            "description"};
-const std::vector<std::string> kBindingKeys = {"performs", "outcomes", "effects",
+const std::vector<std::string> kBindingKeys = {"performs", "outcomes", "effects",    "sets",
                                                "reads",    "gated",    "description"};
+const std::vector<std::string> kNumberDynamicsKeys = {"decreasing", "initial", "description"};
 const std::vector<std::string> kDynamics = {"free", "sticky", "fixed", "operator", "never"};
 
 // The file a mission key names, resolved against the mission's folder and confined to it;
@@ -48,6 +49,56 @@ std::optional<std::string> named_path(Reader& r, const Mission& m, const std::st
   if (named.empty()) return std::string();
   return logic::confine_path(key, named, m.file, logic::confinement_root(m.file), r.key(pointer),
                              r.diags);
+}
+
+// A JSON number as an exact rational (a decimal as written; an exponent is refused).
+std::optional<logic::Rational> rational(Reader& r, const json& j, const std::string& pointer) {
+  if (j.is_number_integer()) return logic::Rational(j.get<std::int64_t>());
+  std::optional<logic::Rational> value;
+  if (j.is_number_float()) value = logic::Rational::parse_decimal(j.dump());
+  if (!value) r.error(codes::kMissionShape, pointer, "expected a number (a decimal, no exponent)");
+  return value;
+}
+
+// `[lo, hi]` with lo <= hi.
+std::optional<std::pair<logic::Rational, logic::Rational>> interval(Reader& r, const json& j,
+                                                                    const std::string& pointer) {
+  if (!j.is_array() || j.size() != 2) {
+    r.error(codes::kMissionShape, pointer, "expected an interval [lo, hi]");
+    return std::nullopt;
+  }
+  auto lo = rational(r, j[0], pointer + "/0"), hi = rational(r, j[1], pointer + "/1");
+  if (!lo || !hi) return std::nullopt;
+  if (*hi < *lo) {
+    r.error(codes::kMissionShape, pointer, "the interval's lower end is above its upper end");
+    return std::nullopt;
+  }
+  return std::make_pair(*lo, *hi);
+}
+
+// `"battery": { "decreasing": [a, b], "initial": [lo, hi] }` in "environment".
+void read_number_dynamics(Reader& r, const std::string& name, const json& j, const std::string& ptr,
+                          Mission& m) {
+  NumberDynamicsSpec spec;
+  spec.number = name;
+  spec.location = r.key(ptr);
+  for (const auto& [key, value] : j.items()) {
+    if (is_comment_key(key) || key == "description") continue;
+    const std::string kp = ptr + "/" + logic::json_pointer_escape(key);
+    if (key == "decreasing") {
+      spec.decreasing = interval(r, value, kp);
+      spec.decreasing_location = r.value(kp);
+      if (spec.decreasing && spec.decreasing->first < logic::Rational(0))
+        r.error(codes::kMissionShape, kp, "a decreasing number drops by at least 0 per tick");
+    } else if (key == "initial") {
+      spec.initial = interval(r, value, kp);
+      spec.initial_location = r.value(kp);
+    } else {
+      r.key_error(kp, "unknown number dynamics field '" + key + "'",
+                  logic::closest_name(key, kNumberDynamicsKeys));
+    }
+  }
+  m.number_dynamics.push_back(std::move(spec));
 }
 
 void read_binding(Reader& r, const std::string& id, const json& j, const std::string& ptr,
@@ -109,6 +160,15 @@ void read_binding(Reader& r, const std::string& id, const json& j, const std::st
           continue;
         }
         b.effects.push_back({target, v, r.value(ep)});
+      }
+    } else if (key == "sets") {
+      if (!value.is_object()) {
+        r.error(codes::kMissionShape, kp, "\"sets\" must be an object: { \"number\": value }");
+        continue;
+      }
+      for (const auto& [number, v] : value.items()) {
+        const std::string sp = kp + "/" + logic::json_pointer_escape(number);
+        if (auto x = rational(r, v, sp)) b.sets.push_back({number, *x, r.value(sp)});
       }
     } else if (key != "description") {
       r.key_error(kp, "unknown binding field '" + key + "'",
@@ -326,6 +386,10 @@ void read_top(Reader& r, const json& j, Mission& m) {
       for (const auto& [atom, d] : value.items()) {
         if (is_comment_key(atom)) continue;
         std::string ap = kp + "/" + logic::json_pointer_escape(atom), text;
+        if (d.is_object()) {
+          read_number_dynamics(r, atom, d, ap, m);
+          continue;
+        }
         if (!r.string(d, ap, text)) continue;
         auto it = std::find(kDynamics.begin(), kDynamics.end(), text);
         if (it == kDynamics.end()) {

@@ -90,6 +90,11 @@ std::vector<PToken> tokenize_property(std::string_view text, const logic::Source
     }
     if (digit(text[pos])) {
       while (end < text.size() && digit(text[end])) ++end;
+      // A decimal (`1.5`), for comparisons of real numbers.
+      if (end + 1 < text.size() && text[end] == '.' && digit(text[end + 1])) {
+        ++end;
+        while (end < text.size() && digit(text[end])) ++end;
+      }
       std::string number(text.substr(pos, end - pos));
       advance(end - pos);
       out.push_back({PTok::Number, number, at});

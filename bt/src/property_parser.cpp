@@ -4,8 +4,10 @@
 #include <cctype>
 #include <string>
 
+#include "mission_comparisons.hpp"
 #include "pdbt/bt/diagnostic_codes.hpp"
 #include "pdbt/bt/property.hpp"
+#include "pdbt/logic/parser.hpp"
 #include "pdbt/logic/suggest.hpp"
 #include "property_lexer.hpp"
 
@@ -138,6 +140,11 @@ class FormulaParser {
 
   int atom(const PToken& token) {
     auto index = scope_.policies ? scope_.policies->find_atom(token.text) : std::nullopt;
+    if (!index && scope_.policies && scope_.policies->find_number(token.text)) {
+      error(token, "'" + token.text + "' is a number: compare it with a constant ('" + token.text +
+                       " < 10')");
+      return 0;
+    }
     if (!index) {
       std::vector<std::string> names =
           scope_.policies ? scope_.policies->atom_names() : std::vector<std::string>{};
@@ -179,6 +186,8 @@ class FormulaParser {
     const PToken& token = take();
     if (token.kind != PTok::Number)
       return error(token, "expected a number, found '" + token.text + "'");
+    if (token.text.find('.') != std::string::npos)
+      return error(token, "expected an integer, found '" + token.text + "'");
     try {
       long long v = std::stoll(token.text);
       if (v > 1'000'000'000) return error(token, "number out of range");
@@ -195,7 +204,26 @@ class FormulaParser {
     return add(node);
   }
 
+  // `battery < 10`: the comparison atom load_mission added to the policies.
+  int number_comparison(const PToken& token) {
+    auto text = detail::property_comparison(tokens_, pos_ - 1, *scope_.policies);
+    if (!text) {
+      error(token, "'" + token.text + "' is a number: compare it with a constant ('" + token.text +
+                       " < 10')");
+      return 0;
+    }
+    auto expr = logic::parse_expression(*text, *scope_.policies, token.location);
+    if (!expr.ok() || expr.value->op() != logic::Op::Atom) {
+      error(token, "the comparison '" + *text + "' is no atom of the mission's policies");
+      return 0;
+    }
+    pos_ += tokens_[pos_ + 1].kind == PTok::Minus ? 3 : 2;
+    return add({FormulaOp::Atom, Compare::Eq, expr.value->atom_index(), 0, -1, -1});
+  }
+
   int variable(const PToken& token) {
+    if (scope_.policies && scope_.policies->find_number(token.text))
+      return number_comparison(token);
     FormulaNode node{FormulaOp::Variable};
     bool found = false;
     for (const auto& [var, slot] : scope_.variables) {

@@ -122,7 +122,8 @@ logic::Result<std::string> to_aiger(const McModel& model, const AigerOptions& op
     const McSpec& spec = model.spec();
     symbolic::TickEncoder encoder(ctx, *spec.tree, static_cast<int>(spec.policies->atoms.size()),
                                   static_cast<int>(spec.policies->actions.size()));
-    if (!encoder.unsupported().empty()) return failure(encoder.unsupported());
+    if (const std::string why = symbolic::refusal(model, encoder); !why.empty())
+      return failure(why);
     symbolic::TransitionRelation r = symbolic::encode_relation(ctx, model, encoder);
     symbolic::BitRelation b = symbolic::bit_blast(ctx, r);
     logic::Result<std::string> out;

@@ -6,6 +6,7 @@
 #include <bit>
 #include <unordered_set>
 
+#include "held_numbers.hpp"
 #include "pdbt/bt/dynamics.hpp"
 #include "pdbt/mc/diagnostic_codes.hpp"
 #include "pdbt/mc/number_regions.hpp"
@@ -30,6 +31,21 @@ void refuse_comparison_dynamics(McSpec& spec, const bt::LoadedMission& mission) 
   }
 }
 
+// The explicit state keeps an int's value; a real's values are not finitely many.
+void refuse_held_reals(McSpec& spec) {
+  for (std::size_t n = 0; n < spec.numbers.size(); ++n) {
+    const logic::NumberVar& var = spec.policies->numbers[n];
+    if (spec.numbers[n].free || var.kind == logic::NumberKind::Int) continue;
+    spec.refusals.push_back({logic::Severity::Error,
+                             spec.numbers[n].location,
+                             "'" + var.name + "' is a real that is not free: the model " +
+                                 "checker (every engine) keeps the value of an int number only; " +
+                                 "declare it int, or leave it free",
+                             {},
+                             codes::kModelInexactNumbers});
+  }
+}
+
 }  // namespace
 
 McSpec spec_of(const bt::LoadedMission& mission, const bt::PropertySet& properties) {
@@ -39,9 +55,26 @@ McSpec spec_of(const bt::LoadedMission& mission, const bt::PropertySet& properti
   spec.properties = &properties;
   spec.dynamics = mission.dynamics;
   spec.repeat = mission.mission.repeat;
+  spec.numbers = mission.numbers;
   refuse_comparison_dynamics(spec, mission);
+  refuse_held_reals(spec);
   add_number_regions(spec);
   return spec;
+}
+
+std::optional<logic::Diagnostic> held_number_refusal(const McSpec& spec,
+                                                     const std::string& engine) {
+  for (std::size_t n = 0; n < spec.numbers.size(); ++n) {
+    if (spec.numbers[n].free) continue;
+    return logic::Diagnostic{logic::Severity::Error,
+                             spec.numbers[n].location,
+                             engine + " keeps no number's value yet: '" +
+                                 spec.policies->numbers[n].name +
+                                 "' is held; pdbt verify (the explicit engine) checks it exactly",
+                             {},
+                             codes::kModelInexactNumbers};
+  }
+  return std::nullopt;
 }
 
 namespace {
@@ -97,7 +130,10 @@ McModel::McModel(const McSpec& spec)
       persistent_mask_ |= bit(static_cast<int>(a));
     }
   }
-  l.counter_begin = l.persistent_begin + static_cast<int>(l.persistent_atoms.size());
+  held_ = std::make_shared<detail::HeldNumbers>(*spec.policies, spec.numbers, *spec.tree);
+  l.number_begin = l.persistent_begin + static_cast<int>(l.persistent_atoms.size());
+  l.number_words = held_->words();
+  l.counter_begin = l.number_begin + l.number_words;
   l.counter_count = static_cast<int>(spec.properties->counter_count());
   l.tick_word = l.counter_begin + l.counter_count;
   l.tick_cap = tick_cap(*spec.properties);
@@ -211,6 +247,7 @@ void McModel::successors_for(const std::vector<std::int32_t>& state, std::uint64
                            for (std::size_t a = 0; a < r.next_facts.size(); ++a) {
                              if (r.next_facts[a]) s.next_facts |= bit(static_cast<int>(a));
                            }
+                           s.number_sets = held_->sets_of(r.events);
                            s.root = r.root;
                            s.ok = r.ok();
                            s.error = r.error;
@@ -337,9 +374,18 @@ McModel::Environment McModel::environment(bool first, std::uint64_t persistent) 
   return env;
 }
 
+McModel::Environment McModel::with_numbers(Environment env,
+                                           const std::vector<std::int64_t>& values) const {
+  const std::uint64_t fixed = held_->atoms();
+  env.open &= ~fixed;
+  env.base = (env.base & ~fixed) | held_->true_atoms(values);
+  return env;
+}
+
 bool McModel::too_wide(const std::vector<std::int32_t>& state) const {
   const bool first = state[static_cast<std::size_t>(layout_.tick_word)] == 0;
-  return std::popcount(environment(first, persistent_values(state)).open) > kMaxEnumeratedAtoms;
+  const std::uint64_t open = environment(first, persistent_values(state)).open & ~held_->atoms();
+  return std::popcount(open) > kMaxEnumeratedAtoms;
 }
 
 bool McModel::reads_alike(const Group& group, std::uint64_t valuation, const Situation& sit) const {
@@ -376,8 +422,9 @@ bool McModel::for_each_transition(const std::vector<std::int32_t>& state,
   const int tick = state[static_cast<std::size_t>(l.tick_word)];
   const bool first = tick == 0;
   const int view_tick = std::min(tick + 1, l.tick_cap);
-  const Environment env = environment(first, persistent_values(state));
-  const std::uint64_t base = env.base, open = env.open;
+  const Environment unheld = environment(first, persistent_values(state));
+  std::vector<std::vector<std::int64_t>> values;
+  held_->candidates(state.data() + l.number_begin, first, values);
   // The executor reads the environment only at the condition leaves and gated actions it
   // ticks (and in scripts): valuations that agree there, and on the persistent atoms the next
   // state keeps, give the same ticks. Run the executor once per such class.
@@ -386,57 +433,61 @@ bool McModel::for_each_transition(const std::vector<std::int32_t>& state,
   bt::MonitorResult& outcomes = outcome_scratch_;
   std::vector<std::int32_t>& next = next_scratch_;
   next.assign(static_cast<std::size_t>(l.words), 0);
-  for (const Choice& choice : choices(base, open)) {
-    const std::uint64_t v = choice.valuation;
-    const Situation& sit = *choice.situation;
-    std::size_t g = 0;
-    while (g < group_count && !reads_alike(groups_[g], v, sit)) ++g;
-    if (g == group_count) {  // groups_ keeps the buffers of earlier states' groups
-      if (group_count++ == groups_.size()) groups_.emplace_back();
-      Group& fresh = groups_[g];
-      fresh.valuation = v;
-      fresh.blocked = sit.blocked;
-      fresh.first_tick = ticks;
-      successors_for(state, v, sit, fresh.successors, fresh.count);
-      restrict_to_reads(fresh);
-      ticks += fresh.count;
-    }
-    const Group& group = groups_[g];
-    std::size_t tick_number = group.first_tick;
-    for (std::size_t i = 0; i < group.count; ++i) {
-      const Successor& s = group.successors[i];
-      const bt::TickView view =
-          tick_view(view_tick, choice.facts, sit.statuses, sit.any_conflict, s.executing,
-                    s.returned.data(), s.tree_words.data(), s.ok);
-      const bool last = ends_run(s.ok, s.root);
-      monitor.counters.assign(state.begin() + l.counter_begin,
-                              state.begin() + l.counter_begin + l.counter_count);
-      bt::monitor_tick(*spec_.properties, view, last, monitor, outcomes);
-      if (!last) {
-        std::copy(s.tree_words.begin(), s.tree_words.end(), next.begin());
-        for (std::size_t p = 0; p < l.persistent_atoms.size(); ++p) {
-          next[static_cast<std::size_t>(l.persistent_begin) + p] =
-              (s.next_facts >> l.persistent_atoms[p]) & 1;
-        }
-        for (int c = 0; c < l.counter_count; ++c) {
-          next[static_cast<std::size_t>(l.counter_begin + c)] =
-              monitor.counters[static_cast<std::size_t>(c)];
-        }
-        next[static_cast<std::size_t>(l.tick_word)] = view_tick;
+  for (const std::vector<std::int64_t>& numbers : values) {
+    const Environment env = with_numbers(unheld, numbers);
+    for (const Choice& choice : choices(env.base, env.open)) {
+      const std::uint64_t v = choice.valuation;
+      const Situation& sit = *choice.situation;
+      std::size_t g = 0;
+      while (g < group_count && !reads_alike(groups_[g], v, sit)) ++g;
+      if (g == group_count) {  // groups_ keeps the buffers of earlier states' groups
+        if (group_count++ == groups_.size()) groups_.emplace_back();
+        Group& fresh = groups_[g];
+        fresh.valuation = v;
+        fresh.blocked = sit.blocked;
+        fresh.first_tick = ticks;
+        successors_for(state, v, sit, fresh.successors, fresh.count);
+        restrict_to_reads(fresh);
+        ticks += fresh.count;
       }
-      McTransition t;
-      t.valuation = v;
-      t.situation = &sit;
-      t.choices = &s.choices;
-      t.root = s.root;
-      t.tick_ok = s.ok;
-      t.tick_error = &s.error;
-      t.last = last;
-      t.view = &view;
-      t.monitor = &outcomes;
-      t.next = last ? nullptr : &next;
-      t.executor_tick = tick_number++;
-      if (!visit(t)) return false;
+      const Group& group = groups_[g];
+      std::size_t tick_number = group.first_tick;
+      for (std::size_t i = 0; i < group.count; ++i) {
+        const Successor& s = group.successors[i];
+        const bt::TickView view =
+            tick_view(view_tick, choice.facts, sit.statuses, sit.any_conflict, s.executing,
+                      s.returned.data(), s.tree_words.data(), s.ok);
+        const bool last = ends_run(s.ok, s.root);
+        monitor.counters.assign(state.begin() + l.counter_begin,
+                                state.begin() + l.counter_begin + l.counter_count);
+        bt::monitor_tick(*spec_.properties, view, last, monitor, outcomes);
+        if (!last) {
+          std::copy(s.tree_words.begin(), s.tree_words.end(), next.begin());
+          for (std::size_t p = 0; p < l.persistent_atoms.size(); ++p) {
+            next[static_cast<std::size_t>(l.persistent_begin) + p] =
+                (s.next_facts >> l.persistent_atoms[p]) & 1;
+          }
+          held_->next_words(numbers, s.number_sets, next.data() + l.number_begin);
+          for (int c = 0; c < l.counter_count; ++c) {
+            next[static_cast<std::size_t>(l.counter_begin + c)] =
+                monitor.counters[static_cast<std::size_t>(c)];
+          }
+          next[static_cast<std::size_t>(l.tick_word)] = view_tick;
+        }
+        McTransition t;
+        t.valuation = v;
+        t.situation = &sit;
+        t.choices = &s.choices;
+        t.root = s.root;
+        t.tick_ok = s.ok;
+        t.tick_error = &s.error;
+        t.last = last;
+        t.view = &view;
+        t.monitor = &outcomes;
+        t.next = last ? nullptr : &next;
+        t.executor_tick = tick_number++;
+        if (!visit(t)) return false;
+      }
     }
   }
   return true;

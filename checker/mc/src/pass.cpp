@@ -6,6 +6,7 @@
 #include <cstring>
 #include <unordered_set>
 
+#include "held_numbers.hpp"
 #include "valuation_signature.hpp"
 
 namespace pdbt::mc::detail {
@@ -40,7 +41,9 @@ PassModel::PassModel(const McModel& model, std::vector<int> properties)
   const McLayout& l = model.layout();
   tree_words_ = l.tree_words;
   persistent_begin_ = l.persistent_begin;
-  counter_begin_ = persistent_begin_ + static_cast<int>(l.persistent_atoms.size());
+  number_begin_ = l.number_begin;
+  number_words_ = l.number_words;
+  counter_begin_ = number_begin_ + number_words_;
   for (int p : properties_) {
     const bt::Property& prop = spec.properties->properties[static_cast<std::size_t>(p)];
     if (prop.form == bt::PropertyForm::Respond) ++counter_count_;
@@ -230,6 +233,7 @@ std::size_t PassModel::class_of(const std::vector<std::int32_t>& state, const Pa
                              if (r.next_facts[static_cast<std::size_t>(a)])
                                s.next_persistent |= bit(a);
                            }
+                           s.number_sets = model_->held_numbers().sets_of(r.events);
                            s.root = r.root;
                            s.ok = r.ok();
                            s.choices.assign(oracle.begin(), oracle.end());
@@ -250,12 +254,11 @@ std::size_t PassModel::class_of(const std::vector<std::int32_t>& state, const Pa
   return classes_.size() - 1;
 }
 
-bool PassModel::emitted(const PassSuccessor& s, const std::vector<std::uint16_t>& counters) const {
-  if (counter_count_ == 0) return s.emitted_once;
-  const auto n = static_cast<std::size_t>(counter_count_);
+bool PassModel::emitted(const PassSuccessor& s, const std::vector<std::int32_t>& key) const {
+  if (key.empty()) return s.emitted_once;
+  const std::size_t n = key.size();
   for (std::size_t at = 0; at < s.emitted.size(); at += n) {
-    if (std::equal(counters.begin(), counters.end(), s.emitted.begin() + static_cast<long>(at)))
-      return true;
+    if (std::equal(key.begin(), key.end(), s.emitted.begin() + static_cast<long>(at))) return true;
   }
   return false;
 }
@@ -300,21 +303,45 @@ bool PassModel::seen_locally(const std::vector<std::int32_t>& next) {
   return false;
 }
 
+void PassModel::held_numbers_next(const std::vector<std::int64_t>& numbers,
+                                  const PassSuccessor& s) {
+  emit_key_.assign(monitor_.counters.begin(), monitor_.counters.end());
+  emit_key_.resize(static_cast<std::size_t>(counter_count_ + number_words_));
+  model_->held_numbers().next_words(numbers, s.number_sets, emit_key_.data() + counter_count_);
+}
+
 bool PassModel::expand(const std::vector<std::int32_t>& state, PassVisitor& visitor, bool all) {
   ++generation_;  // forgets the previous expansion's successors
   local_entries_.clear();
   local_arena_.clear();
   const int tick = state[static_cast<std::size_t>(tick_word_)];
-  const int view_tick = std::min(tick + 1, tick_cap_);
   std::uint64_t persistent = 0;
   const auto& atoms = model_->layout().persistent_atoms;
   for (std::size_t p = 0; p < atoms.size(); ++p) {
     if (state[static_cast<std::size_t>(persistent_begin_) + p] != 0) persistent |= bit(atoms[p]);
   }
-  const McModel::Environment env = model_->environment(tick == 0, persistent);
+  const McModel::Environment unheld = model_->environment(tick == 0, persistent);
   classes_.clear();
   pool_used_ = 0;
   next_.assign(static_cast<std::size_t>(words_), 0);
+  const HeldNumbers& held = model_->held_numbers();
+  held.candidates(state.data() + number_begin_, tick == 0, number_values_);
+  for (const std::vector<std::int64_t>& numbers : number_values_) {
+    const McModel::Environment env = model_->with_numbers(unheld, numbers);
+    if (!expand_choices(state, env, numbers, visitor, all)) return false;
+  }
+  return true;
+}
+
+bool PassModel::expand_choices(const std::vector<std::int32_t>& state,
+                               const McModel::Environment& env,
+                               const std::vector<std::int64_t>& numbers, PassVisitor& visitor,
+                               bool all) {
+  const int tick = state[static_cast<std::size_t>(tick_word_)];
+  const int view_tick = std::min(tick + 1, tick_cap_);
+  const auto& atoms = model_->layout().persistent_atoms;
+  // Transitions of equal property signatures are alike only for one choice of the numbers.
+  for (TickClass& k : classes_) k.signatures.clear();
   const std::vector<PassChoice>& list = choices(env.base, env.open);
   if (timed_out_ || !cap_reason_.empty()) return false;
   for (const PassChoice& choice : list) {
@@ -350,11 +377,12 @@ bool PassModel::expand(const std::vector<std::int32_t>& state, PassVisitor& visi
       t.view = &view;
       t.outcomes = &outcomes_;
       if (!last) {
-        const bool fresh = !emitted(s, monitor_.counters);
+        held_numbers_next(numbers, s);
+        const bool fresh = !emitted(s, emit_key_);
         if (fresh || all) {
           if (fresh) {
             s.emitted_once = true;
-            s.emitted.insert(s.emitted.end(), monitor_.counters.begin(), monitor_.counters.end());
+            s.emitted.insert(s.emitted.end(), emit_key_.begin(), emit_key_.end());
           }
           std::copy(s.tree_words.begin(), s.tree_words.end(), next_.begin());
           for (std::size_t p = 0; p < atoms.size(); ++p) {
@@ -365,6 +393,8 @@ bool PassModel::expand(const std::vector<std::int32_t>& state, PassVisitor& visi
             next_[static_cast<std::size_t>(counter_begin_ + c)] =
                 monitor_.counters[static_cast<std::size_t>(c)];
           }
+          std::copy(emit_key_.begin() + counter_count_, emit_key_.end(),
+                    next_.begin() + number_begin_);
           next_[static_cast<std::size_t>(tick_word_)] = view_tick;
           if (all || !seen_locally(next_)) t.next = &next_;
         }

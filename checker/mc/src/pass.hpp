@@ -1,7 +1,7 @@
 #pragma once
 // One search pass of the explicit engine (mc_explicit.hpp): McModel restricted to a subset of
 // the properties. A pass state keeps only what those properties need:
-//   [ tree words | persistent atoms | the pass's respond counters | tick word ]
+//   [ tree words | persistent atoms | held numbers | the pass's respond counters | tick word ]
 // The other properties' counters never influence the tree, the environment or the pass's
 // properties, so a BFS over pass states gives the same verdicts and the same shortest traces
 // as a BFS over the product of all monitors (which multiplies the state space).
@@ -19,6 +19,7 @@
 //    statuses, conflict) give equal outcomes and successors and are evaluated once; successors
 //    equal in (class, oracle answers, counters) are handed out once.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -44,11 +45,12 @@ struct PassSuccessor {
   std::vector<bt::Status> returned;
   std::vector<bool> executing;
   std::uint64_t next_persistent = 0;
+  std::vector<std::optional<std::int64_t>> number_sets;  // per held number (held_numbers.hpp)
   bt::Status root = bt::Status::Idle;
   bool ok = true;
   std::vector<bt::OracleChoice> choices;
-  // Counter values (counter_count words each) whose successor state was handed out.
-  std::vector<std::uint16_t> emitted;
+  // Counter values and held numbers' words (emit key, one per handed-out successor state).
+  std::vector<std::int32_t> emitted;
   bool emitted_once = false;
 };
 
@@ -128,7 +130,12 @@ class PassModel {
     std::size_t first = 0, count = 0;               // into pool_
     std::vector<PropertySignature> signatures;
   };
-  bool emitted(const PassSuccessor& s, const std::vector<std::uint16_t>& counters) const;
+  bool emitted(const PassSuccessor& s, const std::vector<std::int32_t>& key) const;
+  /// The expansion's transitions for one choice of the held numbers' values.
+  bool expand_choices(const std::vector<std::int32_t>& state, const McModel::Environment& env,
+                      const std::vector<std::int64_t>& numbers, PassVisitor& visitor, bool all);
+  /// emit_key_ for successor `s` after monitor_ advanced: its counters, then its number words.
+  void held_numbers_next(const std::vector<std::int64_t>& numbers, const PassSuccessor& s);
   const std::vector<PassChoice>& choices(std::uint64_t base, std::uint64_t open);
   std::size_t class_of(const std::vector<std::int32_t>& state, const PassChoice& choice);
   void rebuild_subset();
@@ -148,7 +155,8 @@ class PassModel {
   std::vector<int> properties_;
   std::vector<int> active_;
   bt::PropertySet subset_;  // the active properties, counters renumbered to pass slots
-  int tree_words_ = 0, persistent_begin_ = 0, counter_begin_ = 0, counter_count_ = 0;
+  int tree_words_ = 0, persistent_begin_ = 0, number_begin_ = 0, number_words_ = 0;
+  int counter_begin_ = 0, counter_count_ = 0;
   int tick_word_ = 0, tick_cap_ = 1, words_ = 0;
   std::uint64_t formula_atoms_ = 0, observable_ = 0, halt_atoms_ = 0;
   PropertyObservables observables_;        // of the pass's formulas; observable_ holds
@@ -163,6 +171,8 @@ class PassModel {
   bt::MonitorState monitor_;
   bt::MonitorResult outcomes_;
   std::vector<std::int32_t> next_;
+  std::vector<std::int32_t> emit_key_;  // the successor's counters, then its number words
+  std::vector<std::vector<std::int64_t>> number_values_;  // the tick's held-number choices
   bt::TreeState tree_state_;
   std::uint64_t executor_ticks_ = 0, transitions_ = 0;
   // Successors handed out by the current expansion: open addressing, slots stamped with the

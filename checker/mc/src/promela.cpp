@@ -294,6 +294,10 @@ logic::Result<PromelaModel> to_promela(const McSpec& spec, const std::string& ti
     result.diagnostics = spec.refusals;
     return result;
   }
+  if (auto refused = held_number_refusal(spec, "the Promela export")) {
+    result.diagnostics.push_back(std::move(*refused));
+    return result;
+  }
   const logic::PolicySet& set = *spec.policies;
   const bt::Tree& tree = *spec.tree;
   const Scan s = scan(spec);

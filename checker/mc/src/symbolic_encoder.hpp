@@ -15,6 +15,7 @@
 
 #include "pdbt/bt/tree.hpp"
 #include "pdbt/logic/policy_set.hpp"
+#include "pdbt/mc/model.hpp"
 #include "pdbt/mc/result.hpp"
 
 namespace pdbt::mc::symbolic {
@@ -272,5 +273,9 @@ PolicyTerms encode_policies(const Terms& t, const logic::PolicySet& set,
 Expr encode_formula(const Terms& t, const logic::Expr& formula, const std::vector<Expr>& facts);
 /// Every axiom and constraint holds (the facts form a situation).
 Expr situation(const Terms& t, const logic::PolicySet& set, const std::vector<Expr>& facts);
+
+/// Why the symbolic engines cannot check `model`, or "": the encoder's refusal, else a held
+/// number's (the Z3 encoding keeps no number values yet; the explicit engine does).
+std::string refusal(const McModel& model, const TickEncoder& encoder);
 
 }  // namespace pdbt::mc::symbolic

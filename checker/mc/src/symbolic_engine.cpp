@@ -313,8 +313,8 @@ void Engine::finish(int depth, bool complete) {
 }
 
 McResult Engine::run() {
-  if (!encoder_.unsupported().empty()) {
-    give_up(encoder_.unsupported());
+  if (const std::string why = symbolic::refusal(model_, encoder_); !why.empty()) {
+    give_up(why);
     return result_;
   }
   int depth = 0;

@@ -308,8 +308,8 @@ void Pdr::find_traces(std::vector<std::size_t> reachable) {
 
 McResult Pdr::run() {
   const auto& props = model_.spec().properties->properties;
-  if (!encoder_.unsupported().empty()) {
-    for (std::size_t p = 0; p < props.size(); ++p) unknown(p, encoder_.unsupported());
+  if (const std::string why = symbolic::refusal(model_, encoder_); !why.empty()) {
+    for (std::size_t p = 0; p < props.size(); ++p) unknown(p, why);
     return result_;
   }
   std::vector<std::size_t> reachable;

@@ -264,6 +264,11 @@ logic::Result<BuiltChain> Builder::run() {
 logic::Result<BuiltChain> build_chain(const mc::McModel& model, const ProbSpec& spec,
                                       const std::vector<Target>& targets,
                                       const BuildOptions& options) {
+  if (auto refused = mc::held_number_refusal(model.spec(), "the probabilistic model")) {
+    logic::Result<BuiltChain> result;
+    result.diagnostics.push_back(std::move(*refused));
+    return result;
+  }
   return Builder(model, spec, targets, options).run();
 }
 

@@ -80,6 +80,10 @@ logic::Result<Samples> sample_runs(const mc::McModel& model, const ProbSpec& spe
                                    const std::vector<Target>& targets,
                                    const SampleOptions& options) {
   logic::Result<Samples> result;
+  if (auto refused = mc::held_number_refusal(model.spec(), "the probabilistic model")) {
+    result.diagnostics.push_back(std::move(*refused));
+    return result;
+  }
   Samples samples;
   samples.targets.resize(targets.size());
   const mc::McSpec& ms = model.spec();

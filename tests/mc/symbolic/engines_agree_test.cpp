@@ -10,7 +10,9 @@
 #include <map>
 
 #include "pdbt/bt/dynamics.hpp"
+#include "pdbt/bt/number_dynamics.hpp"
 #include "pdbt/bt/property_monitor.hpp"
+#include "pdbt/logic/parser.hpp"
 #include "pdbt/mc/explicit.hpp"
 #include "pdbt/mc/number_regions.hpp"
 #include "pdbt/mc/portfolio.hpp"
@@ -30,7 +32,44 @@ struct RandomMission {
 
 // With `numbers`, that many comparisons of two numbers among the policies' leaves; the spec then
 // reads them through their regions' constraints (mc/number_regions.hpp), as spec_of does.
-bool random_mission(std::mt19937& rng, RandomMission& m, std::string& why, int numbers = 0) {
+// A held n0 (bt/number_dynamics.hpp): a drop within [0, 2], an initial interval inside [0, 6],
+// leaves that set it, conditions that read and properties that compare it.
+void hold_n0(std::mt19937& rng, RandomMission& m, std::vector<bt::PropertySource>& sources) {
+  logic::PolicySet& set = *m.model.policies;
+  bt::NumberDynamics held;
+  held.free = false;
+  held.drop_min = static_cast<std::int64_t>(rng() % 2);
+  held.drop_max = held.drop_min + logic::Rational(static_cast<std::int64_t>(rng() % 2));
+  held.initial_min = static_cast<std::int64_t>(rng() % 7);
+  held.initial_max = held.initial_min + logic::Rational(static_cast<std::int64_t>(rng() % 3));
+  if (logic::Rational(6) < held.initial_max) held.initial_max = 6;
+  m.spec.numbers.assign(set.numbers.size(), bt::NumberDynamics{});
+  m.spec.numbers[0] = held;
+  const char* ops[] = {"<", "<=", ">", ">=", "==", "!="};
+  const std::string read = std::string("n0 ") + ops[rng() % 6] + " " + std::to_string(rng() % 7);
+  const std::string compared =
+      "n0 " + std::string(ops[rng() % 6]) + " " + std::to_string(rng() % 7);
+  auto atom = logic::add_comparison_atom(set, read, {});
+  auto property_atom = logic::add_comparison_atom(set, compared, {});
+  for (bt::Node& n : m.model.tree.nodes) {
+    if (n.kind == bt::NodeKind::Condition && rng() % 2 == 0) n.leaf.reads = *atom.value;
+    if (n.kind == bt::NodeKind::Action && rng() % 3 == 0)
+      n.leaf.sets.push_back({0, logic::Rational(static_cast<std::int64_t>(rng() % 7))});
+  }
+  auto add = [&](const char* name, bt::PropertyForm form, std::string f) {
+    bt::PropertySource source;
+    source.name = name;
+    source.form = form;
+    source.formula = std::move(f);
+    sources.push_back(source);
+  };
+  (void)property_atom;
+  add("n0-compared", bt::PropertyForm::Always, compared + " | executing(x0)");
+  add("n0-reached", bt::PropertyForm::Reachable, compared + " & status(root) != RUNNING");
+}
+
+bool random_mission(std::mt19937& rng, RandomMission& m, std::string& why, int numbers = 0,
+                    bool held = false) {
   ModelShape shape;
   shape.atoms = (numbers > 0 ? 1 : 2) + static_cast<int>(rng() % 2);
   shape.numbers = numbers;
@@ -62,6 +101,7 @@ bool random_mission(std::mt19937& rng, RandomMission& m, std::string& why, int n
   add("answer", bt::PropertyForm::Respond, "a0", "executing(x1) | !a0",
       static_cast<int>(rng() % 3));
   add("late", bt::PropertyForm::Always, "ticks <= 3 | status(root) != RUNNING");
+  if (held) hold_n0(rng, m, sources);
   bt::BuiltinSelection builtins;
   builtins.obligation_deadline = 1 + static_cast<int>(rng() % 2);
   auto props = bt::compile_properties(sources, scope, builtins);
@@ -93,10 +133,11 @@ struct Reference {
 
 // Some values of the numbers give the comparison atoms these values: n0 over its integers, n1
 // over the quarters of its range, which hold a point of every region of constants k / 2.
-bool numbers_allow(const logic::PolicySet& set, const logic::Valuation& facts) {
+// A held n0 (`held` >= 0) takes that value only.
+bool numbers_allow(const logic::PolicySet& set, const logic::Valuation& facts, int held = -1) {
   if (set.comparisons.empty()) return true;
   std::vector<logic::Rational> values(set.numbers.size());
-  for (int n0 = 0; n0 <= 6; ++n0) {
+  for (int n0 = held < 0 ? 0 : held; n0 <= (held < 0 ? 6 : held); ++n0) {
     for (int q = 0; q <= 12; ++q) {
       values[0] = logic::Rational(n0);
       values[1] = logic::Rational(q, 4);
@@ -122,7 +163,29 @@ Reference brute_force(const RandomMission& m, std::size_t max_states) {
     std::vector<bool> stored;  // per atom, after the last tick's effects
     bt::MonitorState monitor;
     int tick = 0;
-    auto key() const { return std::make_tuple(tree.words, stored, monitor.counters, tick); }
+    int n0 = 0;           // a held n0: its value at the last tick, or the value a leaf set
+    bool n0_set = false;  // a leaf set it: the next tick takes it without a drop
+    auto key() const {
+      return std::make_tuple(tree.words, stored, monitor.counters, tick, n0, n0_set);
+    }
+  };
+  const bool held = !spec.numbers.empty() && !spec.numbers[0].free;
+  // The values a held n0 may take at the tick after `n`: any of the initial interval at tick 1,
+  // the value a leaf set, or the last value minus a drop, never below 0.
+  auto n0_values = [&](const Node& n) {
+    std::vector<int> out;
+    if (!held) return std::vector<int>{-1};
+    const bt::NumberDynamics& d = spec.numbers[0];
+    if (n.tick == 0) {
+      for (auto v = d.initial_min.floor(); v <= d.initial_max.floor(); ++v)
+        out.push_back(static_cast<int>(v));
+    } else if (n.n0_set) {
+      out.push_back(n.n0);
+    } else {
+      for (auto drop = d.drop_min.floor(); drop <= d.drop_max.floor(); ++drop)
+        out.push_back(std::max(0, n.n0 - static_cast<int>(drop)));
+    }
+    return out;
   };
   Reference ref;
   ref.first_tick.assign(props.size(), 0);
@@ -134,45 +197,55 @@ Reference brute_force(const RandomMission& m, std::size_t max_states) {
   for (int depth = 0; !frontier.empty(); ++depth) {
     std::vector<Node> next_frontier;
     for (const Node& n : frontier) {
-      for (std::uint32_t v = 0; v < (1u << set.atoms.size()); ++v) {
-        logic::Valuation facts(set.atoms.size());
-        bool allowed = true;
-        for (std::size_t a = 0; a < facts.size(); ++a) {
-          facts[a] = (v >> a) & 1;
-          // The one definition of the dynamics (bt/dynamics.hpp): the Z3 unrolling is held to it.
-          allowed = allowed && bt::allows(spec.dynamics[a], n.tick == 0, n.stored[a], facts[a]);
+      for (int n0 : n0_values(n)) {
+        for (std::uint32_t v = 0; v < (1u << set.atoms.size()); ++v) {
+          logic::Valuation facts(set.atoms.size());
+          bool allowed = true;
+          for (std::size_t a = 0; a < facts.size(); ++a) {
+            facts[a] = (v >> a) & 1;
+            // The one definition of the dynamics (bt/dynamics.hpp): the Z3 unrolling is held to it.
+            allowed = allowed && bt::allows(spec.dynamics[a], n.tick == 0, n.stored[a], facts[a]);
+          }
+          if (!allowed || !evaluator.is_situation(facts) || !numbers_allow(set, facts, n0))
+            continue;
+          logic::Evaluation eval = evaluator.evaluate(facts);
+          bt::for_each_successor(
+              executor, n.tree, &facts, &eval.status,
+              [&](const bt::TreeState& next, const bt::TickResult& r,
+                  const std::vector<bt::OracleChoice>&) {
+                std::vector<bool> executing(set.actions.size());
+                for (std::size_t x = 0; x < executing.size(); ++x) executing[x] = r.executing[x];
+                bt::TickView view;
+                view.tick = std::min(n.tick + 1, tick_cap);
+                view.facts = &facts;
+                view.statuses = &eval.status;
+                view.any_conflict = !eval.unresolved.empty();
+                view.executing = &executing;
+                view.node_status = r.returned.data();
+                view.blackboard =
+                    next.words.data() + spec.tree->status_words + spec.tree->memory_words;
+                view.tick_ended = r.ok();
+                bool last = !r.ok() || (!spec.repeat && bt::is_completed(r.root));
+                Node succ{next, {}, n.monitor, view.tick};
+                bt::MonitorResult outcomes;
+                bt::monitor_tick(*spec.properties, view, last, succ.monitor, outcomes);
+                for (std::size_t p = 0; p < props.size(); ++p) {
+                  if (outcomes.outcomes[p] != bt::TickOutcome::None && ref.first_tick[p] == 0)
+                    ref.first_tick[p] = depth + 1;
+                }
+                if (last) return true;
+                succ.stored = r.next_facts;
+                succ.n0 = std::max(n0, 0);
+                for (const bt::TickEvent& e : r.events) {
+                  const auto& sets = spec.tree->nodes[static_cast<std::size_t>(e.node)].leaf.sets;
+                  if (e.status != bt::Status::Success || sets.empty()) continue;
+                  succ.n0 = static_cast<int>(sets.back().value.floor());
+                  succ.n0_set = true;
+                }
+                if (seen.emplace(succ.key(), depth + 1).second) next_frontier.push_back(succ);
+                return true;
+              });
         }
-        if (!allowed || !evaluator.is_situation(facts) || !numbers_allow(set, facts)) continue;
-        logic::Evaluation eval = evaluator.evaluate(facts);
-        bt::for_each_successor(
-            executor, n.tree, &facts, &eval.status,
-            [&](const bt::TreeState& next, const bt::TickResult& r,
-                const std::vector<bt::OracleChoice>&) {
-              std::vector<bool> executing(set.actions.size());
-              for (std::size_t x = 0; x < executing.size(); ++x) executing[x] = r.executing[x];
-              bt::TickView view;
-              view.tick = std::min(n.tick + 1, tick_cap);
-              view.facts = &facts;
-              view.statuses = &eval.status;
-              view.any_conflict = !eval.unresolved.empty();
-              view.executing = &executing;
-              view.node_status = r.returned.data();
-              view.blackboard =
-                  next.words.data() + spec.tree->status_words + spec.tree->memory_words;
-              view.tick_ended = r.ok();
-              bool last = !r.ok() || (!spec.repeat && bt::is_completed(r.root));
-              Node succ{next, {}, n.monitor, view.tick};
-              bt::MonitorResult outcomes;
-              bt::monitor_tick(*spec.properties, view, last, succ.monitor, outcomes);
-              for (std::size_t p = 0; p < props.size(); ++p) {
-                if (outcomes.outcomes[p] != bt::TickOutcome::None && ref.first_tick[p] == 0)
-                  ref.first_tick[p] = depth + 1;
-              }
-              if (last) return true;
-              succ.stored = r.next_facts;
-              if (seen.emplace(succ.key(), depth + 1).second) next_frontier.push_back(succ);
-              return true;
-            });
       }
     }
     if (!next_frontier.empty()) ref.diameter = depth + 1;
@@ -231,14 +304,22 @@ struct Agreement {
   int proved_by_pdr = 0, pdr_properties = 0;
 };
 
-Agreement agree_on_generated_missions(bt::TickMode mode, int numbers = 0) {
+// The symbolic engines keep no number's value: with a held number they say so, located.
+void expect_refuses_held(const char* engine, const mc::McResult& result) {
+  for (const mc::PropertyResult& r : result.properties) {
+    EXPECT_EQ(r.verdict, Verdict::Unknown) << engine;
+    EXPECT_NE(r.message.find("'n0' is held"), std::string::npos) << engine << ": " << r.message;
+  }
+}
+
+Agreement agree_on_generated_missions(bt::TickMode mode, int numbers = 0, bool held = false) {
   std::mt19937 rng(5);
   Agreement a;
   for (int attempt = 0; a.missions < 200 && attempt < 400 && !::testing::Test::HasFailure();
        ++attempt) {
     RandomMission m;
     std::string why;
-    EXPECT_TRUE(random_mission(rng, m, why, numbers)) << why;
+    EXPECT_TRUE(random_mission(rng, m, why, numbers, held)) << why;
     if (!why.empty()) break;
     bt::set_tick_mode(m.model.tree, mode);
     Reference ref = brute_force(m, 3000);
@@ -255,6 +336,14 @@ Agreement agree_on_generated_missions(bt::TickMode mode, int numbers = 0) {
     kind.engine = mc::SymbolicEngine::Kind;
     kind.depth = ref.diameter + 2;
     mc::McResult by_kind = mc::verify_symbolic(**model.value, kind);
+    a.properties += static_cast<int>(m.properties.properties.size());
+    if (held) {
+      expect_refuses_held("bmc", by_bmc);
+      expect_refuses_held("kind", by_kind);
+      ++a.refused;
+      continue;
+    }
+    a.properties -= static_cast<int>(m.properties.properties.size());
     if (refuses_wake_up(by_bmc)) {
       expect_refuses_wake_up("bmc", by_bmc);
       expect_refuses_wake_up("kind", by_kind);
@@ -295,6 +384,15 @@ TEST(SymbolicEngines, AgreeWithBruteForceAndExplicitOnGeneratedNumericMissions) 
   Agreement a = agree_on_generated_missions(bt::TickMode::ExactlyOnce, 3);
   EXPECT_EQ(a.missions, 200);
   EXPECT_GT(a.proved, a.properties / 2);
+}
+
+// A held n0 that drops, is set by leaves, read by conditions and compared by properties: the
+// explicit engine agrees with the reference, which chooses n0's value every tick; BMC and
+// k-induction refuse it (unknown, naming the number).
+TEST(SymbolicEngines, ExplicitAgreesWithBruteForceOnGeneratedMissionsWithHeldNumbers) {
+  Agreement a = agree_on_generated_missions(bt::TickMode::ExactlyOnce, 3, true);
+  EXPECT_EQ(a.missions, 200);
+  EXPECT_EQ(a.refused, 200);
 }
 
 // The brute-force reference ticks the executor in mode once too (its successors continue into

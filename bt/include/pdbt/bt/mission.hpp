@@ -15,6 +15,7 @@
 
 #include "pdbt/bt/document.hpp"
 #include "pdbt/bt/nav2_distribution.hpp"
+#include "pdbt/bt/number_dynamics.hpp"
 #include "pdbt/bt/property.hpp"
 #include "pdbt/bt/status.hpp"
 #include "pdbt/bt/tick_mode.hpp"
@@ -42,6 +43,13 @@ struct EffectSpec {
   logic::SourceLocation location;
 };
 
+/// `"sets": { "battery": 100 }`: one entry, the value a leaf's SUCCESS gives a held number.
+struct NumberSetSpec {
+  std::string number;
+  logic::Rational value;
+  logic::SourceLocation location;  // of the value
+};
+
 /// `"outcomes": { "RUNNING": 0.8, "SUCCESS": 0.2 }`: the probability of each outcome every time
 /// the leaf is asked (the probabilistic model, docs/verification.md); they sum to 1.
 struct OutcomeWeights {
@@ -58,6 +66,7 @@ struct BindingSpec {
   std::string reads;                      // atom, may be "{port}"; empty: none
   bool gated = true;
   std::vector<EffectSpec> effects;
+  std::vector<NumberSetSpec> sets;
   logic::SourceLocation location;  // of the key
   logic::SourceLocation performs_location, reads_location, outcomes_location;
 };
@@ -70,6 +79,15 @@ struct VariableSpec {
   std::int32_t min = 0, max = 0;    // the range (for enums: 0 .. values.size()-1)
   std::int32_t initial = 0;
   logic::SourceLocation location;
+};
+
+/// `"environment": { "battery": { "decreasing": [1, 2], "initial": [80, 100] } }`: a held
+/// number (number_dynamics.hpp); absent bounds are filled in by load_mission.
+struct NumberDynamicsSpec {
+  std::string number;
+  std::optional<std::pair<logic::Rational, logic::Rational>> decreasing, initial;
+  logic::SourceLocation location;  // of the key
+  logic::SourceLocation decreasing_location, initial_location;
 };
 
 /// `"probabilities": { "atoms": { "Boobytrap": 0.02 } }`: one atom's probability (per tick,
@@ -116,6 +134,7 @@ struct Mission {
   std::vector<BindingSpec> bindings;
   std::vector<std::pair<std::string, Dynamics>> environment;  // atom name -> dynamics
   std::vector<logic::SourceLocation> environment_locations;
+  std::vector<NumberDynamicsSpec> number_dynamics;  // the environment's object entries
   std::vector<VariableSpec> variables;
   int obligation_deadline = 5;
   bool repeat = false;
@@ -149,6 +168,7 @@ struct LoadedMission {
   Document document;
   Tree tree;  // built with the mission's variables as root keys, bindings applied
   std::vector<Dynamics> dynamics;                         // per policy atom
+  std::vector<NumberDynamics> numbers;                    // per policy number
   std::vector<std::optional<double>> atom_probabilities;  // per policy atom; none: unquantified
   PropertyScope property_scope() const;                   // policies, tree, variables and enums
 };

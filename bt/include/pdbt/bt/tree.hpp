@@ -19,6 +19,7 @@
 #include "pdbt/bt/tick_mode.hpp"
 #include "pdbt/logic/diagnostic.hpp"
 #include "pdbt/logic/policy_set.hpp"
+#include "pdbt/logic/rational.hpp"
 
 namespace pdbt::bt {
 
@@ -38,6 +39,12 @@ struct Effect {
   std::int32_t value = 0;  // 0/1 for atoms
 };
 
+/// A held number's value after a leaf's SUCCESS (the binding's "sets"; number_dynamics.hpp).
+struct NumberSet {
+  int number = 0;  // index into PolicySet::numbers
+  logic::Rational value;
+};
+
 /// What a leaf means, from the mission's bindings (mission.hpp). Unbound leaves are opaque.
 struct LeafBehavior {
   bool bound = false;
@@ -46,6 +53,7 @@ struct LeafBehavior {
   StatusMask outcomes = kAnyOutcome;  // what the environment may make it return
   int reads = -1;                     // atom index: the leaf returns SUCCESS iff the atom holds
   std::vector<Effect> effects;
+  std::vector<NumberSet> sets;  // applied by the model checker from the tick's SUCCESS events
 };
 
 /// Script indices into Tree::scripts, -1 when absent. Order is BT.CPP's PreCond / PostCond.

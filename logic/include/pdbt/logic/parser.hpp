@@ -27,4 +27,11 @@ Result<PolicySet> parse_policy_file(const std::string& path);
 Result<Expr> parse_expression(std::string_view text, const PolicySet& symbols,
                               const SourceLocation& start);
 
+/// The atom of one comparison of numbers written outside the policy file (`battery < 25` in a
+/// tree condition or a mission property): the file's atom when it states the same comparison
+/// (as comparison atoms are named: normalised spacing), else a new Comparison atom appended to
+/// `set` (after every other atom, so existing indices stay). Located errors for anything but
+/// one comparison, unknown names, non-linear terms, unit mismatches, and constants only.
+Result<int> add_comparison_atom(PolicySet& set, std::string_view text, const SourceLocation& start);
+
 }  // namespace pdbt::logic

@@ -6,22 +6,24 @@
 //   [ tree state words (bt::TreeState: node statuses, node memory, blackboard incl. variables)
 //   | one word per persistent atom (sticky / fixed / never: the value after the last tick's
 //     effects; free and operator atoms are chosen afresh every tick, so they are not stored)
+//   | two words per held int number (its value, and whether a leaf set it; held_numbers.hpp)
 //   | one word per respond-property counter (bt::MonitorState)
 //   | the tick word: 0 before tick 1, else the number of the last tick, saturated at the
 //     largest constant `ticks` is compared with + 1 (so `ticks` formulas stay exact) ]
-// One transition = one tick: (1) the environment picks the tick's facts and orders as their
-// dynamics allow, keeping only valuations that satisfy the ontology axioms and constraints;
-// (2) the logic/ evaluator gives the effective statuses; (3) the bt/ executor ticks the root
-// once with the gate, every answer sequence of its oracle (leaf outcomes, Nav2 gates) being a
-// branch (bt::for_each_successor); (4) the property monitor advances; (5) effects become the
-// persistent facts of the next state. A tick whose root returns SUCCESS/FAILURE (without
-// "repeat") or whose tick does not terminate is the run's last: it has no successor state.
+// One transition = one tick: (1) the environment picks the held numbers' values and the tick's
+// facts and orders as their dynamics allow, keeping only valuations that satisfy the ontology
+// axioms and constraints; (2) the logic/ evaluator gives the effective statuses; (3) the bt/
+// executor ticks the root once with the gate, every answer sequence of its oracle (leaf outcomes,
+// Nav2 gates) being a branch (bt::for_each_successor); (4) the property monitor advances; (5)
+// effects become the persistent facts of the next state. A tick whose root returns SUCCESS/FAILURE
+// (without "repeat") or whose tick does not terminate is the run's last: it has no successor state.
 //
 // The tick semantics are the executor's, not re-implemented here: shared code is agreement by
 // construction. Engines (explicit BFS, and Z3-based ones) take their layout from here.
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -40,7 +42,8 @@ namespace pdbt::mc {
 
 namespace detail {
 struct ValuationSignature;
-}
+class HeldNumbers;
+}  // namespace detail
 
 /// How the environment may change an atom between ticks (the mission's "environment"). In the
 /// abstraction `never` and `fixed` atoms still follow the effects of leaves (a leaf's SUCCESS
@@ -55,6 +58,9 @@ struct McSpec {
   const bt::PropertySet* properties = nullptr;
   std::vector<Dynamics> dynamics;  // per policy atom
   bool repeat = false;             // the mission ticks the tree afresh after SUCCESS/FAILURE
+  /// Per policy number (bt/number_dynamics.hpp); empty or `free` entries: any value at each
+  /// tick, through the regions' constraints. Held int numbers are kept in the state.
+  std::vector<bt::NumberDynamics> numbers = {};
   /// When the policies compare numbers: the copy of them with their numbers' region
   /// constraints (number_regions.hpp) that `policies` points to, owned here.
   std::shared_ptr<const logic::PolicySet> with_regions = nullptr;
@@ -64,9 +70,15 @@ struct McSpec {
   std::vector<logic::Diagnostic> refusals = {};
 };
 
-/// The spec of a loaded mission with its compiled properties. Numbers are `free` (any value of
-/// their range at each tick) and enter through their regions' constraints.
+/// The spec of a loaded mission with its compiled properties. Free numbers enter through their
+/// regions' constraints; held int numbers through their values in the state; a held real
+/// number is refused (mc/inexact-numbers, at its "environment" entry).
 McSpec spec_of(const bt::LoadedMission& mission, const bt::PropertySet& properties);
+
+/// For an engine that keeps no number's value (all but the explicit one): a located error
+/// (mc/inexact-numbers, at the "environment" entry) naming `engine` and the first held number
+/// of `spec`; nullopt when every number is free.
+std::optional<logic::Diagnostic> held_number_refusal(const McSpec& spec, const std::string& engine);
 
 /// The effective policy situation of one valuation (cached per valuation).
 struct Situation {
@@ -92,7 +104,8 @@ struct McTransition {
   const std::vector<std::int32_t>* next = nullptr;  // successor state (nullptr when last)
   /// The executor tick this transition comes from, numbered from 0 within one
   /// for_each_transition call: transitions with the same number have the same choices, root,
-  /// tick_ok and last, and successor states that differ at most in the counter words.
+  /// tick_ok and last, and successor states that differ at most in the counter words and
+  /// (for different values of the held numbers) the held numbers' words.
   std::size_t executor_tick = 0;
 };
 
@@ -100,6 +113,8 @@ struct McLayout {
   int tree_words = 0;
   int persistent_begin = 0;
   std::vector<int> persistent_atoms;  // atom index per persistent word
+  int number_begin = 0;               // the held numbers' words (held_numbers.hpp)
+  int number_words = 0;
   int counter_begin = 0;
   int counter_count = 0;
   int tick_word = 0;
@@ -149,6 +164,11 @@ class McModel {
   };
   /// `first_tick`: the state is the initial one; `persistent`: bit i = stored value of atom i.
   Environment environment(bool first_tick, std::uint64_t persistent) const;
+  /// The environment of one tick with the held numbers' `values`: their comparison atoms
+  /// fixed by the values, not left open.
+  Environment with_numbers(Environment env, const std::vector<std::int64_t>& values) const;
+  /// The held numbers (held_numbers.hpp); empty() when every number is free.
+  const detail::HeldNumbers& held_numbers() const { return *held_; }
   /// The stored values of the persistent atoms of `state` (bit i = atom i).
   std::uint64_t persistent_values(const std::vector<std::int32_t>& state) const;
   /// Atoms stored in states (sticky, fixed, never).
@@ -193,6 +213,7 @@ class McModel {
     std::vector<bt::Status> returned;
     std::vector<bool> executing;
     std::uint64_t next_facts = 0;
+    std::vector<std::optional<std::int64_t>> number_sets;  // per held number
     bt::Status root = bt::Status::Idle;
     bool ok = true;
     std::string error;
@@ -212,6 +233,7 @@ class McModel {
 
   McSpec spec_;
   McLayout layout_;
+  std::shared_ptr<const detail::HeldNumbers> held_;
   bt::Executor executor_;
   std::uint64_t tree_relevant_ = 0;  // atoms the tree reads (conditions, scripts)
   std::uint64_t persistent_mask_ = 0;
