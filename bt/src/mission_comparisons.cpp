@@ -24,11 +24,12 @@ const char* spelling(PTok kind) {
 }
 
 // `NUMBER op [-]constant` in a property formula's tokens.
-void add_property_comparisons(const std::string& text, const logic::SourceLocation& at,
-                              logic::PolicySet& policies) {
+void add_property_comparisons(const Mission& mission, const std::string& text,
+                              const logic::SourceLocation& at, logic::PolicySet& policies) {
   if (text.empty()) return;
   const std::vector<PToken> tokens = tokenize_property(text, at);
   for (std::size_t i = 0; i + 2 < tokens.size(); ++i) {
+    if (mission.find_variable(tokens[i].text)) continue;  // the property parser reads a variable
     if (auto comparison = property_comparison(tokens, i, policies))
       (void)logic::add_comparison_atom(policies, *comparison, tokens[i].location);
   }
@@ -60,11 +61,11 @@ void add_mission_comparisons(const Mission& mission, logic::PolicySet& policies,
     diagnostics.insert(diagnostics.end(), atom.diagnostics.begin(), atom.diagnostics.end());
   }
   for (const PropertySource& p : mission.properties) {
-    add_property_comparisons(p.formula, p.formula_location, policies);
-    add_property_comparisons(p.response, p.response_location, policies);
+    add_property_comparisons(mission, p.formula, p.formula_location, policies);
+    add_property_comparisons(mission, p.response, p.response_location, policies);
   }
   for (const ProbPropertySource& p : mission.probabilistic_properties)
-    add_property_comparisons(p.formula, p.formula_location, policies);
+    add_property_comparisons(mission, p.formula, p.formula_location, policies);
 }
 
 }  // namespace pdbt::bt::detail

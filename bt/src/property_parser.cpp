@@ -1,6 +1,7 @@
 // Recursive-descent parser of tick formulas (property.hpp). It accepts the policy language's
 // operators, synonyms and precedence (docs/policy-language.md) plus comparisons and the
 // property functions; every error is located inside the mission file.
+#include <algorithm>
 #include <cctype>
 #include <string>
 
@@ -222,7 +223,10 @@ class FormulaParser {
   }
 
   int variable(const PToken& token) {
-    if (scope_.policies && scope_.policies->find_number(token.text))
+    // A mission variable of the same name keeps its meaning (it came first).
+    const bool is_variable = std::any_of(scope_.variables.begin(), scope_.variables.end(),
+                                         [&](const auto& v) { return v.first == token.text; });
+    if (!is_variable && scope_.policies && scope_.policies->find_number(token.text))
       return number_comparison(token);
     FormulaNode node{FormulaOp::Variable};
     bool found = false;

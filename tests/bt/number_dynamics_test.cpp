@@ -166,6 +166,25 @@ TEST(NumberDynamics, APropertyThatNamesANumberWithoutComparingItIsAnError) {
       << first_error(set.diagnostics);
 }
 
+TEST(NumberDynamics, AMissionVariableOfTheNumbersNameKeepsItsMeaningInProperties) {
+  NumberMission m;
+  m.write("m.json", R"js({ "policies": "p.policy", "tree": "t.xml",
+  "variables": { "battery": { "range": [0, 10], "initial": 10 } },
+  "properties": [ { "name": "low", "always": "battery < 5" } ] })js");
+  auto loaded = load_mission((m.dir / "m.json").string());
+  ASSERT_TRUE(loaded.ok()) << first_error(loaded.diagnostics);
+  EXPECT_FALSE(loaded.value->policies.find_atom("battery < 5").has_value());
+  auto set = compile_properties(loaded.value->mission.properties, loaded.value->property_scope(),
+                                loaded.value->mission.builtins);
+  ASSERT_TRUE(set.ok()) << first_error(set.diagnostics);
+  bool reads_variable = false;
+  for (const auto& p : set.value->properties) {
+    if (p.name != "low") continue;
+    for (const auto& node : p.formula.nodes) reads_variable |= node.op == FormulaOp::Variable;
+  }
+  EXPECT_TRUE(reads_variable);
+}
+
 struct BadEntry {
   const char* environment;
   const char* charge;
