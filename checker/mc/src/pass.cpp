@@ -6,6 +6,7 @@
 #include <cstring>
 #include <unordered_set>
 
+#include "held_numbers.hpp"
 #include "valuation_signature.hpp"
 
 namespace pdbt::mc::detail {
@@ -44,7 +45,9 @@ PassModel::PassModel(const McModel& model, std::vector<int> properties)
   const McLayout& l = model.layout();
   tree_words_ = l.tree_words;
   persistent_begin_ = l.persistent_begin;
-  counter_begin_ = persistent_begin_ + static_cast<int>(l.persistent_atoms.size());
+  number_begin_ = l.number_begin;
+  number_words_ = l.number_words;
+  counter_begin_ = number_begin_ + number_words_;
   for (int p : properties_) {
     const bt::Property& prop = spec.properties->properties[static_cast<std::size_t>(p)];
     if (prop.form == bt::PropertyForm::Respond) ++counter_count_;
@@ -217,34 +220,42 @@ std::size_t PassModel::class_of(const std::vector<std::int32_t>& state, const Pa
   k.atom_mask = model_->persistent_mask() | halt_atoms_;
   const std::size_t actions = model_->spec().policies->actions.size();
   tree_state_.words.assign(state.begin(), state.begin() + tree_words_);
-  bt::for_each_distinct_successor(
-      model_->executor(), tree_state_, &choice.facts, &choice.situation->statuses, distinct_by_,
-      [&](const bt::TreeState& next, const bt::TickResult& r,
-          const std::vector<bt::OracleChoice>& oracle) {
-        if ((pool_used_ & 255) == 255 && !successors_within_limits()) return false;
-        if (pool_used_ == pool_.size()) pool_.emplace_back();
-        PassSuccessor& s = pool_[pool_used_++];
-        s.tree_words.assign(next.words.begin(), next.words.end());
-        s.returned.assign(r.returned.begin(), r.returned.end());
-        s.executing.assign(actions, false);
-        for (std::size_t x = 0; x < actions && x < r.executing.size(); ++x)
-          s.executing[x] = r.executing[x] != 0;
-        s.next_persistent = 0;
-        for (int a : model_->layout().persistent_atoms) {
-          if (r.next_facts[static_cast<std::size_t>(a)]) s.next_persistent |= bit(a);
-        }
-        s.root = r.root;
-        s.ok = r.ok();
-        s.choices.assign(oracle.begin(), oracle.end());
-        s.emitted.clear();
-        s.emitted_once = false;
-        for (const bt::TickEvent& e : r.events) {
-          const auto n = static_cast<std::size_t>(e.node);
-          k.atom_mask |= node_atoms_[n];
-          if (node_action_[n] >= 0) k.status_mask |= bit(node_action_[n]);
-        }
-        return true;
-      });
+  auto visit = [&](const bt::TreeState& next, const bt::TickResult& r,
+                   const std::vector<bt::OracleChoice>& oracle) {
+    if ((pool_used_ & 255) == 255 && !successors_within_limits()) return false;
+    if (pool_used_ == pool_.size()) pool_.emplace_back();
+    PassSuccessor& s = pool_[pool_used_++];
+    s.tree_words.assign(next.words.begin(), next.words.end());
+    s.returned.assign(r.returned.begin(), r.returned.end());
+    s.executing.assign(actions, false);
+    for (std::size_t x = 0; x < actions && x < r.executing.size(); ++x)
+      s.executing[x] = r.executing[x] != 0;
+    s.next_persistent = 0;
+    for (int a : model_->layout().persistent_atoms) {
+      if (r.next_facts[static_cast<std::size_t>(a)]) s.next_persistent |= bit(a);
+    }
+    s.number_sets = model_->held_numbers().sets_of(r.events);
+    s.root = r.root;
+    s.ok = r.ok();
+    s.choices.assign(oracle.begin(), oracle.end());
+    s.emitted.clear();
+    s.emitted_once = false;
+    for (const bt::TickEvent& e : r.events) {
+      const auto n = static_cast<std::size_t>(e.node);
+      k.atom_mask |= node_atoms_[n];
+      if (node_action_[n] >= 0) k.status_mask |= bit(node_action_[n]);
+    }
+    return true;
+  };
+  // The values leaves set held numbers to follow the order of the tick's SUCCESS events, which
+  // the distinct-successor merge does not compare: with held numbers, every answer sequence.
+  if (model_->held_numbers().empty()) {
+    bt::for_each_distinct_successor(model_->executor(), tree_state_, &choice.facts,
+                                    &choice.situation->statuses, distinct_by_, visit);
+  } else {
+    bt::for_each_successor(model_->executor(), tree_state_, &choice.facts,
+                           &choice.situation->statuses, visit);
+  }
   k.count = pool_used_ - k.first;
   executor_ticks_ += k.count;
   k.atoms = v & k.atom_mask;
@@ -253,12 +264,11 @@ std::size_t PassModel::class_of(const std::vector<std::int32_t>& state, const Pa
   return classes_.size() - 1;
 }
 
-bool PassModel::emitted(const PassSuccessor& s, const std::vector<std::uint16_t>& counters) const {
-  if (counter_count_ == 0) return s.emitted_once;
-  const auto n = static_cast<std::size_t>(counter_count_);
+bool PassModel::emitted(const PassSuccessor& s, const std::vector<std::int32_t>& key) const {
+  if (key.empty()) return s.emitted_once;
+  const std::size_t n = key.size();
   for (std::size_t at = 0; at < s.emitted.size(); at += n) {
-    if (std::equal(counters.begin(), counters.end(), s.emitted.begin() + static_cast<long>(at)))
-      return true;
+    if (std::equal(key.begin(), key.end(), s.emitted.begin() + static_cast<long>(at))) return true;
   }
   return false;
 }
@@ -303,21 +313,45 @@ bool PassModel::seen_locally(const std::vector<std::int32_t>& next) {
   return false;
 }
 
+void PassModel::held_numbers_next(const std::vector<std::int64_t>& numbers,
+                                  const PassSuccessor& s) {
+  emit_key_.assign(monitor_.counters.begin(), monitor_.counters.end());
+  emit_key_.resize(static_cast<std::size_t>(counter_count_ + number_words_));
+  model_->held_numbers().next_words(numbers, s.number_sets, emit_key_.data() + counter_count_);
+}
+
 bool PassModel::expand(const std::vector<std::int32_t>& state, PassVisitor& visitor, bool all) {
   ++generation_;  // forgets the previous expansion's successors
   local_entries_.clear();
   local_arena_.clear();
   const int tick = state[static_cast<std::size_t>(tick_word_)];
-  const int view_tick = std::min(tick + 1, tick_cap_);
   std::uint64_t persistent = 0;
   const auto& atoms = model_->layout().persistent_atoms;
   for (std::size_t p = 0; p < atoms.size(); ++p) {
     if (state[static_cast<std::size_t>(persistent_begin_) + p] != 0) persistent |= bit(atoms[p]);
   }
-  const McModel::Environment env = model_->environment(tick == 0, persistent);
+  const McModel::Environment unheld = model_->environment(tick == 0, persistent);
   classes_.clear();
   pool_used_ = 0;
   next_.assign(static_cast<std::size_t>(words_), 0);
+  const HeldNumbers& held = model_->held_numbers();
+  held.candidates(state.data() + number_begin_, tick == 0, number_values_);
+  for (const std::vector<std::int64_t>& numbers : number_values_) {
+    const McModel::Environment env = model_->with_numbers(unheld, numbers);
+    if (!expand_choices(state, env, numbers, visitor, all)) return false;
+  }
+  return true;
+}
+
+bool PassModel::expand_choices(const std::vector<std::int32_t>& state,
+                               const McModel::Environment& env,
+                               const std::vector<std::int64_t>& numbers, PassVisitor& visitor,
+                               bool all) {
+  const int tick = state[static_cast<std::size_t>(tick_word_)];
+  const int view_tick = std::min(tick + 1, tick_cap_);
+  const auto& atoms = model_->layout().persistent_atoms;
+  // Transitions of equal property signatures are alike only for one choice of the numbers.
+  for (TickClass& k : classes_) k.signatures.clear();
   const std::vector<PassChoice>& list = choices(env.base, env.open);
   if (timed_out_ || !cap_reason_.empty()) return false;
   for (const PassChoice& choice : list) {
@@ -353,11 +387,12 @@ bool PassModel::expand(const std::vector<std::int32_t>& state, PassVisitor& visi
       t.view = &view;
       t.outcomes = &outcomes_;
       if (!last) {
-        const bool fresh = !emitted(s, monitor_.counters);
+        held_numbers_next(numbers, s);
+        const bool fresh = !emitted(s, emit_key_);
         if (fresh || all) {
           if (fresh) {
             s.emitted_once = true;
-            s.emitted.insert(s.emitted.end(), monitor_.counters.begin(), monitor_.counters.end());
+            s.emitted.insert(s.emitted.end(), emit_key_.begin(), emit_key_.end());
           }
           std::copy(s.tree_words.begin(), s.tree_words.end(), next_.begin());
           for (std::size_t p = 0; p < atoms.size(); ++p) {
@@ -368,6 +403,8 @@ bool PassModel::expand(const std::vector<std::int32_t>& state, PassVisitor& visi
             next_[static_cast<std::size_t>(counter_begin_ + c)] =
                 monitor_.counters[static_cast<std::size_t>(c)];
           }
+          std::copy(emit_key_.begin() + counter_count_, emit_key_.end(),
+                    next_.begin() + number_begin_);
           next_[static_cast<std::size_t>(tick_word_)] = view_tick;
           if (all || !seen_locally(next_)) t.next = &next_;
         }
