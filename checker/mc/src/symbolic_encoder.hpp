@@ -114,6 +114,9 @@ class TickEncoder {
   int inner_ticks() const { return inner_bound_; }
   /// When the inner ticks are refused as unbounded: the emitter named, and why (else -1, "").
   int unbounded_emitter() const { return unbounded_emitter_; }
+  /// Whether the bound's proof ran out of time: a Z3 query of this context was stopped, and
+  /// Z3 4.8.12 may then take minutes to destroy the context.
+  bool bound_query_stopped() const { return bound_query_stopped_; }
   const std::string& unbounded_why() const { return unbounded_why_; }
 
  private:
@@ -233,6 +236,7 @@ class TickEncoder {
   std::string unsupported_;
   Deadline deadline_;
   int inner_bound_ = 0;
+  bool bound_query_stopped_ = false;
   int unbounded_emitter_ = -1;
   std::string unbounded_why_;
   struct Wake {

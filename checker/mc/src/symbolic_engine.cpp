@@ -315,6 +315,9 @@ void Engine::finish(int depth, bool complete) {
 McResult Engine::run() {
   if (const std::string why = symbolic::refusal(model_, encoder_); !why.empty()) {
     give_up(why);
+    // A refusal after a stopped proof of the inner-tick bound: the context is retired as
+    // after a timeout (retire() below), or destroying it would delay the verdict by minutes.
+    timed_out_ = encoder_.bound_query_stopped();
     return result_;
   }
   int depth = 0;

@@ -93,6 +93,7 @@ std::string TickEncoder::bound_inner_ticks() {
     for (const Expr& d : domain_) once.add(d);
     once.add(more);
     const z3::check_result r = once.check();
+    if (r == z3::unknown) bound_query_stopped_ = true;
     if (r == z3::sat && keep_model) model = once.get_model();
     return r;
   };
