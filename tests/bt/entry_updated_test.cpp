@@ -98,12 +98,7 @@ TickResult tick_subtree_unsetting(const std::string& subtree_ports, const std::s
       "/><ScriptCondition code=\"k == 1\"/></Sequence></BehaviorTree><BehaviorTree ID=\"S\">"
       "<Sequence><Script code=\"local := 1\"/><UnsetBlackboard key=\"" +
       key + "\"/></Sequence></BehaviorTree></root>");
-  Executor executor(tree, 0);
-  TreeState state = initial_state(tree);
-  TickInput in;
-  TickResult result;
-  executor.tick(state, in, result);
-  return result;
+  return tick_once(tree);
 }
 
 TEST(UnsetBlackboard, InsideASubTreeLeavesTheParentsEntryOfARemappedKey) {
@@ -124,12 +119,7 @@ TEST(UnsetBlackboard, InsideASubTreeRemovesItsOwnEntry) {
       "<SubTree ID=\"S\" x=\"{k}\"/></BehaviorTree><BehaviorTree ID=\"S\"><Sequence>"
       "<Script code=\"own := 1\"/><UnsetBlackboard key=\"own\"/>"
       "<ScriptCondition code=\"own == 1\"/></Sequence></BehaviorTree></root>");
-  Executor executor(tree, 0);
-  TreeState state = initial_state(tree);
-  TickInput in;
-  TickResult result;
-  executor.tick(state, in, result);
-  EXPECT_FALSE(result.ok());  // reading the removed entry throws
+  EXPECT_FALSE(tick_once(tree).ok());  // reading the removed entry throws
 }
 
 TEST(UnsetBlackboard, WithoutAKeyIsATickError) {

@@ -24,6 +24,16 @@ inline Tree tree_from(const std::string& xml, BuildOptions options = {}) {
   return tree.ok() ? *tree.value : Tree{};
 }
 
+/// One tick of `tree` from its initial state, with no facts and no oracle.
+inline TickResult tick_once(const Tree& tree) {
+  Executor executor(tree, 0);
+  TreeState state = initial_state(tree);
+  TickInput in;
+  TickResult result;
+  executor.tick(state, in, result);
+  return result;
+}
+
 /// Leaves answer from a table keyed by their name attribute (default SUCCESS); gates are open
 /// unless closed.
 class TableOracle : public Oracle {

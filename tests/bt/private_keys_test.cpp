@@ -15,12 +15,7 @@ TickResult tick_parent_and_subtree(const std::string& parent_before, const std::
       "<root BTCPP_format=\"4\" main_tree_to_execute=\"T\"><BehaviorTree ID=\"T\"><Sequence>" +
       parent_before + "<SubTree ID=\"S\" " + ports + "/>" + parent_after +
       "</Sequence></BehaviorTree><BehaviorTree ID=\"S\">" + subtree + "</BehaviorTree></root>");
-  Executor executor(tree, 0);
-  TreeState state = initial_state(tree);
-  TickInput in;
-  TickResult result;
-  executor.tick(state, in, result);
-  return result;
+  return tick_once(tree);
 }
 
 TEST(PrivateKeys, AnAutoremappedSubTreeDoesNotSeeItsParentsPrivateEntry) {
