@@ -13,6 +13,8 @@ Measurements::Measurements(const logic::PolicySet& set, const WorldDef& world)
     : set_(&set), world_(&world), measure_of_(set.numbers.size(), -1) {
   for (std::size_t i = 0; i < world.numbers.size(); ++i) {
     constant_.push_back(world.numbers[i].initial);
+    charge_.push_back({world.numbers[i].initial, 0.0, 0.0});
+    pending_.emplace_back();
     if (auto n = set.find_number(world.numbers[i].number)) {
       measure_of_[static_cast<std::size_t>(*n)] = static_cast<int>(i);
     }
@@ -58,8 +60,11 @@ std::vector<logic::Diagnostic> Measurements::check() const {
 double Measurements::raw_value(const MeasureDef& m, const MeasureContext& c,
                                const FactModel& facts) const {
   switch (m.source) {
-    case MeasureSource::Battery:
-      return m.initial - m.drain_per_m * c.robot.odometer_m() - m.drain_per_s * c.time_s;
+    case MeasureSource::Battery: {
+      const Charge& from = charge_[static_cast<std::size_t>(&m - world_->numbers.data())];
+      return from.value - m.drain_per_m * (c.robot.odometer_m() - from.odometer_m) -
+             m.drain_per_s * (c.time_s - from.time_s);
+    }
     case MeasureSource::Distance: {
       double best = std::numeric_limits<double>::infinity();
       const auto& objects = c.world.objects();
@@ -105,8 +110,16 @@ logic::Rational Measurements::exact(int number, double value) const {
   return r;
 }
 
-logic::NumberValues Measurements::measure(const MeasureContext& context,
-                                          const FactModel& facts) const {
+logic::NumberValues Measurements::measure(const MeasureContext& context, const FactModel& facts) {
+  for (std::size_t i = 0; i < pending_.size(); ++i) {
+    if (!pending_[i]) continue;
+    if (world_->numbers[i].source == MeasureSource::Battery) {
+      charge_[i] = {*pending_[i], context.robot.odometer_m(), context.time_s};
+    } else {
+      constant_[i] = *pending_[i];
+    }
+    pending_[i].reset();
+  }
   logic::NumberValues out;
   out.reserve(set_->numbers.size());
   for (std::size_t i = 0; i < set_->numbers.size(); ++i) {
@@ -126,6 +139,16 @@ bool Measurements::set_constant(const std::string& number, double value) {
     return true;
   }
   return false;
+}
+
+bool Measurements::set_value(int number, double value) {
+  if (number < 0 || static_cast<std::size_t>(number) >= measure_of_.size()) return false;
+  const int m = measure_of_[static_cast<std::size_t>(number)];
+  if (m < 0) return false;
+  MeasureSource source = world_->numbers[static_cast<std::size_t>(m)].source;
+  if (source != MeasureSource::Battery && source != MeasureSource::Constant) return false;
+  pending_[static_cast<std::size_t>(m)] = value;
+  return true;
 }
 
 }  // namespace pdbt::sim

@@ -149,6 +149,30 @@ void check_threshold_orders(const OperatorScript& script, const WorldDef& world,
   for (const auto& e : script.events) check(e.numbers, e.location);
 }
 
+// A leaf may set a number only where the world keeps it as a charge or a constant: a distance
+// or a temperature comes from the geometry at every tick and would overwrite it.
+void check_leaf_sets(const bt::Mission& mission, const logic::PolicySet& policies,
+                     const WorldDef& world, std::vector<logic::Diagnostic>& out) {
+  for (const bt::BindingSpec& binding : mission.bindings) {
+    for (const bt::NumberSetSpec& set : binding.sets) {
+      if (!policies.find_number(set.number)) continue;  // the mission loader said so
+      auto m = std::find_if(world.numbers.begin(), world.numbers.end(),
+                            [&](const MeasureDef& d) { return d.number == set.number; });
+      if (m == world.numbers.end() || m->source == MeasureSource::Battery ||
+          m->source == MeasureSource::Constant) {
+        continue;  // a number the world does not measure is reported by Measurements::check
+      }
+      out.push_back({logic::Severity::Error, set.location,
+                     "'" + binding.node_id + "' sets number '" + set.number +
+                         "', which the world measures by " + to_string(m->source) +
+                         " at every tick",
+                     "measure it as a \"battery\" or a \"constant\" in " + world.file +
+                         ", or remove the \"sets\"",
+                     codes::kSimInvalidValue});
+    }
+  }
+}
+
 constexpr double kMinTreeHz = 0.1;
 
 void read_simulation(const Reader& r, const JsonValue& v, SimSettings& out) {
@@ -282,6 +306,7 @@ logic::Result<std::unique_ptr<SimMission>> load_sim_mission(bt::LoadedMission lo
   result.diagnostics.insert(result.diagnostics.end(), classes.begin(), classes.end());
   auto numbers = Measurements(m->loaded.policies, m->world).check();
   result.diagnostics.insert(result.diagnostics.end(), numbers.begin(), numbers.end());
+  check_leaf_sets(mission, m->loaded.policies, m->world, result.diagnostics);
   auto props =
       bt::compile_properties(mission.properties, m->loaded.property_scope(), mission.builtins);
   take(result.diagnostics, props);

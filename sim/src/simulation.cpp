@@ -94,6 +94,7 @@ struct Simulation::Impl {
   Impl(const MissionModel& m, const SimConfig& c, SimResult& result);
   void apply_orders(const Orders& orders);
   void apply_numbers(const NumberOrders& numbers);
+  void apply_leaf_sets(const bt::TickResult& result);
   int door_in_the_way() const;
   Drive drive_for(DriveRequest request) const;
   bool motion_forbidden(const std::vector<logic::ActionStatus>& statuses) const;
@@ -182,6 +183,18 @@ void Simulation::Impl::apply_orders(const Orders& orders) {
 
 void Simulation::Impl::apply_numbers(const NumberOrders& numbers) {
   for (const auto& [number, value] : numbers) measurements.set_constant(number, value);
+}
+
+// A leaf's SUCCESS gives its held numbers their `sets` values for the next tick, the last one
+// of the tick winning, as in the model (bt/number_dynamics.hpp).
+void Simulation::Impl::apply_leaf_sets(const bt::TickResult& result) {
+  for (const bt::TickEvent& e : result.events) {
+    if (e.status != Status::Success) continue;
+    for (const bt::NumberSet& set :
+         mission->tree->nodes[static_cast<std::size_t>(e.node)].leaf.sets) {
+      measurements.set_value(set.number, set.value.to_double());
+    }
+  }
 }
 
 // The door in the way, which Door / Door.opened describe: while following a path, the next
@@ -340,6 +353,7 @@ bool Simulation::step() {
   s.executor.tick(s.state, input, s.tick_result);
   const bt::TickResult& tr = s.tick_result;
   for (int n : tr.halted) s.skills.halt(n, env);
+  s.apply_leaf_sets(tr);
   rec.answers = s.skills.take_answers();
   for (int m : rec.answers) {
     s.apply_orders(s.op.message(m).orders);

@@ -73,6 +73,27 @@ TEST(Measurements, EachSourceGivesItsValueExactly) {
   EXPECT_EQ(value(set, v, "dist"), 4.85);
 }
 
+TEST(Measurements, ASetValueIsReadAtTheNextMeasurementAndTheBatteryDrainsFromThere) {
+  auto set = policies();
+  test::Rig rig(world_with(kMeasured));
+  Measurements m(set, rig.def);
+  FactModel facts(set);
+  std::vector<bool> known(rig.world.objects().size(), false);
+  const int battery = *set.find_number("battery");
+  EXPECT_EQ(value(set, m.measure({rig.world, rig.robot, known, 3.0}, facts), "battery"), 79.0);
+  EXPECT_TRUE(m.set_value(battery, 100));
+  EXPECT_TRUE(m.set_value(*set.find_number("reserve"), 40));
+  auto v = m.measure({rig.world, rig.robot, known, 4.0}, facts);
+  EXPECT_EQ(value(set, v, "battery"), 100.0);  // the set value, not 100 less a drain since t = 3
+  EXPECT_EQ(value(set, v, "reserve"), 40.0);
+  // Two seconds later: 0.5 per second drained from the set value.
+  EXPECT_EQ(value(set, m.measure({rig.world, rig.robot, known, 6.0}, facts), "battery"), 99.0);
+  // The geometry decides a distance and a temperature: a set would be overwritten.
+  EXPECT_FALSE(m.set_value(*set.find_number("dist"), 1.0));
+  EXPECT_FALSE(m.set_value(*set.find_number("temp"), 1.0));
+  EXPECT_EQ(value(set, m.measure({rig.world, rig.robot, known, 6.0}, facts), "dist"), 50.0);
+}
+
 TEST(Measurements, ValuesAreClippedToTheDeclaredRange) {
   auto set = policies();
   test::Rig rig(world_with(kMeasured));
@@ -234,4 +255,28 @@ TEST(Measurements, TheOperatorCannotSetAMeasuredNumber) {
     EXPECT_GT(d.location.line, 1);
   }
   EXPECT_TRUE(found);
+}
+
+TEST(Measurements, ALeafCannotSetANumberTheGeometryMeasures) {
+  auto path = house_variant("set_distance",
+                            "numbers { near: int [0, 50] unit \"m\"; }\n"
+                            "policy Near at safety: near < 2 -> F move;\n",
+                            {{"battery", {{"source", "battery"}, {"initial", 100}}},
+                             {"near", {{"source", "distance"}, {"to", "Weapon"}, {"none", 50}}}},
+                            nullptr);
+  nlohmann::json m = nlohmann::json::parse(std::ifstream(path));
+  m["environment"]["near"] = {{"initial", {0, 50}}};
+  m["bindings"]["Search"]["sets"] = {{"near", 3}};
+  std::ofstream(path) << m.dump(2);
+  auto r = load_sim_mission(path);
+  ASSERT_FALSE(r.ok());
+  bool found = false;
+  for (const auto& d : r.diagnostics) {
+    if (d.message.find("'Search' sets number 'near'") == std::string::npos) continue;
+    found = true;
+    EXPECT_EQ(d.code, codes::kSimInvalidValue);
+    EXPECT_GT(d.location.line, 1);
+    EXPECT_NE(d.message.find("by distance"), std::string::npos) << d.message;
+  }
+  EXPECT_TRUE(found) << logic::format(r.diagnostics.front());
 }

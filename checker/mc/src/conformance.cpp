@@ -12,6 +12,7 @@
 #include "pdbt/bt/executor.hpp"
 #include "pdbt/logic/evaluator.hpp"
 
+#include "conformance_held.hpp"
 #include "conformance_numbers.hpp"
 
 namespace pdbt::mc {
@@ -132,6 +133,7 @@ class Checker {
         state_(bt::initial_state(mission.tree)),
         recorder_(mission, "model"),
         numbers_(mission.policies),
+        held_(mission),
         atoms_(mission.policies.atoms.size()) {
     const auto& p = mission.policies;
     for (std::size_t i = 0; i < p.policies.size(); ++i) policy_index_[p.policies[i].name] = i;
@@ -172,6 +174,7 @@ class Checker {
   bt::TraceRecorder recorder_;
   RunOracle oracle_;
   detail::NumberConformance numbers_;
+  detail::HeldConformance held_;
   std::size_t atoms_;
   logic::Valuation after_;  // the previous tick's facts with its effects (empty before tick 1)
   std::unordered_map<std::string, std::size_t> policy_index_, action_index_;
@@ -223,7 +226,10 @@ std::optional<logic::Valuation> Checker::facts_of(const bt::TraceTick& run) {
   read(run.facts, false);
   read(run.orders, true);
   if (!ok) return std::nullopt;
-  for (auto& f : numbers_.check(run.extra, facts)) {
+  detail::NumberReadings readings;
+  auto findings = numbers_.check(run.extra, facts, &readings);
+  for (auto& f : held_.check(readings)) findings.push_back(std::move(f));
+  for (auto& f : findings) {
     deviate(run.tick, std::move(f.field), "", std::move(f.expected), std::move(f.actual),
             std::move(f.message));
   }
@@ -421,6 +427,7 @@ bool Checker::tick(const bt::TraceTick& run, bool more_follow) {
     if (!compare_tree(run, model)) return false;
   }
   state_ = std::move(after);
+  held_.after_tick(result_.events);
   // The persistent atoms after the tick: the effects on the model's values (a run's wrong value
   // is reported once, not again on every following tick).
   after_ = model_facts;

@@ -61,9 +61,9 @@ NumberConformance::NumberConformance(const logic::PolicySet& set) : set_(&set), 
   }
 }
 
-std::vector<std::optional<Rational>> NumberConformance::values(
-    const nlohmann::json& extra, std::vector<NumberFinding>& out) const {
-  std::vector<std::optional<Rational>> values(set_->numbers.size());
+NumberReadings NumberConformance::values(const nlohmann::json& extra,
+                                         std::vector<NumberFinding>& out) const {
+  NumberReadings values(set_->numbers.size());
   if (!extra.is_object() || !extra.contains("numbers")) return values;
   const nlohmann::json& numbers = extra["numbers"];
   if (!numbers.is_object()) {
@@ -97,8 +97,8 @@ std::vector<std::optional<Rational>> NumberConformance::values(
   return values;
 }
 
-void NumberConformance::set_atoms(const std::vector<std::optional<Rational>>& values,
-                                  logic::Valuation& facts, std::vector<NumberFinding>& out) const {
+void NumberConformance::set_atoms(const NumberReadings& values, logic::Valuation& facts,
+                                  std::vector<NumberFinding>& out) const {
   std::vector<Rational> known(values.size());
   for (std::size_t n = 0; n < values.size(); ++n) known[n] = values[n].value_or(Rational(0));
   for (const logic::NumericAtom& c : set_->comparisons) {
@@ -143,10 +143,13 @@ void NumberConformance::check_regions(const logic::Valuation& facts,
 }
 
 std::vector<NumberFinding> NumberConformance::check(const nlohmann::json& extra,
-                                                    logic::Valuation& facts) const {
+                                                    logic::Valuation& facts,
+                                                    NumberReadings* readings) const {
   std::vector<NumberFinding> out;
   if (set_->numbers.empty()) return out;
-  set_atoms(values(extra, out), facts, out);
+  NumberReadings read = values(extra, out);
+  set_atoms(read, facts, out);
+  if (readings) *readings = std::move(read);
   check_regions(facts, out);
   return out;
 }

@@ -23,6 +23,9 @@ struct NumberFinding {
   std::string expected, actual, message;
 };
 
+/// Per policy number, the tick's value as the model reads it; none where the run gave none.
+using NumberReadings = std::vector<std::optional<logic::Rational>>;
+
 class NumberConformance {
  public:
   /// `set` must outlive this object.
@@ -31,13 +34,14 @@ class NumberConformance {
   /// Sets the comparison atoms of `facts` from the values under `extra["numbers"]` (the
   /// comparison of a number without a readable value keeps the listed truth) and returns what
   /// the model does not allow. Never throws on a malformed or extreme value: it is a finding.
-  std::vector<NumberFinding> check(const nlohmann::json& extra, logic::Valuation& facts) const;
+  /// `readings` (if given) receives the values read.
+  std::vector<NumberFinding> check(const nlohmann::json& extra, logic::Valuation& facts,
+                                   NumberReadings* readings = nullptr) const;
 
  private:
   /// The tick's value of each number, as the model reads it; findings for the unreadable ones.
-  std::vector<std::optional<logic::Rational>> values(const nlohmann::json& extra,
-                                                     std::vector<NumberFinding>& out) const;
-  void set_atoms(const std::vector<std::optional<logic::Rational>>& values, logic::Valuation& facts,
+  NumberReadings values(const nlohmann::json& extra, std::vector<NumberFinding>& out) const;
+  void set_atoms(const NumberReadings& values, logic::Valuation& facts,
                  std::vector<NumberFinding>& out) const;
   void check_regions(const logic::Valuation& facts, std::vector<NumberFinding>& out) const;
 

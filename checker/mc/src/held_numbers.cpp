@@ -22,21 +22,27 @@ HeldNumbers::HeldNumbers(const logic::PolicySet& policies,
   }
 }
 
+std::vector<std::int64_t> HeldNumbers::values_of(std::size_t slot, const std::int32_t* words,
+                                                 bool first) const {
+  const Held& held = held_[slot];
+  std::vector<std::int64_t> values;
+  if (first) {
+    for (std::int64_t v = held.dynamics.initial_min.ceil(); v <= held.dynamics.initial_max.floor();
+         ++v)
+      values.push_back(v);
+  } else if (words[2 * slot + 1] != 0) {
+    values.push_back(words[2 * slot]);
+  } else {
+    values = bt::int_drops(*held.var, held.dynamics, words[2 * slot]);
+  }
+  return values;
+}
+
 void HeldNumbers::candidates(const std::int32_t* words, bool first,
                              std::vector<std::vector<std::int64_t>>& out) const {
   out.assign(1, {});
   for (std::size_t h = 0; h < held_.size(); ++h) {
-    const Held& held = held_[h];
-    std::vector<std::int64_t> values;
-    if (first) {
-      for (std::int64_t v = held.dynamics.initial_min.ceil();
-           v <= held.dynamics.initial_max.floor(); ++v)
-        values.push_back(v);
-    } else if (words[2 * h + 1] != 0) {
-      values.push_back(words[2 * h]);
-    } else {
-      values = bt::int_drops(*held.var, held.dynamics, words[2 * h]);
-    }
+    const std::vector<std::int64_t> values = values_of(h, words, first);
     std::vector<std::vector<std::int64_t>> grown;
     grown.reserve(out.size() * values.size());
     for (const auto& partial : out) {

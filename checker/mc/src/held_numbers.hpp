@@ -26,6 +26,11 @@ class HeldNumbers {
   /// The comparison atoms of the held numbers.
   std::uint64_t atoms() const { return atoms_; }
 
+  /// The values held number `slot` (an index into numbers()) may take at this tick, ascending:
+  /// its initial interval when `first`, else the value a leaf set when the state's flag says
+  /// so, else the drops from its value (`words` as for candidates).
+  std::vector<std::int64_t> values_of(std::size_t slot, const std::int32_t* words,
+                                      bool first) const;
   /// The values (one per held number) the tick may give them, from the state's number words
   /// (`words`, words() of them; unused when `first`). Cleared first.
   void candidates(const std::int32_t* words, bool first,

@@ -221,6 +221,78 @@ TEST(Conformance, ComparisonAtomsOfNoValueAreReported) {
   EXPECT_EQ(find(check_conformance(two, run), "regions"), nullptr);
 }
 
+// The house search with its battery held: from `initial`, dropping by `decreasing` per tick,
+// and set to 100 by every SUCCESS of Search (a recharge, for the test).
+bt::LoadedMission held_battery(const std::string& name, const nlohmann::json& decreasing,
+                               const nlohmann::json& initial) {
+  return house_variant(name, [&](nlohmann::json& j) {
+    j["environment"]["battery"] = {{"decreasing", decreasing}, {"initial", initial}};
+    j["bindings"]["Search"]["sets"] = {{"battery", 100}};
+  });
+}
+
+// The first tick of `run` where a node with `id` returned SUCCESS (0: none).
+int first_success(const bt::LoadedMission& m, const bt::Trace& run, const std::string& id) {
+  for (const auto& t : run.ticks) {
+    for (const auto& r : t.nodes) {
+      if (r.status == bt::Status::Success && m.tree.nodes[static_cast<std::size_t>(r.id)].id == id)
+        return t.tick;
+    }
+  }
+  return 0;
+}
+
+TEST(Conformance, HeldNumbersAreCheckedAgainstTheirDynamics) {
+  bt::LoadedMission m = held_battery("held_drops", {0, 1}, {80, 90});
+  bt::Trace run = scripted(m, "boobytrap.json");
+  ASSERT_GE(run.ticks.size(), 4u);
+  ASSERT_EQ(first_success(m, run, "Search"), 0);  // no recharge in this run
+  measure_battery(run, 84);                       // from tick 3 on: a drop of 1 after 85 is allowed
+  run.ticks[0].extra["numbers"]["battery"] = 85;
+  run.ticks[1].extra["numbers"]["battery"] = 85;
+  ConformanceResult ok = check_conformance(m, run);
+  EXPECT_TRUE(ok.conforms()) << describe(ok.deviations.front());
+  run.ticks[0].extra["numbers"]["battery"] = 95;  // outside `initial`
+  run.ticks[3].extra["numbers"]["battery"] = 82;  // a drop of 2 after 84
+  run.ticks[4].extra["numbers"]["battery"] = 82;
+  for (std::size_t t = 5; t < run.ticks.size(); ++t) run.ticks[t].extra["numbers"]["battery"] = 81;
+  ConformanceResult r = check_conformance(m, run);
+  ASSERT_EQ(fields(r), (std::vector<std::string>{"1 numbers", "2 numbers", "4 numbers"}));
+  EXPECT_EQ(r.deviations[0].expected, "battery in 80..90");
+  EXPECT_EQ(r.deviations[0].actual, "battery = 95");
+  // Tick 2's 85 rises from the run's 95: told once, then the run's values are taken.
+  EXPECT_EQ(r.deviations[1].expected, "battery in 94..95");
+  EXPECT_NE(r.deviations[2].message.find("after 84 its dynamics give 83..84"), std::string::npos)
+      << r.deviations[2].message;
+  EXPECT_FALSE(r.stopped);
+}
+
+// The simulation drains the house's battery by at most 1 % per tick and sets it at a leaf's
+// SUCCESS as the model does: its runs conform to the model with the battery held.
+TEST(Conformance, SimulatedRunsWithAHeldBatteryConform) {
+  bt::LoadedMission m = held_battery("held_sim", {0, 1}, {100, 100});
+  std::string path = std::string(PDBT_BINARY_DIR) + "/conformance_held_sim.json";
+  auto mission = sim::load_sim_mission(path);
+  ASSERT_TRUE(mission.ok()) << logic::format(mission.diagnostics.front());
+  sim::Simulation simulation((*mission.value)->model(), (*mission.value)->config(42));
+  sim::SimResult run = simulation.run();
+  const int recharge = first_success(m, run.trace, "Search");
+  ASSERT_GT(recharge, 1);
+  ASSERT_LT(recharge, static_cast<int>(run.trace.ticks.size()));
+  const auto& next = run.trace.ticks[static_cast<std::size_t>(recharge)].extra["numbers"];
+  EXPECT_EQ(next["battery"], 100);
+  EXPECT_LT(run.trace.ticks[static_cast<std::size_t>(recharge - 1)].extra["numbers"]["battery"],
+            100);
+  ConformanceResult r = check_conformance((*mission.value)->loaded, run.trace);
+  EXPECT_TRUE(r.conforms()) << describe(r.deviations.front());
+  // A battery the model keeps constant does not describe the drain.
+  bt::LoadedMission constant = held_battery("held_constant", {0, 0}, {100, 100});
+  ConformanceResult c = check_conformance(constant, run.trace);
+  ASSERT_NE(find(c, "numbers"), nullptr);
+  EXPECT_NE(find(c, "numbers")->message.find("its dynamics give 100"), std::string::npos)
+      << find(c, "numbers")->message;
+}
+
 // The simulation's own runs of the house search are steps of its model (the bindings and the
 // environment dynamics describe what the physics world does).
 TEST(Conformance, SimulatedHouseSearchRunsConform) {

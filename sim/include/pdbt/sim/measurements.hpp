@@ -5,6 +5,7 @@
 // of a class, the temperature from the world's fires, or a constant the operator may change.
 // Values are made exact the one way the checker and the model see them: clipped to the
 // declared range, an int number rounded down, a real one to the nearest 1/1000.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,13 +37,25 @@ class Measurements {
   std::vector<logic::Diagnostic> check() const;
 
   /// The value of every policy number (PolicySet::numbers order) at this tick, exact as above.
-  logic::NumberValues measure(const MeasureContext& context, const FactModel& facts) const;
+  /// Takes the values set since the last measurement (set_value).
+  logic::NumberValues measure(const MeasureContext& context, const FactModel& facts);
 
   /// The operator's order: a constant number takes `value` from now on. False when `number`
   /// is not a constant measurement.
   bool set_constant(const std::string& number, double value);
 
+  /// A leaf's `sets` on SUCCESS: the next measurement reads `value` for policy number `number`,
+  /// as the model's held numbers do; a battery then drains from there, a constant keeps it.
+  /// False (nothing changes) when the world measures the number by distance or temperature,
+  /// which the geometry decides, or does not measure it.
+  bool set_value(int number, double value);
+
  private:
+  // A battery's charge at its last reference point (t = 0, or the measurement after a set).
+  struct Charge {
+    double value = 0.0, odometer_m = 0.0, time_s = 0.0;
+  };
+
   double raw_value(const MeasureDef& m, const MeasureContext& c, const FactModel& facts) const;
   logic::Rational exact(int number, double value) const;
 
@@ -50,6 +63,8 @@ class Measurements {
   const WorldDef* world_;
   std::vector<int> measure_of_;   // per policy number: index into world_->numbers, -1 if none
   std::vector<double> constant_;  // per world measurement: the constant's current value
+  std::vector<Charge> charge_;    // per world measurement: a battery's reference point
+  std::vector<std::optional<double>> pending_;  // per world measurement: set for the next tick
 };
 
 }  // namespace pdbt::sim

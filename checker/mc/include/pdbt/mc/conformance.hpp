@@ -12,7 +12,8 @@
 //      policies' numbers (`extra.numbers`, as the simulation records them) gives the comparison
 //      atoms their truth, and each value must lie in its declared range, agree with the atoms
 //      the tick lists and, like every tick's comparison atoms, fall in one of the regions the
-//      model gives the number (docs/verification.md, "Numbers");
+//      model gives the number (docs/verification.md, "Numbers"); a held number's value follows
+//      its dynamics (initial interval, a leaf's set, else a drop from the previous value);
 //   2. the policy evaluator's fired policies, effective statuses and conflicts on those facts;
 //   3. the bt/ executor ticks the root once from the model's tree state with the gate, its
 //      oracle answering each open leaf with the outcome the run's trace shows for it; an outcome
