@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "pdbt/bt/dynamics.hpp"
+#include "promela_numbers.hpp"
 #include "promela_writer.hpp"
 #include "wake_up_bound.hpp"
 
@@ -154,12 +155,13 @@ bool persistent(Dynamics d) {
 
 // The environment's choice of the tick's facts (mc_model.cpp for_each_transition), then the
 // situation filter: a valuation violating an axiom or constraint is no transition.
-std::string environment(const McSpec& spec, const Scan& s) {
+// A held number's comparison atoms are computed from its value (promela_numbers.hpp).
+std::string environment(const McSpec& spec, const Scan& s, const promela::HeldNumberCode& held) {
   const logic::PolicySet& set = *spec.policies;
   Code c;
   const std::string choose = "if :: v_A = 0 :: v_A = 1 fi";
   for (std::size_t a = 0; a < set.atoms.size(); ++a) {
-    if (!s.relevant[a]) continue;
+    if (!s.relevant[a] || held.computed_atoms()[a]) continue;
     std::string pick = choose, v = "v_" + num(static_cast<long long>(a)),
                 p = "p_" + num(static_cast<long long>(a));
     for (std::size_t at; (at = pick.find("v_A")) != std::string::npos;) pick.replace(at, 3, v);
@@ -182,6 +184,8 @@ std::string environment(const McSpec& spec, const Scan& s) {
     }
   }
   std::string valid = "1";
+  std::string text = held.environment() + c.text();
+  c = Code();
   for (const auto& a : set.axioms) valid += " && " + expr(a.formula);
   for (const auto& k : set.constraints) valid += " && " + expr(k.formula);
   if (valid != "1") c.line("if :: !(" + valid + ") -> goto done :: else -> skip fi;");
@@ -190,7 +194,7 @@ std::string environment(const McSpec& spec, const Scan& s) {
       c.line("p_" + num(static_cast<long long>(a)) + " = v_" + num(static_cast<long long>(a)) +
              ";");
   }
-  return c.text();
+  return text + c.text();
 }
 
 // logic/src/evaluator.cpp's statuses (as checker/mc/src/symbolic_policy.cpp): fired policies,
@@ -294,7 +298,8 @@ logic::Result<PromelaModel> to_promela(const McSpec& spec, const std::string& ti
     result.diagnostics = spec.refusals;
     return result;
   }
-  if (auto refused = held_number_refusal(spec, "the Promela export")) {
+  const promela::HeldNumberCode held(spec);
+  if (auto refused = held.refusal()) {
     result.diagnostics.push_back(std::move(*refused));
     return result;
   }
@@ -304,7 +309,7 @@ logic::Result<PromelaModel> to_promela(const McSpec& spec, const std::string& ti
   std::vector<bool> stored(set.atoms.size());
   for (std::size_t a = 0; a < stored.size(); ++a)
     stored[a] = s.relevant[a] && persistent(spec.dynamics[a]);
-  promela::TreeWriter writer(tree, stored);
+  promela::TreeWriter writer(tree, stored, held.held());
   result.diagnostics = writer.check();
   if (logic::has_errors(result.diagnostics)) return result;
   // The model's `goto tick_root` loops as long as tickOnce does: only a proved bound keeps every
@@ -355,6 +360,7 @@ logic::Result<PromelaModel> to_promela(const McSpec& spec, const std::string& ti
     decls += "hidden byte v_" + i + ";  /* " + promela::comment_text(set.atoms[a].name) + " */\n";
     if (stored[a]) decls += "bit p_" + i + ";\n";
   }
+  decls += held.declarations();
   const std::string policy_code = policies(set, decls);
   decls += "hidden byte err;\nhidden byte last;\n";
   decls += "unsigned tk : " + num(promela::bits_for_value(s.tick_cap)) +
@@ -381,7 +387,7 @@ logic::Result<PromelaModel> to_promela(const McSpec& spec, const std::string& ti
   for (std::size_t n = 0; n < tree.nodes.size(); ++n) {
     if (s.observed_node[n]) resets += " r_" + num(static_cast<long long>(n)) + " = IDLE;";
   }
-  out += "inline environment() {\n" + environment(spec, s) + "}\n";
+  out += "inline environment() {\n" + environment(spec, s, held) + "}\n";
   out += "inline statuses() {\n" + policy_code + "}\n\n";
   out += "active proctype mission() {\n  do\n  :: atomic {\n";
   out += "    environment();\n    statuses();\n    " + resets + "\n" + tree_tick;

@@ -85,8 +85,11 @@ const char* status_name(Status s) {
 
 }  // namespace
 
-TreeWriter::TreeWriter(const bt::Tree& tree, std::vector<bool> persistent)
-    : tree_(tree), persistent_(std::move(persistent)), written_slot_(tree.keys.size(), false) {
+TreeWriter::TreeWriter(const bt::Tree& tree, std::vector<bool> persistent, std::vector<bool> held)
+    : tree_(tree),
+      persistent_(std::move(persistent)),
+      held_(std::move(held)),
+      written_slot_(tree.keys.size(), false) {
   for (const bt::Node& n : tree_.nodes) {
     for (const bt::Effect& e : n.leaf.effects) {
       if (e.target == bt::Effect::Variable) written_slot_[static_cast<std::size_t>(e.index)] = true;
@@ -428,6 +431,13 @@ void TreeWriter::bound_leaf(Code& c, int n) {
     } else {
       effects += "pw_" + num(e.index) + " = 1; pv_" + num(e.index) + " = " + num(e.value) + "; ";
     }
+  }
+  for (const bt::NumberSet& set : leaf.sets) {
+    if (static_cast<std::size_t>(set.number) >= held_.size() ||
+        !held_[static_cast<std::size_t>(set.number)])
+      continue;  // a free number keeps no value (bindings refuse such a set)
+    const std::string number = num(set.number);
+    effects += "n_" + number + " = " + num(set.value.floor()) + "; ns_" + number + " = 1; ";
   }
   if (!effects.empty()) c.line("if :: " + r + " == SUCC -> " + effects + ":: else -> skip fi;");
   c.line("goto x_" + num(n) + ";");

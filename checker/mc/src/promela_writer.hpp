@@ -35,8 +35,9 @@ class Code {
 
 class TreeWriter {
  public:
-  /// `persistent[a]`: atom a is stored between ticks (effects on it matter).
-  TreeWriter(const bt::Tree& tree, std::vector<bool> persistent);
+  /// `persistent[a]`: atom a is stored between ticks (effects on it matter). `held[n]`: policy
+  /// number n is held as `n_N` (promela_numbers.hpp): a leaf's `sets` of it are written.
+  TreeWriter(const bt::Tree& tree, std::vector<bool> persistent, std::vector<bool> held = {});
   /// Located errors for what the export does not translate (empty: all fine).
   std::vector<logic::Diagnostic> check() const;
   /// The statements of one tick of the root (exec_0 with every call expanded).
@@ -92,6 +93,7 @@ class TreeWriter {
 
   const bt::Tree& tree_;
   std::vector<bool> persistent_;
+  std::vector<bool> held_;
   std::map<std::string, std::string> exec_bodies_;
   std::vector<std::vector<int>> halt_sites_;  // per node: ids of the calls of its halt routine
   std::set<std::string> wide_temps_;

@@ -2,77 +2,11 @@
 // "sets" gives the next tick's value, and the engines that keep no values refuse at the entry.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
-#include <filesystem>
-#include <fstream>
-
-#include "pdbt/bt/mission.hpp"
-#include "pdbt/mc/explicit.hpp"
-#include "pdbt/mc/model.hpp"
-#include "pdbt/mc/promela.hpp"
+#include "battery_mission.hpp"
 #include "pdbt/mc/symbolic.hpp"
 
 namespace pdbt::mc {
 namespace {
-
-namespace fs = std::filesystem;
-
-// Move is forbidden below 3 %; the tree moves, then (if bound) charges, each tick afresh.
-struct BatteryMission {
-  fs::path dir;
-  std::optional<bt::LoadedMission> loaded;
-  std::optional<bt::PropertySet> properties;
-
-  explicit BatteryMission(const std::string& environment,
-                          const std::string& charge = R"("outcomes": ["SUCCESS"])",
-                          const std::string& property = R"js("always": "executing(move)")js") {
-    dir = fs::temp_directory_path() /
-          ("pdbt_held_" + std::to_string(::getpid()) + "_" +
-           ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir);
-    write("p.policy",
-          "numbers { battery: int [0, 10]; level: real [0, 1]; }\n"
-          "actions { move }\npolicy Low: battery < 3 -> F move;\n");
-    write("t.xml",
-          "<root BTCPP_format=\"4\"><BehaviorTree ID=\"M\"><Sequence>"
-          "<Move/><Charge/></Sequence></BehaviorTree></root>");
-    write("m.json",
-          "{ \"policies\": \"p.policy\", \"tree\": \"t.xml\", \"repeat\": true,\n"
-          "\"bindings\": { \"Move\": { \"performs\": \"move\", \"outcomes\": "
-          "[\"SUCCESS\"] },\n\"Charge\": { " +
-              charge + " } },\n\"environment\": " + environment +
-              ",\n\"properties\": [ { \"name\": \"moves\", " + property + " } ] }\n");
-    auto m = bt::load_mission((dir / "m.json").string());
-    for (const auto& d : m.diagnostics) {
-      if (d.severity == logic::Severity::Error) ADD_FAILURE() << logic::format(d);
-    }
-    if (!m.ok()) return;
-    loaded = std::move(*m.value);
-    auto p = bt::compile_properties(loaded->mission.properties, loaded->property_scope(),
-                                    loaded->mission.builtins);
-    for (const auto& d : p.diagnostics) ADD_FAILURE() << logic::format(d);
-    if (p.ok()) properties = std::move(*p.value);
-  }
-  ~BatteryMission() { fs::remove_all(dir); }
-  void write(const std::string& name, const std::string& text) const {
-    std::ofstream(dir / name) << text;
-  }
-  McSpec spec() const { return properties ? spec_of(*loaded, *properties) : McSpec{}; }
-  // The verdict of "moves" and the length of its counterexample (0 when it holds).
-  std::pair<Verdict, std::size_t> moves() const {
-    if (!properties) return {Verdict::Unknown, 0};
-    auto model = McModel::create(spec());
-    EXPECT_TRUE(model.ok());
-    if (!model.ok()) return {Verdict::Unknown, 0};
-    McResult r = check_explicit(**model.value);
-    for (const auto& p : r.properties) {
-      if (p.name != "moves") continue;
-      return {p.verdict, p.trace ? p.trace->steps.size() : 0};
-    }
-    return {Verdict::Unknown, 0};
-  }
-};
 
 TEST(HeldNumbers, ADecreasingBatteryFallsBelowTheThresholdAfterItsDrops) {
   // 5, 4, 3, then 2 at tick 4: the gate stops the move.
@@ -134,7 +68,7 @@ TEST(HeldNumbers, AHeldRealIsRefusedAtItsEntry) {
   EXPECT_NE(model.diagnostics.front().message.find("'level' is a real"), std::string::npos);
 }
 
-TEST(HeldNumbers, TheSymbolicEnginesAndThePromelaExportRefuseAHeldNumber) {
+TEST(HeldNumbers, TheSymbolicEnginesRefuseAHeldNumber) {
   BatteryMission m(R"({ "battery": { "decreasing": [1, 1], "initial": [5, 5] } })");
   auto model = McModel::create(m.spec());
   ASSERT_TRUE(model.ok());
@@ -148,9 +82,6 @@ TEST(HeldNumbers, TheSymbolicEnginesAndThePromelaExportRefuseAHeldNumber) {
       EXPECT_NE(p.message.find("the symbolic engines"), std::string::npos) << p.message;
     }
   }
-  auto promela = to_promela(m.spec(), "held");
-  ASSERT_FALSE(promela.ok());
-  EXPECT_NE(promela.diagnostics.front().message.find("the Promela export"), std::string::npos);
 }
 
 }  // namespace
