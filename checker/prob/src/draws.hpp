@@ -10,6 +10,8 @@
 #include "pdbt/mc/model.hpp"
 #include "pdbt/prob/spec.hpp"
 
+#include "environment_key.hpp"
+
 namespace pdbt::prob::detail {
 
 struct RepresentativeMass {
@@ -32,14 +34,9 @@ class DrawCache {
 
  private:
   Draws compute(const mc::McModel::Environment& env) const;
-  struct Hash {
-    std::size_t operator()(const std::pair<std::uint64_t, std::uint64_t>& k) const {
-      return std::hash<std::uint64_t>()(k.first * 0x9e3779b97f4a7c15ull ^ k.second);
-    }
-  };
   const mc::McModel& model_;
   const ProbSpec& spec_;
-  std::unordered_map<std::pair<std::uint64_t, std::uint64_t>, Draws, Hash> cache_;
+  std::unordered_map<EnvironmentKey, Draws, EnvironmentKeyHash> cache_;
 };
 
 }  // namespace pdbt::prob::detail

@@ -13,6 +13,8 @@
 #include "pdbt/mc/model.hpp"
 #include "pdbt/prob/spec.hpp"
 
+#include "environment_key.hpp"
+
 namespace pdbt::prob::detail {
 
 class ValuationSampler {
@@ -28,14 +30,9 @@ class ValuationSampler {
   };
   const Distribution& of(const mc::McModel::Environment& env);
   Distribution compute(const mc::McModel::Environment& env) const;
-  struct Hash {
-    std::size_t operator()(const std::pair<std::uint64_t, std::uint64_t>& k) const {
-      return std::hash<std::uint64_t>()(k.first * 0x9e3779b97f4a7c15ull ^ k.second);
-    }
-  };
   const mc::McModel& model_;
   const ProbSpec& spec_;
-  std::unordered_map<std::pair<std::uint64_t, std::uint64_t>, Distribution, Hash> cache_;
+  std::unordered_map<EnvironmentKey, Distribution, EnvironmentKeyHash> cache_;
 };
 
 }  // namespace pdbt::prob::detail
