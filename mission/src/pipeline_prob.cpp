@@ -64,14 +64,6 @@ void run_probabilistic(PipelineRun& run, const bt::LoadedMission& loaded) {
   options.seed = run.options.seed;
   auto checked = prob::check_probabilistic(loaded, options);
   for (const auto& d : checked.diagnostics) run.log(logic::format(d));
-  if (!checked.ok() && options.samples > 0) {
-    // The Monte Carlo runs only cross-check: when they (or anything) fail, the exact answers
-    // without them are still the step's result.
-    run.log("probabilistic checking: again without the Monte Carlo runs");
-    options.samples = 0;
-    checked = prob::check_probabilistic(loaded, options);
-    for (const auto& d : checked.diagnostics) run.log(logic::format(d));
-  }
   if (!checked.ok()) {
     run.step("probabilistic checking", failure_verdict(checked.diagnostics), ms_since(start),
              "the probabilistic model could not be solved");

@@ -6,6 +6,7 @@
 // to 1e-9; unbounded ones too, where the reference shows that runs have ended by the horizon.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <map>
 
 #include "pdbt/bt/dynamics.hpp"
@@ -338,7 +339,7 @@ TEST(MonteCarlo, ExactDtmcValuesLieInThe99PercentWilsonIntervals) {
     auto built = build_chain(**model.value, m.prob, targets);
     ASSERT_TRUE(built.ok());
     auto sampled = sample_runs(**model.value, m.prob, targets,
-                               {4000, static_cast<std::uint64_t>(attempt) + 1, 7});
+                               {4000, static_cast<std::uint64_t>(attempt) + 1, 7, {}});
     ASSERT_TRUE(sampled.ok());
     for (int t = 0; t < 2; ++t) {
       const double exact = bounded_reach_probability(built.value->chain, 1u << t, 7).max;
@@ -350,6 +351,29 @@ TEST(MonteCarlo, ExactDtmcValuesLieInThe99PercentWilsonIntervals) {
   }
   EXPECT_GE(cases, 60);
   EXPECT_LE(outside * 100, 3 * cases) << outside << " of " << cases << " outside";
+}
+
+// A deadline stops the runs between two runs: none starts after it passed, and the runs that
+// finished are what the estimates count.
+TEST(MonteCarlo, NoRunStartsAfterTheDeadline) {
+  std::mt19937 rng(21);
+  RandomMission m;
+  std::string why;
+  ASSERT_TRUE(random_mission(rng, false, m, why)) << why;
+  auto model = mc::McModel::create(m.spec);
+  ASSERT_TRUE(model.ok());
+  const std::vector<Target> targets = {{0, bt::TickOutcome::Witnessed}};
+  SampleOptions options{50, 1, 7, {}};
+  auto all = sample_runs(**model.value, m.prob, targets, options);
+  ASSERT_TRUE(all.ok());
+  EXPECT_EQ(all.value->runs, 50u);
+  EXPECT_EQ(all.value->targets[0].first_hit.size(), 50u);
+  std::atomic<bool> stop{true};
+  options.deadline.interrupt = &stop;
+  auto none = sample_runs(**model.value, m.prob, targets, options);
+  ASSERT_TRUE(none.ok());
+  EXPECT_EQ(none.value->runs, 0u);
+  EXPECT_TRUE(none.value->targets[0].first_hit.empty());
 }
 
 }  // namespace

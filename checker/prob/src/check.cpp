@@ -7,6 +7,7 @@
 #include "pdbt/mc/explicit.hpp"
 #include "pdbt/mc/model.hpp"
 #include "pdbt/mc/trace.hpp"
+#include "pdbt/prob/diagnostic_codes.hpp"
 #include "pdbt/prob/likely_path.hpp"
 #include "queries.hpp"
 
@@ -143,11 +144,24 @@ logic::Result<ProbReport> check_probabilistic(const bt::LoadedMission& mission,
   report.transitions = built.value->transitions;
   std::optional<Samples> samples;
   if (options.samples > 0) {
-    auto sampled = sample_runs(**model.value, spec, q.targets,
-                               {options.samples, options.seed, options.sample_max_ticks});
+    auto sampled = sample_runs(
+        **model.value, spec, q.targets,
+        {options.samples, options.seed, options.sample_max_ticks, options.build.deadline});
     append_at_mission(mission, sampled.diagnostics, result.diagnostics);
     if (!sampled.ok()) return result;
     samples = std::move(sampled.value);
+    if (samples->runs < options.samples) {
+      // The runs only cross-check the exact values: a deadline cuts them, not the answer.
+      result.diagnostics.push_back(
+          {logic::Severity::Warning,
+           {mission.mission.file, 0, 0},
+           "the Monte Carlo runs stopped at the deadline after " + std::to_string(samples->runs) +
+               " of " + std::to_string(options.samples) + " runs" +
+               (samples->runs == 0 ? ": no estimates" : "; the estimates are over those"),
+           {},
+           codes::kLimit});
+      if (samples->runs == 0) samples.reset();
+    }
   }
   const auto& sources = mission.mission.probabilistic_properties;
   for (std::size_t i = 0; i < sources.size(); ++i) {

@@ -78,6 +78,7 @@ logic::Result<Samples> sample_runs(const mc::McModel& model, const ProbSpec& spe
   bt::MonitorResult outcomes;
   std::vector<bool> executing;
   for (std::uint64_t run = 0; run < options.runs; ++run) {
+    if (options.deadline.passed()) break;  // between runs: the finished ones stay unbiased
     bt::TreeState ts = bt::initial_state(*ms.tree);
     bt::MonitorState monitor = bt::initial_monitor_state(*ms.properties);
     std::uint64_t persistent = 0;

@@ -21,6 +21,7 @@ struct SampleOptions {
   std::uint64_t runs = 1000;
   std::uint64_t seed = 1;
   int max_ticks = 10'000;  // a run is cut after this many ticks
+  mc::Deadline deadline;   // passed: no further run starts (Samples::runs says how many ran)
 };
 
 /// Per target and run: the first tick that hit the target, 0 when none did (within the cut).
@@ -36,7 +37,7 @@ struct Samples {
 };
 
 /// Samples `options.runs` runs, each up to options.max_ticks ticks or until every target was
-/// hit. Error: a tick where no valuation is valid.
+/// hit, fewer when the deadline passes first. Error: a tick where no valuation is valid.
 logic::Result<Samples> sample_runs(const mc::McModel& model, const ProbSpec& spec,
                                    const std::vector<Target>& targets,
                                    const SampleOptions& options);
