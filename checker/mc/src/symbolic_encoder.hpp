@@ -98,7 +98,10 @@ class TickEncoder {
   /// The most inner root ticks of one tickOnce the encoding unrolls; a tree that may need more
   /// is refused.
   static constexpr int kMaxInnerTicks = 16;
-  TickEncoder(z3::context& ctx, const bt::Tree& tree, int atom_count, int action_count);
+  /// `deadline` bounds the proof of the inner-tick bound (tick mode once) as well as encode():
+  /// each of its queries gets at most the time left, and stops on the deadline's interrupt.
+  TickEncoder(z3::context& ctx, const bt::Tree& tree, int atom_count, int action_count,
+              const Deadline& deadline = {});
   /// Non-empty when some node cannot be encoded: names the node kind and path.
   const std::string& unsupported() const { return unsupported_; }
   const std::vector<unsigned>& widths() const { return widths_; }
@@ -153,8 +156,10 @@ class TickEncoder {
   Expr ticks_again(const Expr& root) const;
   /// One inner executeTick of the root under `go`; consumes the signal.
   Expr tick_root_again(const Expr& root, const Expr& go);
-  /// Sets inner_bound_, or returns the located refusal when no bound is proved.
+  /// Sets inner_bound_, or returns the located refusal when no bound is proved, or the
+  /// deadline's timed_out(0) when it passed (or its interrupt came) before the proof ended.
   std::string bound_inner_ticks();
+  std::string prove_inner_tick_bound();
   /// The refusal when no bound is proved: `more` (Z3 found a tick that needs more inner ticks
   /// than kMaxInnerTicks) or not decided in time; names the emitter `n`.
   std::string unbounded_refusal(const bt::Node& n, bool more);

@@ -40,7 +40,7 @@ class Engine {
       : model_(model),
         options_(options),
         encoder_(ctx_, *model.spec().tree, static_cast<int>(model.spec().policies->atoms.size()),
-                 static_cast<int>(model.spec().policies->actions.size())),
+                 static_cast<int>(model.spec().policies->actions.size()), options.deadline),
         base_solver_(ctx_),
         step_solver_(ctx_),
         start_(Clock::now()) {

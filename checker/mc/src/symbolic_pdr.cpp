@@ -33,7 +33,7 @@ class Pdr {
       : model_(model),
         options_(options),
         encoder_(ctx_, *model.spec().tree, static_cast<int>(model.spec().policies->atoms.size()),
-                 static_cast<int>(model.spec().policies->actions.size())),
+                 static_cast<int>(model.spec().policies->actions.size()), options.deadline),
         start_(Clock::now()) {
     const auto& props = model.spec().properties->properties;
     result_.properties.resize(props.size());
@@ -310,6 +310,7 @@ McResult Pdr::run() {
   const auto& props = model_.spec().properties->properties;
   if (const std::string why = symbolic::refusal(model_, encoder_); !why.empty()) {
     for (std::size_t p = 0; p < props.size(); ++p) unknown(p, why);
+    stopped_early_ = encoder_.bound_query_stopped();  // as in symbolic_engine.cpp's run()
     return result_;
   }
   std::vector<std::size_t> reachable;

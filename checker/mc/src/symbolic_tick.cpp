@@ -263,13 +263,15 @@ bool encodable(NodeKind kind) {
 }
 }  // namespace
 
-TickEncoder::TickEncoder(z3::context& ctx, const bt::Tree& tree, int atom_count, int action_count)
+TickEncoder::TickEncoder(z3::context& ctx, const bt::Tree& tree, int atom_count, int action_count,
+                         const Deadline& deadline)
     : ctx_(ctx),
       t_(ctx),
       tree_(tree),
       atom_count_(atom_count),
       action_count_(action_count),
       error_(ctx.bool_val(false)) {
+  deadline_ = deadline;
   widths_ = word_widths(tree, unsupported_);
   if (unsupported_.empty()) unsupported_ = script_refusal(tree);
   for (const bt::Node& n : tree.nodes) {

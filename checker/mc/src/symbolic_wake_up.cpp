@@ -3,7 +3,10 @@
 // bt/src/executor.cpp). The inner executeTicks are unrolled inside the step, on the step's
 // input, so one step stays one tick of the mission; how many to unroll is proved by Z3 once per
 // tree, from any state.
+#include <algorithm>
+
 #include "symbolic_encoder.hpp"
+#include "symbolic_watch.hpp"
 #include "wake_up_bound.hpp"
 
 namespace pdbt::mc {
@@ -12,7 +15,14 @@ namespace symbolic {
 using bt::Status;
 
 namespace {
+// Each query's own limit; within a verification's deadline, at most the time left of it.
 constexpr unsigned kBoundTimeoutMs = 10000;
+
+unsigned query_timeout_ms(const Deadline& deadline) {
+  const std::int64_t left = deadline.remaining_ms();
+  if (left < 0) return kBoundTimeoutMs;
+  return static_cast<unsigned>(std::clamp<std::int64_t>(left, 1, kBoundTimeoutMs));
+}
 
 std::string located(const bt::Node& n) {
   return n.location.file + ":" + std::to_string(n.location.line) + ":" +
@@ -51,6 +61,18 @@ Expr TickEncoder::tick_root() {
   return root;
 }
 
+// The deadline may pass while the bound is proved (a wide tree's queries take seconds each):
+// what is undecided is then timed out, as when it passes later, rather than refused.
+std::string TickEncoder::bound_inner_ticks() {
+  try {
+    return prove_inner_tick_bound();
+  } catch (const OutOfTime&) {
+    bound_query_stopped_ = true;
+    in_ = nullptr;
+  }
+  return deadline_.timed_out(0);
+}
+
 // Unrolls inner ticks from free state words (statuses within IDLE..FAILURE, the only ones
 // stored), facts, gates and oracle answers until Z3 shows that one more is impossible: every
 // reachable state is among those, so no reachable tick ticks the root more often. The bound is
@@ -58,7 +80,7 @@ Expr TickEncoder::tick_root() {
 // decides these far faster than the incremental core). A tree whose inner ticks are not
 // bounded that way (a Repeat num_cycles="-1" over a child that succeeds at once loops forever
 // in BT.CPP) is refused, naming a node that emitted the last signal.
-std::string TickEncoder::bound_inner_ticks() {
+std::string TickEncoder::prove_inner_tick_bound() {
   TickInputs in;
   z3::expr_vector states(ctx_);
   for (std::size_t i = 0; i < tree_.state_words(); ++i) {
@@ -85,15 +107,21 @@ std::string TickEncoder::bound_inner_ticks() {
     }
     const Expr& more = again[static_cast<std::size_t>(k)];
     if (more.is_false()) return z3::unsat;
+    check_time();
     z3::solver once(ctx_, "QF_BV");
     z3::params params(ctx_);
-    params.set("timeout", kBoundTimeoutMs);
+    params.set("timeout", query_timeout_ms(deadline_));
     once.set(params);
     once.add(states);
     for (const Expr& d : domain_) once.add(d);
     once.add(more);
-    const z3::check_result r = once.check();
+    z3::check_result r = z3::unknown;
+    {
+      Z3Watch watch(ctx_, deadline_);  // the interrupt (a portfolio's stop), or the deadline
+      r = once.check();
+    }
     if (r == z3::unknown) bound_query_stopped_ = true;
+    check_time();  // stopped by the deadline: timed out, not refused
     if (r == z3::sat && keep_model) model = once.get_model();
     return r;
   };
