@@ -28,5 +28,5 @@ pdbt_commands(pdbt_cli_policy SOURCES src/cmd_check.cpp src/cmd_diff.cpp src/cmd
 # knows every layer's sections (mission_file.hpp), so they all sit in the mission group.
 pdbt_commands(pdbt_cli_mission SOURCES src/cmd_lint.cpp src/cmd_run.cpp src/cmd_export.cpp
               src/export_promela.cpp src/export_aiger.cpp src/cmd_verify.cpp src/cmd_sim.cpp src/sim_one_run.cpp
-              src/sim_campaign.cpp src/cmd_mission.cpp src/cmd_init.cpp src/outcome_exit.cpp
+              src/sim_campaign.cpp src/cmd_mission.cpp src/cmd_init.cpp src/outcome_exit.cpp src/abandoned_exit.cpp
               src/interrupt.cpp src/verify_probabilistic.cpp LAYERS pdbt::mission pdbt::prob)

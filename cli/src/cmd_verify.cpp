@@ -11,6 +11,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "abandoned_exit.hpp"
 #include "command.hpp"
 #include "interrupt.hpp"
 #include "outcome_exit.hpp"
@@ -101,14 +102,14 @@ int run_verify(VerifyArgs args) {
   if (!args.show_invariant) {
     for (auto& r : result.properties) r.invariant.clear();
   }
-  if (!write_trace(args, m, result)) return kExitInput;
+  if (!write_trace(args, m, result)) return end_now_if_abandoned(result.stats, kExitInput);
   if (args.format == "json") {
     std::cout << mission::verification_json(m, *properties.value, args.mission, result).dump(2)
               << "\n";
   } else {
     std::cout << mission::verification_text(m, *properties.value, args.mission, result);
   }
-  return exit_code_of(mission::outcome_of(result));
+  return end_now_if_abandoned(result.stats, exit_code_of(mission::outcome_of(result)));
 }
 
 const CommandRegistration kVerify{

@@ -64,18 +64,20 @@ void add_engines_json(json& stats, const mc::McStats& s) {
                        {"seconds", e.seconds},
                        {"decided", e.decided},
                        {"stopped", e.stopped}});
+    if (e.abandoned) engines.back()["abandoned"] = true;  // only then: the usual JSON unchanged
   }
   stats["engines"] = std::move(engines);
 }
 
-// "engines: explicit 0.012 s (7 decided), kind 0.500 s (stopped)".
+// "engines: explicit 0.012 s (7 decided), kind 0.500 s (0 decided, then stopped, abandoned)".
 void engines_text(std::ostringstream& out, const mc::McStats& s) {
   if (s.engines.empty()) return;
   out << "engines:";
   for (std::size_t i = 0; i < s.engines.size(); ++i) {
     const auto& e = s.engines[i];
     out << (i ? ", " : " ") << e.engine << " " << fixed(e.seconds, 3) << " s (" << e.decided
-        << " decided" << (e.stopped ? ", then stopped" : "") << ")";
+        << " decided" << (e.stopped ? ", then stopped" : "") << (e.abandoned ? ", abandoned" : "")
+        << ")";
   }
   out << "\n";
 }

@@ -1,13 +1,15 @@
 // The portfolio of engines (portfolio.hpp): one thread per engine, the calling thread merges
-// what each returns and stops the rest once every property is settled.
+// what each returns, stops the rest once every property is settled, and abandons a leg that
+// does not return in time after it was asked to stop.
 #include "pdbt/mc/portfolio.hpp"
 
 #include <algorithm>
 #include <chrono>
-#include <condition_variable>
+#include <cstdio>
 #include <list>
-#include <mutex>
-#include <thread>
+#include <optional>
+
+#include "portfolio_leg.hpp"
 
 #include <pthread.h>
 #include <time.h>
@@ -16,26 +18,21 @@ namespace pdbt::mc {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+using detail::LegShared;
 
-// BMC's depth when none is asked for: deep enough for the violations the explicit engine would
-// take long to reach, shallow enough that the unrolling stays affordable.
-constexpr int kBmcDepth = 50;
-
+// The coordinator's view of a leg.
 struct Leg {
-  std::string engine;                  // "explicit", "kind", "pdr", "bmc"
-  std::shared_ptr<McModel> own_model;  // the symbolic legs' (a model serves one thread)
-  std::atomic<bool> stop{false};
+  std::shared_ptr<LegShared> shared;
   std::thread thread;
-  McResult result;
-  double seconds = 0;    // how long it ran
-  bool done = false;     // guarded by Board::mutex
-  bool merged = false;   // coordinator only
-  bool stopped = false;  // coordinator only: stopped because the others had decided all
-};
+  Clock::time_point started;
+  std::optional<Clock::time_point> asked_to_stop;  // when (the deadline, an interrupt, ...)
+  std::string stop_cause;                          // "the time limit", ...
+  double seconds = 0;                              // until it returned or was abandoned
+  bool merged = false;
+  bool stopped = false;    // stopped because the others had decided all
+  bool abandoned = false;  // its thread detached: shared->result is never read
 
-struct Board {
-  std::mutex mutex;
-  std::condition_variable changed;
+  bool finished() const { return shared->done || abandoned; }
 };
 
 // A verdict the portfolio may report as final: not `unknown`, and unbounded unless a depth
@@ -44,38 +41,12 @@ bool settles(const PropertyResult& r, bool bounded) {
   return r.verdict != Verdict::Unknown && (!r.bound || bounded);
 }
 
-McResult run_leg(const Leg& leg, const McModel& model, const PortfolioOptions& options,
-                 const ProgressSink& progress) {
-  Deadline deadline = options.deadline;
-  deadline.interrupt = &leg.stop;
-  if (leg.engine == "explicit") {
-    ExplicitOptions e;
-    e.max_states = options.max_states;
-    e.max_memory_mb = options.max_memory_mb;
-    e.max_depth = options.depth;
-    e.deadline = deadline;
-    e.progress = progress;
-    return check_explicit(model, e);
-  }
-  SymbolicOptions s;
-  s.engine = leg.engine == "kind"  ? SymbolicEngine::Kind
-             : leg.engine == "pdr" ? SymbolicEngine::Pdr
-                                   : SymbolicEngine::Bmc;
-  s.max_memory_mb = options.max_memory_mb;
-  if (options.depth > 0)
-    s.depth = options.depth;
-  else if (s.engine == SymbolicEngine::Bmc)
-    s.depth = kBmcDepth;
-  s.timeout_ms = 0;  // the portfolio's deadline bounds it, as it bounds the explicit engine
-  s.deadline = deadline;
-  s.progress = progress;
-  return verify_symbolic(model, s);
-}
-
 class Portfolio {
  public:
   Portfolio(const McModel& model, const PortfolioOptions& options)
-      : model_(model), options_(options) {
+      : model_(model),
+        options_(options),
+        board_(std::make_shared<detail::Board>(options.progress)) {
     const auto& props = model.spec().properties->properties;
     final_.resize(props.size());
     settled_.assign(props.size(), false);
@@ -90,14 +61,19 @@ class Portfolio {
   bool symbolic_due();
   void merge(Leg& leg);
   bool all_settled() const;
+  void ask_to_stop(Leg& leg, Clock::time_point at, const char* cause);
   void stop_all(bool by_portfolio);
+  /// Abandons the legs that have not returned within the grace after they were asked to stop.
+  void abandon_overdue();
+  std::string abandon_message(const Leg& leg) const;
   void finish_unsettled();
+  McStats stats() const;
+  McResult not_run();
 
   const McModel& model_;
   const PortfolioOptions& options_;
-  Board board_;
-  std::mutex progress_mutex_;
-  std::list<Leg> legs_;  // stable addresses: the threads hold them
+  std::shared_ptr<detail::Board> board_;
+  std::list<Leg> legs_;
   std::vector<PropertyResult> final_;
   std::vector<bool> settled_;
   int jobs_ = 1;
@@ -114,54 +90,44 @@ double thread_cpu_seconds(std::thread& thread) {
   return static_cast<double>(used.tv_sec) + static_cast<double>(used.tv_nsec) * 1e-9;
 }
 
+// Every leg runs on a copy of the model it owns, so that any leg may be abandoned.
 void Portfolio::add_leg(const std::string& engine) {
-  Leg& leg = legs_.emplace_back();
+  auto shared = std::make_shared<LegShared>();
+  shared->engine = engine;
+  shared->model = detail::own_copy(model_);
+  if (!shared->model) return;
+  shared->run = detail::engine_of_leg(engine, options_);
+  shared->deadline = options_.deadline;
+  shared->deadline.interrupt = &shared->stop;
+  shared->board = board_;
   // A leg added after an interrupt starts stopped: the coordinator's loop, which passes the
   // interrupt on, may not run before a small model is searched to the end.
-  leg.stop = options_.deadline.interrupted();
-  leg.engine = engine;
-  if (engine != "explicit") {
-    auto own = McModel::create(model_.spec());
-    if (!own.ok()) {
-      legs_.pop_back();
-      return;
-    }
-    leg.own_model = *own.value;
-  }
-  ProgressSink progress;
-  if (options_.progress) {
-    progress = [this](const Progress& p) {
-      std::lock_guard<std::mutex> lock(progress_mutex_);
-      options_.progress(p);
-    };
-  }
-  leg.thread = std::thread([this, &leg, progress] {
-    auto start = Clock::now();
-    McResult result = run_leg(leg, leg.own_model ? *leg.own_model : model_, options_, progress);
-    std::lock_guard<std::mutex> lock(board_.mutex);
-    leg.result = std::move(result);
-    leg.seconds = std::chrono::duration<double>(Clock::now() - start).count();
-    leg.done = true;
-    board_.changed.notify_all();
-  });
+  shared->stop = options_.deadline.interrupted();
+  Leg& leg = legs_.emplace_back();
+  leg.shared = shared;
+  leg.started = Clock::now();
+  if (shared->stop) ask_to_stop(leg, leg.started, "the interrupt");
+  leg.thread = detail::start_leg(shared);
 }
 
 void Portfolio::merge(Leg& leg) {
   leg.merged = true;
+  leg.seconds = leg.shared->seconds;
   bool bounded = options_.depth > 0;
-  for (std::size_t p = 0; p < final_.size() && p < leg.result.properties.size(); ++p) {
-    PropertyResult& r = leg.result.properties[p];
+  for (std::size_t p = 0; p < final_.size() && p < leg.shared->result.properties.size(); ++p) {
+    PropertyResult& r = leg.shared->result.properties[p];
     if (!settles(r, bounded)) continue;
+    const std::string& engine = leg.shared->engine;
     if (!settled_[p]) {
       settled_[p] = true;
       final_[p] = std::move(r);
-      final_[p].engine = leg.engine;
+      final_[p].engine = engine;
       final_[p].seconds = leg.seconds;
     } else if (final_[p].verdict != r.verdict && !final_[p].engine.empty()) {
       // Two engines contradict each other: that is pdbt's bug, never a verdict.
       final_[p].verdict = Verdict::Unknown;
       final_[p].trace.reset();
-      final_[p].message = "internal error: " + final_[p].engine + " and " + leg.engine +
+      final_[p].message = "internal error: " + final_[p].engine + " and " + engine +
                           " disagree (please report); use --engine explicit";
       final_[p].engine.clear();
     }
@@ -175,12 +141,42 @@ bool Portfolio::all_settled() const {
   return true;
 }
 
+void Portfolio::ask_to_stop(Leg& leg, Clock::time_point at, const char* cause) {
+  if (leg.asked_to_stop && *leg.asked_to_stop <= at) return;
+  leg.asked_to_stop = at;
+  leg.stop_cause = cause;
+}
+
 void Portfolio::stop_all(bool by_portfolio) {
   for (Leg& leg : legs_) {
-    if (leg.done || leg.stop) continue;
-    leg.stop = true;
+    if (leg.finished() || leg.shared->stop) continue;
+    leg.shared->stop = true;
     leg.stopped = by_portfolio;
+    ask_to_stop(leg, Clock::now(),
+                by_portfolio ? "the other engines decided every property" : "the interrupt");
   }
+}
+
+void Portfolio::abandon_overdue() {
+  const auto now = Clock::now();
+  const auto grace = std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(options_.abandon_after_seconds));
+  for (Leg& leg : legs_) {
+    if (leg.finished()) continue;
+    if (options_.deadline.at && now >= *options_.deadline.at)
+      ask_to_stop(leg, *options_.deadline.at, "the time limit");
+    if (!leg.asked_to_stop || now < *leg.asked_to_stop + grace) continue;
+    leg.abandoned = true;
+    leg.seconds = std::chrono::duration<double>(now - leg.started).count();
+    leg.thread.detach();  // it runs on, on what it owns (LegShared), until it returns
+  }
+}
+
+// "abandoned: it had not returned 1 s after the time limit".
+std::string Portfolio::abandon_message(const Leg& leg) const {
+  char grace[32];
+  std::snprintf(grace, sizeof grace, "%g", options_.abandon_after_seconds);
+  return std::string("abandoned: it had not returned ") + grace + " s after " + leg.stop_cause;
 }
 
 // What no engine settled is unknown, saying what each engine said.
@@ -189,10 +185,16 @@ void Portfolio::finish_unsettled() {
     if (settled_[p]) continue;
     std::string said;
     for (const Leg& leg : legs_) {
-      if (p >= leg.result.properties.size()) continue;
-      const PropertyResult& r = leg.result.properties[p];
-      std::string what = r.message.empty() ? to_string(r.verdict) : r.message;
-      said += (said.empty() ? "" : "; ") + leg.engine + ": " + what;
+      std::string what;
+      if (leg.abandoned) {
+        what = abandon_message(leg);
+      } else if (p < leg.shared->result.properties.size()) {
+        const PropertyResult& r = leg.shared->result.properties[p];
+        what = r.message.empty() ? to_string(r.verdict) : r.message;
+      } else {
+        continue;
+      }
+      said += (said.empty() ? "" : "; ") + leg.shared->engine + ": " + what;
     }
     final_[p].verdict = Verdict::Unknown;
     final_[p].message = said;
@@ -202,7 +204,8 @@ void Portfolio::finish_unsettled() {
 bool Portfolio::symbolic_due() {
   if (symbolic_started_ || jobs_ < 2 || all_settled() || options_.deadline.passed()) return false;
   Leg& first = legs_.front();
-  if (first.done) return true;  // it gave up with properties left
+  if (first.abandoned) return false;
+  if (first.shared->done) return true;  // it gave up with properties left
   double used = thread_cpu_seconds(first.thread);
   return used < 0 || used >= options_.symbolic_after_cpu_seconds;
 }
@@ -211,11 +214,12 @@ McResult Portfolio::run() {
   jobs_ = options_.jobs > 0 ? options_.jobs
                             : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   add_leg("explicit");
+  if (legs_.empty()) return not_run();
   {
-    std::unique_lock<std::mutex> lock(board_.mutex);
+    std::unique_lock<std::mutex> lock(board_->mutex);
     for (;;) {
       for (Leg& leg : legs_) {
-        if (leg.done && !leg.merged) merge(leg);
+        if (leg.shared->done && !leg.merged) merge(leg);
       }
       if (symbolic_due()) {
         symbolic_started_ = true;
@@ -226,28 +230,54 @@ McResult Portfolio::run() {
         lock.lock();
         continue;
       }
-      bool all_done = true;
-      for (const Leg& leg : legs_) all_done = all_done && leg.done;
-      if (all_done) break;
+      bool all_finished = true;
+      for (const Leg& leg : legs_) all_finished = all_finished && leg.finished();
+      if (all_finished) break;
       if (options_.deadline.interrupted()) stop_all(false);
       if (all_settled()) stop_all(true);
-      board_.changed.wait_for(lock, std::chrono::milliseconds(50));
+      abandon_overdue();
+      board_->changed.wait_for(lock, std::chrono::milliseconds(50));
     }
   }
-  for (Leg& leg : legs_) leg.thread.join();
+  for (Leg& leg : legs_) {
+    if (!leg.abandoned) leg.thread.join();
+  }
+  board_->close_progress();
   finish_unsettled();
   McResult out;
+  out.stats = stats();
   out.properties = std::move(final_);
-  const Leg& first = legs_.front();
-  out.stats = first.result.stats;
-  out.stats.engine = "auto";
-  if (first.stopped) out.stats.stop_reason = "stopped: the other engines decided every property";
-  for (const Leg& leg : legs_) {
-    McEngineRun engine_run{leg.engine, leg.seconds, 0, leg.stopped};
-    for (const auto& r : out.properties) engine_run.decided += r.engine == leg.engine;
-    out.stats.engines.push_back(engine_run);
-  }
   return out;
+}
+
+// The model that could be built once could not be copied: pdbt's bug, never a verdict.
+McResult Portfolio::not_run() {
+  McResult out;
+  out.stats.engine = "auto";
+  for (PropertyResult& r : final_) {
+    r.message = "internal error: the model could not be copied for the engines (please report)";
+  }
+  out.properties = std::move(final_);
+  return out;
+}
+
+// The explicit leg's search, and every leg's run.
+McStats Portfolio::stats() const {
+  const Leg& first = legs_.front();
+  McStats s;
+  if (first.abandoned)
+    s.stop_reason = abandon_message(first);
+  else
+    s = first.shared->result.stats;
+  s.engine = "auto";
+  if (first.stopped && !first.abandoned)
+    s.stop_reason = "stopped: the other engines decided every property";
+  for (const Leg& leg : legs_) {
+    McEngineRun run{leg.shared->engine, leg.seconds, 0, leg.stopped, leg.abandoned};
+    for (const auto& r : final_) run.decided += r.engine == leg.shared->engine;
+    s.engines.push_back(run);
+  }
+  return s;
 }
 
 }  // namespace

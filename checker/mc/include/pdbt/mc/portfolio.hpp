@@ -18,12 +18,29 @@
 // fewest ticks any run needs), rebuilt and replayed through the executor by the engine.
 // PropertyResult::engine and ::seconds say which engine decided each property and after how
 // long; McStats::engines lists every engine run.
+//
+// The deadline is a hard bound: an engine that has not returned `abandon_after_seconds` after it
+// was asked to stop (the deadline passed, an interrupt, or the others decided everything) is
+// abandoned, because Z3 4.8.12 stops some queries neither at their timeout nor on Z3_interrupt.
+// Its thread is detached and runs on, on a copy of the model that it alone owns (tree, policies
+// and properties included), until it returns or the process ends. What it would have decided
+// is `unknown` ("kind: abandoned ..."), never a verdict; McEngineRun::abandoned says so. Every
+// leg runs on such a copy, so that any of them may be abandoned.
+#include <functional>
+#include <map>
+#include <string>
+
 #include "pdbt/mc/explicit.hpp"
 #include "pdbt/mc/model.hpp"
 #include "pdbt/mc/result.hpp"
 #include "pdbt/mc/symbolic.hpp"
 
 namespace pdbt::mc {
+
+/// An engine as a leg runs it, on the leg's own thread: the leg's copy of the model, a deadline
+/// whose interrupt is the leg's stop request, and the leg's progress sink.
+using PortfolioEngine =
+    std::function<McResult(const McModel&, const Deadline&, const ProgressSink&)>;
 
 struct PortfolioOptions {
   /// Threads, one engine each: 1 explicit only, 2 adds k-induction, 3 adds PDR, 4 or more
@@ -37,12 +54,19 @@ struct PortfolioOptions {
   double symbolic_after_cpu_seconds = 2.0;
   /// The whole call; its interrupt (SIGINT) stops every engine.
   Deadline deadline;
-  /// Called from the engines' threads, one call at a time.
+  /// Called from the engines' threads, one call at a time; never after check_portfolio returns.
   ProgressSink progress;
+  /// The grace a leg has to return once asked to stop; later it is abandoned. So a call with
+  /// a deadline returns within the deadline plus this (and the copies of the model).
+  double abandon_after_seconds = 1.0;
+  /// Replaces the engine of the legs so named ("explicit", "kind", "pdr", "bmc"): for tests of
+  /// the portfolio itself (an engine that ignores its stop request). Empty: the engines.
+  std::map<std::string, PortfolioEngine> engines = {};
 };
 
 /// Returns a result per property (McSpec::properties order), with the stats of the explicit
-/// engine's search and McStats::engine "auto".
+/// engine's search (empty, with a stop reason, when it was abandoned) and McStats::engine "auto".
+/// Never waits for an abandoned leg; the caller checks McStats::abandoned().
 McResult check_portfolio(const McModel& model, const PortfolioOptions& options = {});
 
 }  // namespace pdbt::mc

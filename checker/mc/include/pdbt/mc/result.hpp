@@ -119,13 +119,16 @@ struct McPassStats {
   std::string stop_reason;
 };
 
-/// One engine the portfolio ran: how long, how many properties it decided, and whether the
-/// portfolio stopped it because the others had decided everything.
+/// One engine the portfolio ran: how long, how many properties it decided, whether the
+/// portfolio stopped it because the others had decided everything, and whether it was abandoned
+/// (it had not returned a grace period after it was asked to stop: its thread runs on, detached;
+/// portfolio.hpp).
 struct McEngineRun {
   std::string engine;
   double seconds = 0;
   int decided = 0;
   bool stopped = false;
+  bool abandoned = false;
 };
 
 struct McStats {
@@ -146,6 +149,15 @@ struct McStats {
   std::vector<McPassStats> passes;
   /// The portfolio: every engine it ran (empty for a single engine).
   std::vector<McEngineRun> engines;
+
+  /// Some engine was abandoned and may still run: the process should end without running static
+  /// destructors under it (std::_Exit after flushing its output), as the CLI does.
+  bool abandoned() const {
+    for (const auto& e : engines) {
+      if (e.abandoned) return true;
+    }
+    return false;
+  }
 };
 
 struct McResult {
