@@ -46,9 +46,16 @@ mc::McResult run_engine(const mc::McModel& model, const VerifyOptions& options,
         symbolic.timeout_ms = 0;  // only --timeout bounds it, as it bounds the explicit engine
         symbolic.max_memory_mb = options.max_memory_mb;
       }
-      symbolic.deadline = deadline;
-      symbolic.progress = options.progress;
-      return mc::verify_symbolic(model, symbolic);
+      // On a thread of its own, abandoned if it overruns the deadline (Z3 may not stop).
+      auto run = [symbolic](const mc::McModel& m, const mc::Deadline& d,
+                            const mc::ProgressSink& progress) {
+        mc::SymbolicOptions s = symbolic;
+        s.deadline = d;
+        s.progress = progress;
+        return mc::verify_symbolic(m, s);
+      };
+      return mc::check_alone(model, mc::to_string(symbolic.engine), run, deadline,
+                             options.progress);
     }
     case Engine::Auto: {
       mc::PortfolioOptions portfolio;

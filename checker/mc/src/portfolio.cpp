@@ -5,9 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
 #include <list>
-#include <optional>
 
 #include "portfolio_leg.hpp"
 
@@ -25,9 +23,8 @@ struct Leg {
   std::shared_ptr<LegShared> shared;
   std::thread thread;
   Clock::time_point started;
-  std::optional<Clock::time_point> asked_to_stop;  // when (the deadline, an interrupt, ...)
-  std::string stop_cause;                          // "the time limit", ...
-  double seconds = 0;                              // until it returned or was abandoned
+  detail::StopRequest stop_request;
+  double seconds = 0;  // until it returned or was abandoned
   bool merged = false;
   bool stopped = false;    // stopped because the others had decided all
   bool abandoned = false;  // its thread detached: shared->result is never read
@@ -61,7 +58,6 @@ class Portfolio {
   bool symbolic_due();
   void merge(Leg& leg);
   bool all_settled() const;
-  void ask_to_stop(Leg& leg, Clock::time_point at, const char* cause);
   void stop_all(bool by_portfolio);
   /// Abandons the legs that have not returned within the grace after they were asked to stop.
   void abandon_overdue();
@@ -106,7 +102,7 @@ void Portfolio::add_leg(const std::string& engine) {
   Leg& leg = legs_.emplace_back();
   leg.shared = shared;
   leg.started = Clock::now();
-  if (shared->stop) ask_to_stop(leg, leg.started, "the interrupt");
+  if (shared->stop) leg.stop_request.ask(leg.started, "the interrupt");
   leg.thread = detail::start_leg(shared);
 }
 
@@ -141,42 +137,30 @@ bool Portfolio::all_settled() const {
   return true;
 }
 
-void Portfolio::ask_to_stop(Leg& leg, Clock::time_point at, const char* cause) {
-  if (leg.asked_to_stop && *leg.asked_to_stop <= at) return;
-  leg.asked_to_stop = at;
-  leg.stop_cause = cause;
-}
-
 void Portfolio::stop_all(bool by_portfolio) {
   for (Leg& leg : legs_) {
     if (leg.finished() || leg.shared->stop) continue;
     leg.shared->stop = true;
     leg.stopped = by_portfolio;
-    ask_to_stop(leg, Clock::now(),
-                by_portfolio ? "the other engines decided every property" : "the interrupt");
+    leg.stop_request.ask(
+        Clock::now(), by_portfolio ? "the other engines decided every property" : "the interrupt");
   }
 }
 
 void Portfolio::abandon_overdue() {
   const auto now = Clock::now();
-  const auto grace = std::chrono::duration_cast<Clock::duration>(
-      std::chrono::duration<double>(options_.abandon_after_seconds));
   for (Leg& leg : legs_) {
     if (leg.finished()) continue;
-    if (options_.deadline.at && now >= *options_.deadline.at)
-      ask_to_stop(leg, *options_.deadline.at, "the time limit");
-    if (!leg.asked_to_stop || now < *leg.asked_to_stop + grace) continue;
+    leg.stop_request.ask_at_deadline(options_.deadline, now);
+    if (!leg.stop_request.overdue(now, options_.abandon_after_seconds)) continue;
     leg.abandoned = true;
     leg.seconds = std::chrono::duration<double>(now - leg.started).count();
     leg.thread.detach();  // it runs on, on what it owns (LegShared), until it returns
   }
 }
 
-// "abandoned: it had not returned 1 s after the time limit".
 std::string Portfolio::abandon_message(const Leg& leg) const {
-  char grace[32];
-  std::snprintf(grace, sizeof grace, "%g", options_.abandon_after_seconds);
-  return std::string("abandoned: it had not returned ") + grace + " s after " + leg.stop_cause;
+  return leg.stop_request.abandoned_message(options_.abandon_after_seconds);
 }
 
 // What no engine settled is unknown, saying what each engine said.

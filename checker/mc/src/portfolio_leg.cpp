@@ -2,6 +2,7 @@
 #include "portfolio_leg.hpp"
 
 #include <chrono>
+#include <cstdio>
 
 #include "pdbt/mc/symbolic.hpp"
 
@@ -54,6 +55,27 @@ void Board::report(const Progress& p) {
 void Board::close_progress() {
   std::lock_guard<std::mutex> lock(progress_mutex_);
   progress_open_ = false;
+}
+
+void StopRequest::ask(Clock::time_point at, const char* cause) {
+  if (at_ && *at_ <= at) return;
+  at_ = at;
+  cause_ = cause;
+}
+
+void StopRequest::ask_at_deadline(const Deadline& deadline, Clock::time_point now) {
+  if (deadline.at && now >= *deadline.at) ask(*deadline.at, "the time limit");
+}
+
+bool StopRequest::overdue(Clock::time_point now, double grace_seconds) const {
+  return at_ && now >= *at_ + std::chrono::duration_cast<Clock::duration>(
+                                  std::chrono::duration<double>(grace_seconds));
+}
+
+std::string StopRequest::abandoned_message(double grace_seconds) const {
+  char grace[32];
+  std::snprintf(grace, sizeof grace, "%g", grace_seconds);
+  return std::string("abandoned: it had not returned ") + grace + " s after " + cause_;
 }
 
 PortfolioEngine engine_of_leg(const std::string& engine, const PortfolioOptions& options) {

@@ -4,9 +4,11 @@
 // stop flag, its result slot and the board it reports to. So the coordinator may abandon a leg
 // that does not return (detach its thread and return) without freeing anything under it.
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 
@@ -47,6 +49,24 @@ struct LegShared {
   McResult result;
   double seconds = 0;  // how long the engine ran
   bool done = false;
+};
+
+/// When a leg was asked to stop, and why (the earliest request counts). A leg that has not
+/// returned `grace_seconds` after it is overdue, and is abandoned.
+class StopRequest {
+ public:
+  using Clock = std::chrono::steady_clock;
+  void ask(Clock::time_point at, const char* cause);
+  /// Asks at the deadline's time once it has passed.
+  void ask_at_deadline(const Deadline& deadline, Clock::time_point now);
+  bool asked() const { return at_.has_value(); }
+  bool overdue(Clock::time_point now, double grace_seconds) const;
+  /// "abandoned: it had not returned 1 s after the time limit".
+  std::string abandoned_message(double grace_seconds) const;
+
+ private:
+  std::optional<Clock::time_point> at_;
+  const char* cause_ = "";
 };
 
 /// The engine a leg named `engine` runs: options.engines' entry for it, else the engine itself

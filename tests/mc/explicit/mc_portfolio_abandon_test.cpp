@@ -165,5 +165,43 @@ TEST(PortfolioAbandon, ALegThatStopsWithinTheGraceIsNotAbandoned) {
   EXPECT_FALSE(r.stats.abandoned());
 }
 
+// `--engine kind` alone has the same bound: deaf to the deadline, it is abandoned.
+TEST(EngineAlone, AnEngineThatIgnoresTheDeadlineIsAbandonedAfterTheGrace) {
+  auto m = small_mission();
+  ASSERT_TRUE(m->ok);
+  StuckEngines stuck;
+  auto start = Clock::now();
+  McResult r = check_alone(*m->model, "kind", stuck.engine(), Deadline::after(0.3), {}, 0.5);
+  EXPECT_LT(seconds_since(start), 0.3 + 0.5 + 1.0);
+  ASSERT_EQ(r.properties.size(), 2u);
+  for (const auto& p : r.properties) {
+    EXPECT_EQ(p.verdict, Verdict::Unknown) << p.name;
+    EXPECT_EQ(p.message, "kind: abandoned: it had not returned 0.5 s after the time limit");
+  }
+  EXPECT_EQ(r.stats.engine, "kind");
+  EXPECT_TRUE(r.stats.abandoned());
+  m.reset();
+  EXPECT_EQ(stuck.release_and_wait(1), (std::vector<std::size_t>{2}));
+}
+
+// An engine that returns gives its result as it is, without an engines list.
+TEST(EngineAlone, AnEngineThatReturnsGivesItsResultUnchanged) {
+  auto m = small_mission();
+  ASSERT_TRUE(m->ok);
+  McResult alone = check_explicit(*m->model);
+  McResult r = check_alone(
+      *m->model, "explicit",
+      [](const McModel& model, const Deadline&, const ProgressSink&) {
+        return check_explicit(model);
+      },
+      Deadline::after(10));
+  ASSERT_EQ(r.properties.size(), alone.properties.size());
+  for (std::size_t i = 0; i < r.properties.size(); ++i) {
+    EXPECT_EQ(r.properties[i].verdict, alone.properties[i].verdict);
+    EXPECT_EQ(r.properties[i].message, alone.properties[i].message);
+  }
+  EXPECT_TRUE(r.stats.engines.empty());
+}
+
 }  // namespace
 }  // namespace pdbt::mc::test

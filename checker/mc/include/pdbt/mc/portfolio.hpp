@@ -69,4 +69,14 @@ struct PortfolioOptions {
 /// Never waits for an abandoned leg; the caller checks McStats::abandoned().
 McResult check_portfolio(const McModel& model, const PortfolioOptions& options = {});
 
+/// One engine alone (`pdbt verify --engine kind|pdr|bmc`) under the same hard bound: `run` on
+/// a thread of its own, on a copy of the model, given `deadline` with a stop flag of its own
+/// (set on `deadline`'s interrupt). Its result, unchanged, when it returns; when it has not
+/// returned `abandon_after_seconds` after the deadline or the interrupt, it is abandoned as a
+/// portfolio leg is: every property `unknown` ("kind: abandoned: ..."), McStats::engine
+/// `engine` and McStats::engines that one engine, abandoned.
+McResult check_alone(const McModel& model, const std::string& engine, PortfolioEngine run,
+                     const Deadline& deadline, const ProgressSink& progress = {},
+                     double abandon_after_seconds = 1.0);
+
 }  // namespace pdbt::mc
