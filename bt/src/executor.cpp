@@ -208,8 +208,10 @@ void Context::finish(Status s) {
     if (is_completed(status(c))) set_status(c, Status::Idle);
   }
   out->events.push_back({n, s});
-  if (out->returned[static_cast<std::size_t>(n)] == Status::Idle) ++first_returns_;
-  out->returned[static_cast<std::size_t>(n)] = s;
+  Status& returned = out->returned[static_cast<std::size_t>(n)];
+  if (returned == Status::Idle) ++first_returns_;
+  if (trail) trail->save_return(n, returned);
+  returned = s;
   if (n == 0 && !nested_) out->root_ticks.push_back(s);
   child_status = s;
 }
@@ -218,9 +220,9 @@ void Context::finish(Status s) {
 // status = rootNode()->executeTick();`. A throw (a tick error) ends tickOnce.
 bool Context::tick_again() {
   if (!tree->wake_words || nested_ || aborted_ || !out->error.empty()) return false;
-  std::int32_t& signal = w[tree->state_words() - 1];
-  if (child_status != Status::Running || !signal) return false;
-  signal = 0;
+  if (child_status != Status::Running || !w[tree->state_words() - 1]) return false;
+  blackboard();  // saves the signal in the trail before it is cleared
+  w[tree->state_words() - 1] = 0;
   ++inner_ticks_;
   stack_->push_back(Frame{0});
   return true;

@@ -14,6 +14,7 @@
 
 #include "builder.hpp"
 #include "pdbt/bt/executor.hpp"
+#include "undo_trail.hpp"
 
 namespace pdbt::bt::detail {
 
@@ -131,9 +132,31 @@ class Context {
   }
 
   Status status(int n) const { return static_cast<Status>(w[n]); }
-  void set_status(int n, Status s) { w[n] = static_cast<std::int32_t>(s); }
-  std::int32_t* mem(int n) { return w + tree->nodes[static_cast<std::size_t>(n)].memory; }
-  std::int32_t* blackboard() { return w + tree->status_words + tree->memory_words; }
+  void set_status(int n, Status s) {
+    if (trail) trail->save(static_cast<std::size_t>(n), w, static_cast<std::size_t>(n), 1);
+    w[n] = static_cast<std::int32_t>(s);
+  }
+  /// Node n's memory block, which the caller may write (saved in the trail first).
+  std::int32_t* mem(int n) {
+    const std::size_t i = static_cast<std::size_t>(n);
+    const int at = tree->nodes[i].memory;
+    if (trail) {
+      const int end = i + 1 < tree->nodes.size() ? tree->nodes[i + 1].memory
+                                                 : tree->status_words + tree->memory_words;
+      trail->save(tree->nodes.size() + i, w, static_cast<std::size_t>(at),
+                  static_cast<std::size_t>(end - at));
+    }
+    return w + at;
+  }
+  /// The blackboard, type and sequence words and the wake-up word, which the caller may write
+  /// (saved in the trail first).
+  std::int32_t* blackboard() {
+    const std::size_t at = static_cast<std::size_t>(tree->status_words + tree->memory_words);
+    if (trail) trail->save(2 * tree->nodes.size(), w, at, tree->state_words() - at);
+    return w + at;
+  }
+  /// The number of regions the trail keeps stamps for (undo_trail.hpp).
+  static std::size_t trail_regions(const Tree& t) { return 2 * t.nodes.size() + 1; }
   const Node& node(int n) const { return tree->nodes[static_cast<std::size_t>(n)]; }
   int child(int n, int i) const {
     return tree->child_ids[static_cast<std::size_t>(node(n).first_child + i)];
@@ -142,7 +165,9 @@ class Context {
   /// TreeNode::emitWakeUpSignal: the signal stays pending until tickOnce looks at it (kept
   /// in the state only in tick mode once, the only mode that reads it).
   void wake_up() {
-    if (tree->wake_words) w[tree->state_words() - 1] = 1;
+    if (!tree->wake_words) return;
+    blackboard();  // saves the word in the trail before it is written
+    w[tree->state_words() - 1] = 1;
   }
   /// An inner executeTick of tickOnce: no time passed since the first, timers do not advance.
   bool reticking() const { return inner_ticks_ > 0; }
@@ -163,6 +188,7 @@ class Context {
   const TickInput* in;
   TickResult* out;
   std::vector<PendingVar>* pending = nullptr;
+  UndoTrail* trail = nullptr;  // set while for_each_successor may undo this machine's writes
   Status child_status = Status::Idle;  // the return of the child that was called last
   Status answer_status = Status::Idle;
   bool answer_open = false;

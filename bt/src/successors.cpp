@@ -1,7 +1,9 @@
 // for_each_successor: depth-first enumeration of the oracle's answer sequences of one tick.
-// The tick machine stops at each question; every answer but the last continues on a copy of
-// the machine, the last on the machine itself. The prefix of a tick is thus run once, not once
-// per answer sequence (a tick that can stop at any of k leaves costs O(k), not O(k^2)).
+// The tick machine stops at each question, where a checkpoint is taken; every answer but the
+// last continues the machine and is then undone back to the checkpoint (undo_trail.hpp), the
+// last continues without undoing. The prefix of a tick is thus run once, not once per answer
+// sequence (a tick that can stop at any of k leaves costs O(k), not O(k^2)), and an answer
+// costs what it writes, not a copy of the whole tick state.
 #include <algorithm>
 #include <cstring>
 #include <deque>
@@ -28,25 +30,71 @@ int outcome_count(StatusMask allowed) {
   return count;
 }
 
-/// A tick in progress with everything it writes, so that it can be copied at a question.
+/// What a checkpoint keeps besides the trail: the machine's scalars and stack, and the sizes
+/// and small fields of what the tick has produced so far.
+struct Checkpoint {
+  detail::Context machine;
+  detail::UndoTrail::Mark mark;
+  std::vector<detail::Frame> frames;
+  std::vector<std::uint8_t> executing;
+  logic::Valuation next_facts;
+  std::size_t events = 0, root_ticks = 0, halted = 0, gated = 0, executed = 0, pending = 0,
+              choices = 0;
+  Status root = Status::Idle;
+  bool had_error = false;
+
+  explicit Checkpoint(const detail::Context& c) : machine(c) {}
+};
+
+/// A tick in progress with everything it writes, checkpointed at questions.
 struct Branch {
   TreeState state;
   TickResult result;
   std::vector<detail::PendingVar> pending;
   std::vector<OracleChoice> choices;
   std::vector<detail::Frame> frames;
+  detail::UndoTrail trail;
   detail::Context machine;
 
-  Branch(const Tree& tree, const TickInput& input) : machine(tree, state, input, result, frames) {}
+  Branch(const Tree& tree, const TickInput& input) : machine(tree, state, input, result, frames) {
+    trail.reset(detail::Context::trail_regions(tree));
+  }
 
-  void copy_from(const Branch& other) {
-    state.words.assign(other.state.words.begin(), other.state.words.end());
-    copy_result(other.result);
-    pending.assign(other.pending.begin(), other.pending.end());
-    choices.assign(other.choices.begin(), other.choices.end());
-    frames.assign(other.frames.begin(), other.frames.end());
-    machine = other.machine;
-    machine.rebind(state, result, &pending, frames);
+  void save(Checkpoint& at) {
+    at.mark = trail.open();
+    at.machine = machine;
+    at.frames.assign(frames.begin(), frames.end());
+    at.executing.assign(result.executing.begin(), result.executing.end());
+    at.next_facts = result.next_facts;
+    at.events = result.events.size();
+    at.root_ticks = result.root_ticks.size();
+    at.halted = result.halted.size();
+    at.gated = result.gated.size();
+    at.executed = result.executed.size();
+    at.pending = pending.size();
+    at.choices = choices.size();
+    at.root = result.root;
+    at.had_error = !result.error.empty();
+  }
+  /// Back to the state `at` was saved in (a tick error, once set, is never overwritten).
+  void restore(const Checkpoint& at) {
+    trail.undo_to(at.mark, state.words.data(), result.returned);
+    machine = at.machine;
+    frames.assign(at.frames.begin(), at.frames.end());
+    std::copy(at.executing.begin(), at.executing.end(), result.executing.begin());
+    result.next_facts = at.next_facts;
+    result.events.resize(at.events);
+    result.root_ticks.resize(at.root_ticks);
+    result.halted.resize(at.halted);
+    result.gated.resize(at.gated);
+    result.executed.resize(at.executed);
+    pending.resize(at.pending);
+    choices.resize(at.choices);
+    result.root = at.root;
+    if (!at.had_error) {
+      result.error.clear();
+      result.error_node = -1;
+    }
   }
 
   /// Everything the rest of the tick reads, and of what it returns the tree words, the root,
@@ -114,20 +162,6 @@ struct Branch {
     out.resize(at + (bytes + 3) / 4, 0);
     if (bytes) std::memcpy(out.data() + at, data, bytes);
   }
-  // Element-wise assignment keeps the buffers of a reused branch (no allocation per question).
-  void copy_result(const TickResult& r) {
-    result.root = r.root;
-    result.events.assign(r.events.begin(), r.events.end());
-    result.root_ticks.assign(r.root_ticks.begin(), r.root_ticks.end());
-    result.returned.assign(r.returned.begin(), r.returned.end());
-    result.halted.assign(r.halted.begin(), r.halted.end());
-    result.gated.assign(r.gated.begin(), r.gated.end());
-    result.executed.assign(r.executed.begin(), r.executed.end());
-    result.executing.assign(r.executing.begin(), r.executing.end());
-    result.next_facts = r.next_facts;
-    result.error = r.error;
-    result.error_node = r.error_node;
-  }
 };
 
 using Visit =
@@ -139,19 +173,19 @@ class Enumeration {
   /// answer sequence.
   Enumeration(const Tree& tree, const TickInput& input, const Visit& visit,
               detail::BranchTable* merged, const DistinctBy* by)
-      : tree_(tree), input_(input), visit_(visit), merged_(merged), by_(by) {}
-
-  Branch& branch(std::size_t depth) {
-    while (branches_.size() <= depth) branches_.emplace_back(tree_, input_);
-    return branches_[depth];  // a deque: earlier branches do not move
+      : branch_(tree, input), visit_(visit), merged_(merged), by_(by) {
+    branch_.machine.trail = &branch_.trail;
   }
 
-  /// Explores every answer sequence from branch `depth`; false when `visit` asked to stop.
+  Branch& branch() { return branch_; }
+
+  /// Explores every answer sequence from the branch's present state, `depth` questions into
+  /// the tick; false when `visit` asked to stop. Leaves the branch at the end of the last
+  /// sequence (its caller undoes it when it has answers left).
   bool explore(std::size_t depth) {
-    Branch& b = branch(depth);
+    Branch& b = branch_;
     const std::size_t opened = merged_ ? merged_->open() : 0;
     while (b.machine.asking()) {
-      // Keys cost a copy of the branch: they are taken only where merges are common.
       if (merged_ && b.machine.repeated_returns()) {
         b.key(*by_, key_);
         if (merged_->merge_or_open(key_, b.machine.returns())) {
@@ -160,11 +194,15 @@ class Enumeration {
         }
       }
       const int options = b.options();
-      for (int option = 0; option + 1 < options; ++option) {
-        Branch& copy = branch(depth + 1);
-        copy.copy_from(b);
-        copy.answer(option);
-        if (!explore(depth + 1)) return false;
+      if (options > 1) {
+        Checkpoint& at = checkpoint(depth);
+        b.save(at);
+        for (int option = 0; option + 1 < options; ++option) {
+          b.answer(option);
+          if (!explore(depth + 1)) return false;
+          b.restore(at);
+        }
+        b.trail.close();
       }
       b.answer(options - 1);
     }
@@ -180,13 +218,17 @@ class Enumeration {
   std::size_t count() const { return count_; }
 
  private:
-  const Tree& tree_;
-  const TickInput& input_;
+  Checkpoint& checkpoint(std::size_t depth) {
+    while (checkpoints_.size() <= depth) checkpoints_.emplace_back(branch_.machine);
+    return checkpoints_[depth];  // a deque: earlier checkpoints do not move
+  }
+
+  Branch branch_;
   const Visit& visit_;
   detail::BranchTable* merged_;
   const DistinctBy* by_;
   std::vector<std::int32_t> key_;
-  std::deque<Branch> branches_;
+  std::deque<Checkpoint> checkpoints_;
   std::size_t count_ = 0;
 };
 
@@ -267,7 +309,7 @@ std::size_t enumerate(const Executor& executor, const TreeState& state,
   TickInput input{facts, statuses, nullptr};
   if (asks_while_halting(tree)) return replay_successors(executor, state, input, visit);
   Enumeration enumeration(tree, input, visit, merged, by);
-  Branch& root = enumeration.branch(0);
+  Branch& root = enumeration.branch();
   root.state = state;
   detail::begin_tick(tree, executor.action_count(), input, root.result);
   if (tree.nodes.empty()) {
