@@ -65,6 +65,7 @@ std::uint64_t HeldNumbers::true_atoms(const std::vector<std::int64_t>& values) c
 std::vector<std::optional<std::int64_t>> HeldNumbers::sets_of(
     const std::vector<bt::TickEvent>& events) const {
   std::vector<std::optional<std::int64_t>> sets(held_.size());
+  if (held_.empty()) return sets;  // most missions: the events need not be read
   for (const bt::TickEvent& e : events) {
     if (e.status != bt::Status::Success) continue;
     for (const bt::NumberSet& s : tree_->nodes[static_cast<std::size_t>(e.node)].leaf.sets) {

@@ -232,35 +232,37 @@ void McModel::successors_for(const std::vector<std::int32_t>& state, std::uint64
   tree_state.words.assign(state.begin(), state.begin() + layout_.tree_words);
   std::vector<bool> facts = facts_of(valuation);
   std::size_t actions = spec_.policies->actions.size();
-  bt::for_each_successor(executor_, tree_state, &facts, &situation.statuses,
-                         [&](const bt::TreeState& next, const bt::TickResult& r,
-                             const std::vector<bt::OracleChoice>& choices) {
-                           if (count == out.size()) out.emplace_back();
-                           Successor& s = out[count++];
-                           s.tree_words.assign(next.words.begin(), next.words.end());
-                           s.returned.assign(r.returned.begin(), r.returned.end());
-                           s.executing.assign(actions, false);
-                           for (std::size_t x = 0; x < actions && x < r.executing.size(); ++x) {
-                             s.executing[x] = r.executing[x] != 0;
-                           }
-                           s.next_facts = 0;
-                           for (std::size_t a = 0; a < r.next_facts.size(); ++a) {
-                             if (r.next_facts[a]) s.next_facts |= bit(static_cast<int>(a));
-                           }
-                           s.number_sets = held_->sets_of(r.events);
-                           s.root = r.root;
-                           s.ok = r.ok();
-                           s.error = r.error;
-                           s.choices.assign(choices.begin(), choices.end());
-                           s.read_atoms = 0;
-                           s.read_actions = 0;
-                           for (const bt::TickEvent& e : r.events) {
-                             const NodeReads& reads = node_reads_[static_cast<std::size_t>(e.node)];
-                             s.read_atoms |= reads.atoms;
-                             s.read_actions |= reads.actions;
-                           }
-                           return true;
-                         });
+  bt::for_each_successor(
+      executor_, tree_state, &facts, &situation.statuses,
+      [&](const bt::TreeState& next, const bt::TickResult& r,
+          const std::vector<bt::OracleChoice>& choices) {
+        if (count == out.size()) out.emplace_back();
+        Successor& s = out[count++];
+        s.words.reserve(static_cast<std::size_t>(layout_.words));  // room for the tail
+        s.words.assign(next.words.begin(), next.words.end());
+        s.returned.assign(r.returned.begin(), r.returned.end());
+        s.executing.assign(actions, false);
+        for (std::size_t x = 0; x < actions && x < r.executing.size(); ++x) {
+          s.executing[x] = r.executing[x] != 0;
+        }
+        s.next_facts = 0;
+        for (std::size_t a = 0; a < r.next_facts.size(); ++a) {
+          if (r.next_facts[a]) s.next_facts |= bit(static_cast<int>(a));
+        }
+        s.number_sets = held_->sets_of(r.events);
+        s.root = r.root;
+        s.ok = r.ok();
+        s.error = r.error;
+        s.choices.assign(choices.begin(), choices.end());
+        s.read_atoms = 0;
+        s.read_actions = 0;
+        for (const bt::TickEvent& e : r.events) {
+          const NodeReads& reads = node_reads_[static_cast<std::size_t>(e.node)];
+          s.read_atoms |= reads.atoms;
+          s.read_actions |= reads.actions;
+        }
+        return true;
+      });
   executor_ticks_ += count;
 }
 
@@ -419,6 +421,20 @@ void McModel::restrict_to_reads(Group& group) const {
   }
 }
 
+void McModel::complete_successors(Group& group, int view_tick) const {
+  // The words every transition of a successor shares; the rest are written per transition.
+  const McLayout& l = layout_;
+  for (std::size_t i = 0; i < group.count; ++i) {
+    Successor& s = group.successors[i];
+    s.words.resize(static_cast<std::size_t>(l.words));
+    for (std::size_t p = 0; p < l.persistent_atoms.size(); ++p) {
+      s.words[static_cast<std::size_t>(l.persistent_begin) + p] =
+          (s.next_facts >> l.persistent_atoms[p]) & 1;
+    }
+    s.words[static_cast<std::size_t>(l.tick_word)] = view_tick;
+  }
+}
+
 bool McModel::for_each_transition(const std::vector<std::int32_t>& state,
                                   const std::function<bool(const McTransition&)>& visit) const {
   if (too_wide(state)) return false;
@@ -435,8 +451,6 @@ bool McModel::for_each_transition(const std::vector<std::int32_t>& state,
   std::size_t group_count = 0, ticks = 0;
   bt::MonitorState& monitor = monitor_scratch_;
   bt::MonitorResult& outcomes = outcome_scratch_;
-  std::vector<std::int32_t>& next = next_scratch_;
-  next.assign(static_cast<std::size_t>(l.words), 0);
   for (const std::vector<std::int64_t>& numbers : values) {
     const Environment env = with_numbers(unheld, numbers);
     for (const Choice& choice : choices(env.base, env.open)) {
@@ -451,32 +465,26 @@ bool McModel::for_each_transition(const std::vector<std::int32_t>& state,
         fresh.blocked = sit.blocked;
         fresh.first_tick = ticks;
         successors_for(state, v, sit, fresh.successors, fresh.count);
+        complete_successors(fresh, view_tick);
         restrict_to_reads(fresh);
         ticks += fresh.count;
       }
-      const Group& group = groups_[g];
+      Group& group = groups_[g];
       std::size_t tick_number = group.first_tick;
       for (std::size_t i = 0; i < group.count; ++i) {
-        const Successor& s = group.successors[i];
-        const bt::TickView view =
-            tick_view(view_tick, choice.facts, sit.statuses, sit.any_conflict, s.executing,
-                      s.returned.data(), s.tree_words.data(), s.ok);
+        Successor& s = group.successors[i];
+        const bt::TickView view = tick_view(view_tick, choice.facts, sit.statuses, sit.any_conflict,
+                                            s.executing, s.returned.data(), s.words.data(), s.ok);
         const bool last = ends_run(s.ok, s.root);
         monitor.counters.assign(state.begin() + l.counter_begin,
                                 state.begin() + l.counter_begin + l.counter_count);
         bt::monitor_tick(*spec_.properties, view, last, monitor, outcomes);
         if (!last) {
-          std::copy(s.tree_words.begin(), s.tree_words.end(), next.begin());
-          for (std::size_t p = 0; p < l.persistent_atoms.size(); ++p) {
-            next[static_cast<std::size_t>(l.persistent_begin) + p] =
-                (s.next_facts >> l.persistent_atoms[p]) & 1;
-          }
-          held_->next_words(numbers, s.number_sets, next.data() + l.number_begin);
+          held_->next_words(numbers, s.number_sets, s.words.data() + l.number_begin);
           for (int c = 0; c < l.counter_count; ++c) {
-            next[static_cast<std::size_t>(l.counter_begin + c)] =
+            s.words[static_cast<std::size_t>(l.counter_begin + c)] =
                 monitor.counters[static_cast<std::size_t>(c)];
           }
-          next[static_cast<std::size_t>(l.tick_word)] = view_tick;
         }
         McTransition t;
         t.valuation = v;
@@ -488,7 +496,7 @@ bool McModel::for_each_transition(const std::vector<std::int32_t>& state,
         t.last = last;
         t.view = &view;
         t.monitor = &outcomes;
-        t.next = last ? nullptr : &next;
+        t.next = last ? nullptr : &s.words;
         t.executor_tick = tick_number++;
         if (!visit(t)) return false;
       }

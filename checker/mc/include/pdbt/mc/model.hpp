@@ -209,7 +209,9 @@ class McModel {
  private:
   explicit McModel(const McSpec& spec);
   struct Successor {  // one executor tick of a group
-    std::vector<std::int32_t> tree_words;
+    /// The successor state: the tree's words, the persistent atoms and the tick, then the held
+    /// numbers and the counters, which each transition of this tick writes before its visit.
+    std::vector<std::int32_t> words;
     std::vector<bt::Status> returned;
     std::vector<bool> executing;
     std::uint64_t next_facts = 0;
@@ -267,10 +269,11 @@ class McModel {
   };
   bool reads_alike(const Group& group, std::uint64_t valuation, const Situation& sit) const;
   void restrict_to_reads(Group& group) const;
+  /// Fills in the successor words of a fresh group that do not depend on the transition.
+  void complete_successors(Group& group, int view_tick) const;
   mutable std::vector<Group> groups_;
   mutable bt::MonitorState monitor_scratch_;
   mutable bt::MonitorResult outcome_scratch_;
-  mutable std::vector<std::int32_t> next_scratch_;
   mutable std::unordered_map<std::uint64_t, Situation> situations_;
   mutable std::uint64_t executor_ticks_ = 0;
   logic::Evaluator evaluator_;
