@@ -1,9 +1,9 @@
 #pragma once
 // The tick machine of the executor (executor.cpp, controls.cpp, decorators.cpp, leaves.cpp,
 // successors.cpp): BT.CPP's recursive executeTick written with an explicit stack of frames, so
-// that a tick can stop at an oracle question and be resumed with the answer. A copy of the
-// machine taken at a question resumes independently; for_each_successor branches that way
-// instead of replaying the tick's prefix once per answer sequence.
+// that a tick can stop at an oracle question and be resumed with the answer. With an undo trail
+// (undo_trail.hpp) its writes after a question can be undone; for_each_successor explores the
+// answers that way instead of replaying the tick's prefix once per answer sequence.
 //
 // Each kind's tick() is a function (Context&, Frame&) -> Step. It returns Done with its status,
 // or Call a child (the frame's pc says where to resume; the child's status is then in

@@ -28,9 +28,9 @@
 //    with variable effects succeeds, a small buffer of pending values; the TickResult's
 //    buffers are reused once it has been used with the same tree.
 //  * A tick is an explicit-stack machine (bt/src/executor_context.hpp) that stops at each
-//    oracle question; for_each_successor copies it there instead of replaying the tick's
-//    prefix, so enumerating the k answer sequences of a tick costs O(k) ticks' work in total
-//    when each answer ends or continues the tick.
+//    oracle question; for_each_successor checkpoints it there and undoes each answer's writes
+//    (bt/src/undo_trail.hpp) instead of replaying the tick's prefix, so the k answer sequences
+//    of a tick cost O(k) ticks' work in total when each answer ends or continues the tick.
 #include <cstdint>
 #include <functional>
 #include <string>
