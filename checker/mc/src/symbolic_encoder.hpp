@@ -56,14 +56,18 @@ std::vector<std::int64_t> word_maxima(const bt::Tree& tree);
 /// Bits for values 0..max_value.
 unsigned bits_for(std::int64_t max_value);
 
-/// One oracle question of the tick: the k-th time `node` asks in this tick (k = occurrence).
+/// One place of the encoded tick where `node` asks the oracle: its `occurrence`-th such place,
+/// asked when `asked` holds. The places are listed in the order of the encoding, which is the
+/// executor's order along every run, so the k-th place of a node that is asked is the executor's
+/// k-th question of that node.
 struct OracleVar {
-  explicit OracleVar(z3::context& ctx) : var(ctx) {}
+  explicit OracleVar(z3::context& ctx) : var(ctx), asked(ctx) {}
   int node = 0;
   int occurrence = 0;
   bool gate = false;         // a Nav2 gate (Bool); else a leaf outcome (3-bit status)
   std::uint8_t allowed = 0;  // leaf: the binding's StatusMask
   Expr var;
+  Expr asked;
 };
 
 struct TickInputs {
@@ -139,7 +143,7 @@ class TickEncoder {
   void halt_memory(int n, const Expr& g);
   Expr run_script(int script, const Expr& g);
   Expr gate_open(int n, const Expr& g);
-  Expr question(OracleVar v, const Expr& g);  // records v, returns the answer by ask count
+  Expr question(OracleVar v, const Expr& g);  // records v asked under g, returns its answer
   Expr leaf_outcome(int n, std::uint8_t allowed, const Expr& g);
   void fail(const Expr& g) { error_ = t_.disj(error_, g); }
 
@@ -255,7 +259,6 @@ class TickEncoder {
   std::vector<PendingVar> pending_;
   std::vector<Expr> domain_;
   std::vector<OracleVar> oracle_;
-  std::vector<Expr> asks_;      // per node: how many questions it asked so far (8-bit)
   std::vector<int> instances_;  // per node: oracle variables created so far
   bool reticking_ = false;      // an inner executeTick of tickOnce: timers do not advance
   std::vector<Wake> wakes_;     // the wake-up signals emitted, under their guards

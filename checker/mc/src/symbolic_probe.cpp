@@ -58,6 +58,47 @@ std::uint64_t word_bits(std::int32_t value, unsigned width) {
   std::uint64_t mask = width >= 32 ? 0xffffffffull : (1ull << width) - 1;
   return static_cast<std::uint32_t>(value) & mask;
 }
+
+// The executor's answers bound in `model` to the places where the encoding asks (the state and
+// the facts bound already): places in the encoding's order, and a place whose question is asked
+// takes its node's next answer. A place not asked gets a fixed allowed value: the outputs must
+// not depend on it. Returns how the encoding and the executor differ in the questions asked.
+std::string bind_answers(const symbolic::Terms& t, const std::vector<symbolic::OracleVar>& oracle,
+                         const std::vector<bt::OracleChoice>& choices, z3::model& model) {
+  std::map<int, std::vector<const bt::OracleChoice*>> asked_of;
+  for (const auto& c : choices) asked_of[c.node].push_back(&c);
+  std::map<int, std::size_t> used;
+  for (const auto& v : oracle) {
+    Expr asked = model.eval(v.asked, false);
+    if (!asked.is_true() && !asked.is_false())
+      return "whether node " + std::to_string(v.node) + " asks at its place " +
+             std::to_string(v.occurrence) + " is not fixed by the inputs and earlier answers";
+    Expr value = v.gate ? t.truth(false) : t.bv(static_cast<int>(bt::Status::Failure), 3);
+    for (bt::Status s : {bt::Status::Running, bt::Status::Success, bt::Status::Failure}) {
+      if (!v.gate && bt::contains(v.allowed, s)) {
+        value = t.bv(static_cast<int>(s), 3);
+        break;
+      }
+    }
+    if (asked.is_true()) {
+      std::size_t& k = used[v.node];
+      const auto& mine = asked_of[v.node];
+      if (k == mine.size())
+        return "the encoding asks node " + std::to_string(v.node) +
+               " more often than the executor (" + std::to_string(k) + " times)";
+      const bt::OracleChoice& c = *mine[k++];
+      value = v.gate ? t.truth(c.open) : t.bv(static_cast<int>(c.outcome), 3);
+    }
+    z3::func_decl d = v.var.decl();
+    model.add_const_interp(d, value);
+  }
+  for (const auto& [node, mine] : asked_of) {
+    if (used[node] != mine.size())
+      return "the executor asks node " + std::to_string(node) + " " + std::to_string(mine.size()) +
+             " times, the encoding " + std::to_string(used[node]);
+  }
+  return {};
+}
 }  // namespace
 
 std::string SymbolicTickProbe::Impl::compare(const bt::TreeState& state,
@@ -74,15 +115,18 @@ std::string SymbolicTickProbe::Impl::compare(const bt::TreeState& state,
     solver.add(words[i] == t.bv(state.words[i], width));
   }
   for (std::size_t a = 0; a < facts.size(); ++a) solver.add(facts[a] == t.truth(values[a]));
-  // The k-th question of a node is its k-th entry in `choices`.
-  std::map<int, int> asked;
-  std::map<std::pair<int, int>, const bt::OracleChoice*> answer;
-  for (const auto& c : choices) answer[{c.node, asked[c.node]++}] = &c;
+  z3::model model(ctx);
+  auto bind = [&model](const Expr& var, Expr value) {
+    z3::func_decl d = var.decl();
+    model.add_const_interp(d, value);
+  };
+  for (std::size_t i = 0; i < words.size(); ++i)
+    bind(words[i], t.bv(state.words[i], encoder.widths()[i]));
+  for (std::size_t a = 0; a < facts.size(); ++a) bind(facts[a], t.truth(values[a]));
+  std::string why = bind_answers(t, out.oracle, choices, model);
+  if (!why.empty()) return solver.pop(), why;
   for (const auto& v : out.oracle) {
-    auto it = answer.find({v.node, v.occurrence});
-    if (it == answer.end()) continue;
-    const bt::OracleChoice& c = *it->second;
-    solver.add(v.gate ? v.var == t.truth(c.open) : v.var == t.bv(static_cast<int>(c.outcome), 3));
+    if (model.eval(v.asked, true).is_true()) solver.add(v.var == model.eval(v.var, true));
   }
   // Expected values, term by term.
   std::vector<std::pair<Expr, std::uint64_t>> expected;
@@ -112,21 +156,6 @@ std::string SymbolicTickProbe::Impl::compare(const bt::TreeState& state,
 
   // Fast path: substitute the inputs into all outputs at once (one concatenated term) and
   // simplify; a numeral means every output is determined by the fixed inputs.
-  std::string why;
-  z3::model model(ctx);
-  auto bind = [&model](const Expr& var, Expr value) {
-    z3::func_decl d = var.decl();
-    model.add_const_interp(d, value);
-  };
-  for (std::size_t i = 0; i < words.size(); ++i)
-    bind(words[i], t.bv(state.words[i], encoder.widths()[i]));
-  for (std::size_t a = 0; a < facts.size(); ++a) bind(facts[a], t.truth(values[a]));
-  for (const auto& v : out.oracle) {
-    auto it = answer.find({v.node, v.occurrence});
-    if (it == answer.end()) continue;
-    bind(v.var,
-         v.gate ? t.truth(it->second->open) : t.bv(static_cast<int>(it->second->outcome), 3));
-  }
   std::vector<unsigned> widths;
   Expr packed = t.bv(0, 1);
   for (const auto& [e, v] : expected) {

@@ -333,7 +333,6 @@ void TickEncoder::begin(const TickInputs& in, const std::string& prefix) {
   pending_.clear();
   domain_.clear();
   oracle_.clear();
-  asks_.assign(nodes, t_.bv(0, 8));
   instances_.assign(nodes, 0);
   reticking_ = false;
   wakes_.clear();
@@ -482,26 +481,13 @@ void TickEncoder::halt_memory(int n, const Expr& g) {
 
 // --- Oracle questions ------------------------------------------------------------------------
 
-namespace {
-// The answer of the k-th question of a node: the variable selected by the node's ask count.
-Expr select_answer(const Terms& t, const Expr& asks, const std::vector<Expr>& vars) {
-  Expr answer = vars.back();
-  for (std::size_t k = vars.size() - 1; k-- > 0;)
-    answer = t.ite(t.eq(asks, t.bv(static_cast<std::int64_t>(k), 8)), vars[k], answer);
-  return answer;
-}
-}  // namespace
-
+// Every place in the unrolled tick where a node asks gets a variable of its own. A place runs at
+// most once per tick, so the answers stay independent, as the executor's are; choosing the
+// variable by the node's ask count instead would cost a multiplexer and a counter per question.
 Expr TickEncoder::question(OracleVar v, const Expr& g) {
-  auto i = static_cast<std::size_t>(v.node);
+  v.asked = g;
   oracle_.push_back(v);
-  std::vector<Expr> vars;
-  for (const OracleVar& o : oracle_) {
-    if (o.node == v.node) vars.push_back(o.var);
-  }
-  Expr answer = select_answer(t_, asks_[i], vars);
-  asks_[i] = t_.ite(g, t_.fold(asks_[i] + 1), asks_[i]);
-  return answer;
+  return v.var;
 }
 
 Expr TickEncoder::leaf_outcome(int n, std::uint8_t allowed, const Expr& g) {
