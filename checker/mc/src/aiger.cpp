@@ -2,6 +2,8 @@
 // as an and-inverter graph.
 #include "pdbt/mc/aiger.hpp"
 
+#include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <unordered_set>
 
@@ -114,20 +116,43 @@ std::string write(const Aig& aig, bool binary) {
   return out;
 }
 
+// Z3 4.8.12 takes time quadratic in the depth of the terms a context held to destroy it, even
+// when they are all released: a chain of 5,000 nested terms costs 8 s; the relation of a 24-node
+// Nav2 recovery tree 11.7 s of a 12.3 s export. A context that held a large circuit is kept,
+// unreachable but not freed, until the process ends, as the symbolic engines keep one after a
+// stopped query; the list itself is never destroyed, or exit would pay the same cost.
+constexpr std::size_t kKeptContextGates = 20000;
+
+void keep_until_exit(std::unique_ptr<z3::context> ctx) {
+  static std::mutex mutex;
+  static auto* kept = new std::vector<std::unique_ptr<z3::context>>();
+  std::lock_guard<std::mutex> lock(mutex);
+  kept->push_back(std::move(ctx));
+}
+
+logic::Result<std::string> export_circuit(z3::context& ctx, const McModel& model,
+                                          const AigerOptions& options, std::size_t& gates) {
+  const McSpec& spec = model.spec();
+  symbolic::TickEncoder encoder(ctx, *spec.tree, static_cast<int>(spec.policies->atoms.size()),
+                                static_cast<int>(spec.policies->actions.size()));
+  if (const std::string why = symbolic::refusal(model, encoder); !why.empty()) return failure(why);
+  symbolic::TransitionRelation r = symbolic::encode_relation(ctx, model, encoder);
+  symbolic::BitRelation b = symbolic::bit_blast(ctx, r);
+  Aig aig = build(model, b, options);
+  gates = aig.ands.size();
+  logic::Result<std::string> out;
+  out.value = write(aig, options.binary);
+  return out;
+}
+
 }  // namespace
 
 logic::Result<std::string> to_aiger(const McModel& model, const AigerOptions& options) {
+  auto ctx = std::make_unique<z3::context>();
+  std::size_t gates = 0;
   try {
-    z3::context ctx;
-    const McSpec& spec = model.spec();
-    symbolic::TickEncoder encoder(ctx, *spec.tree, static_cast<int>(spec.policies->atoms.size()),
-                                  static_cast<int>(spec.policies->actions.size()));
-    if (const std::string why = symbolic::refusal(model, encoder); !why.empty())
-      return failure(why);
-    symbolic::TransitionRelation r = symbolic::encode_relation(ctx, model, encoder);
-    symbolic::BitRelation b = symbolic::bit_blast(ctx, r);
-    logic::Result<std::string> out;
-    out.value = write(build(model, b, options), options.binary);
+    logic::Result<std::string> out = export_circuit(*ctx, model, options, gates);
+    if (gates > kKeptContextGates) keep_until_exit(std::move(ctx));
     return out;
   } catch (const z3::exception& e) {
     return failure(std::string("Z3 error: ") + e.msg());

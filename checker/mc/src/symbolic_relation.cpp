@@ -97,8 +97,11 @@ BitRelation bit_blast(z3::context& ctx, const TransitionRelation& r) {
     for (unsigned i = 0; i < v.get_sort().bv_size(); ++i) word.push_back((value >> i) & 1);
     b.initial.push_back(word);
   }
-  b.tick = blast(ctx, tick);
-  b.continues = blast(ctx, continues);
+  // One goal for both, or the successor's words, which both mention, are blasted twice without
+  // sharing (1.8M gates instead of 0.6M for a 45-node Nav2 tree): `continues` becomes a fresh
+  // Boolean that the tick defines.
+  b.continues = ctx.bool_const("continues");
+  b.tick = blast(ctx, tick && b.continues == continues);
   b.hit = r.hit;
   return b;
 }

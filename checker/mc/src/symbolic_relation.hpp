@@ -35,7 +35,7 @@ struct BitRelation {
   std::vector<std::vector<Expr>> current, next;  // per word, bit 0 first
   std::vector<std::vector<bool>> initial;        // per word, bit 0 first
   Expr tick;
-  Expr continues;
+  Expr continues;         // a Boolean constant defined by `tick`
   std::vector<Expr> hit;  // Boolean constants defined by `tick`
 };
 BitRelation bit_blast(z3::context& ctx, const TransitionRelation& r);
