@@ -1,8 +1,10 @@
 // BMC and k-induction over the unrolled transition system (symbolic.hpp).
+#include <algorithm>
 #include <chrono>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <vector>
 
 #include "pdbt/mc/symbolic.hpp"
@@ -39,11 +41,11 @@ class Engine {
   Engine(const McModel& model, const SymbolicOptions& options)
       : model_(model),
         options_(options),
+        start_(Clock::now()),
         encoder_(ctx_, *model.spec().tree, static_cast<int>(model.spec().policies->atoms.size()),
                  static_cast<int>(model.spec().policies->actions.size())),
         base_solver_(ctx_),
-        step_solver_(ctx_),
-        start_(Clock::now()) {
+        step_solver_(induction_solver()) {
     const auto& props = model.spec().properties->properties;
     result_.properties.resize(props.size());
     for (std::size_t i = 0; i < props.size(); ++i) result_.properties[i].name = props[i].name;
@@ -54,7 +56,7 @@ class Engine {
 
   McResult run();
   /// A query was stopped by the time budget or an interrupt.
-  bool stopped_early() const { return timed_out_; }
+  bool stopped_early() const { return timed_out_ || query_stopped_; }
 
  private:
   /// The deadline and the budget of timeout_ms from the start, whichever comes first.
@@ -68,6 +70,16 @@ class Engine {
   /// Calls options_.progress with `depth` when a second has passed since the last call.
   void report_progress(int depth);
   std::vector<int> houdini();
+  /// The solver of the inductive queries (the step, Houdini). Z3's QF_BV solver bit-blasts to
+  /// SAT: it proves a wide Nav2 tree's tick-terminates at 0 where the SMT core does not finish
+  /// (a 24-node tree: 3 built-ins in 6 s of CPU, none in 60 s). It cannot be stopped while it
+  /// bit-blasts (a 60-child tree: 3 s past a 200 ms budget), so the SMT core, which can, takes
+  /// the queries of a budget under kBitBlastMinMs.
+  z3::solver induction_solver();
+  static constexpr std::int64_t kBitBlastMinMs = 2000;
+  /// Houdini within half the time left (all of it without a limit): past that, k-induction
+  /// goes on without invariants instead of spending the budget on them.
+  std::vector<int> houdini_within_share();
   void finish(int depth, bool complete);
   bool all_decided() const {
     for (bool d : decided_) {
@@ -86,14 +98,18 @@ class Engine {
 
   const McModel& model_;
   SymbolicOptions options_;
+  Clock::time_point start_;
   z3::context ctx_;
   symbolic::TickEncoder encoder_;
   z3::solver base_solver_;
   z3::solver step_solver_;
-  Clock::time_point start_;
   McResult result_;
   std::vector<bool> decided_;
   bool timed_out_ = false;
+  bool query_stopped_ = false;
+  int step_checks_ = 0;  // step_check() calls: the step at 0 runs twice, its literals must differ
+                         // // by cap_, which does not end the run
+  std::optional<Clock::time_point> cap_;  // queries also stop by then
   /// The deadline passed (between depths: a query may not have noticed).
   bool out_of_time() {
     if (options_.deadline.passed()) timed_out_ = true;
@@ -112,8 +128,18 @@ Deadline Engine::time_limit() const {
   return limit;
 }
 
+z3::solver Engine::induction_solver() {
+  const std::int64_t left = time_limit().remaining_ms();
+  if (left >= 0 && left < kBitBlastMinMs) return z3::solver(ctx_);
+  return z3::solver(ctx_, "QF_BV");
+}
+
 z3::check_result Engine::check(z3::solver& s, const std::vector<Expr>& assumptions) {
   std::int64_t left = time_limit().remaining_ms();
+  if (cap_) {
+    auto to_cap = std::chrono::duration_cast<std::chrono::milliseconds>(*cap_ - Clock::now());
+    left = std::max<std::int64_t>(0, left < 0 ? to_cap.count() : std::min(left, to_cap.count()));
+  }
   if (left >= 0) {
     if (left <= 0) {
       timed_out_ = true;
@@ -180,6 +206,7 @@ bool Engine::base_tick(symbolic::Unrolling& base, int tick) {
 // simple path with k good ticks and a bad one". Each model removes the properties it
 // refutes at this k; when the query is unsat, every property left is proved.
 void Engine::step_check(symbolic::Unrolling& step, int k) {
+  const int call = step_checks_++;
   const auto& props = model_.spec().properties->properties;
   std::vector<std::size_t> open;
   std::vector<Expr> refuted;  // per open property: its step counterexample at k
@@ -187,7 +214,8 @@ void Engine::step_check(symbolic::Unrolling& step, int k) {
     if (decided_[p]) continue;
     Expr path = step.tick(k).hit[p];
     for (int i = 0; i < k; ++i) path = path && !step.tick(i).hit[p];
-    Expr literal = ctx_.bool_const(("c_" + std::to_string(k) + "_" + std::to_string(p)).c_str());
+    Expr literal = ctx_.bool_const(
+        ("c_" + std::to_string(k) + "_" + std::to_string(p) + "_" + std::to_string(call)).c_str());
     step_solver_.add(z3::implies(literal, path));
     open.push_back(p);
     refuted.push_back(literal);
@@ -195,7 +223,9 @@ void Engine::step_check(symbolic::Unrolling& step, int k) {
   for (int round = 0; !open.empty(); ++round) {
     Expr any = ctx_.bool_val(false);
     for (const Expr& c : refuted) any = any || c;
-    Expr query = ctx_.bool_const(("sq_" + std::to_string(k) + "_" + std::to_string(round)).c_str());
+    Expr query = ctx_.bool_const(
+        ("sq_" + std::to_string(k) + "_" + std::to_string(round) + "_" + std::to_string(call))
+            .c_str());
     step_solver_.add(z3::implies(query, any));
     z3::check_result r = check(step_solver_, {query});
     if (r == z3::unknown) return;
@@ -224,7 +254,7 @@ void Engine::step_check(symbolic::Unrolling& step, int k) {
 // The largest inductive subset of the candidate invariants (Houdini): initially true, and
 // preserved by every continuing tick from any state satisfying them.
 std::vector<int> Engine::houdini() {
-  z3::solver s(ctx_);
+  z3::solver s = induction_solver();
   symbolic::Unrolling u(ctx_, s, model_, encoder_, false, "inv_");
   u.extend();
   u.commit(false);
@@ -233,7 +263,7 @@ std::vector<int> Engine::houdini() {
   auto init = model_.initial_state();
   std::vector<int> kept;
   {
-    z3::solver init_check(ctx_);
+    z3::solver init_check = induction_solver();
     for (std::size_t i = 0; i < init.size(); ++i)
       init_check.add(u.state(0)[i] == u.terms().bv(init[i], u.widths()[i]));
     for (std::size_t c = 0; c < before.size(); ++c) {
@@ -268,6 +298,20 @@ std::vector<int> Engine::houdini() {
     }
     if (still.size() == kept.size()) return {};  // no progress: be safe
     kept = still;
+  }
+  return kept;
+}
+
+std::vector<int> Engine::houdini_within_share() {
+  const std::int64_t left = time_limit().remaining_ms();
+  if (left < 0) return houdini();
+  cap_ = Clock::now() + std::chrono::milliseconds(left / 2);
+  std::vector<int> kept = houdini();
+  cap_.reset();
+  if (timed_out_ && !out_of_time()) {
+    timed_out_ = false;  // only the share ran out: no invariants, and the run goes on
+    query_stopped_ = true;
+    return {};
   }
   return kept;
 }
@@ -339,11 +383,15 @@ void Engine::run_to_depth(int& depth, bool& complete) {
   const bool kind = options_.engine == SymbolicEngine::Kind;
   std::unique_ptr<symbolic::Unrolling> step;
   if (kind) {
-    std::vector<int> invariants = houdini();
+    // The inductive step at 0 without invariants first: a property that no tick from any
+    // state hits is proved at once, even when Houdini's query is slow (wide trees).
     step = std::make_unique<symbolic::Unrolling>(ctx_, step_solver_, model_, encoder_, false, "k_");
-    step->assume_invariants(invariants);
     step->extend();
     step_check(*step, 0);
+    if (!all_decided() && !timed_out_) {
+      step->assume_invariants(houdini_within_share());
+      step_check(*step, 0);
+    }
   }
   while (!all_decided() && depth < options_.depth && !out_of_time()) {
     if (!base_tick(base, depth + 1)) break;
