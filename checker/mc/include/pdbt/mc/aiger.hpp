@@ -5,8 +5,9 @@
 // by Z3), as a circuit:
 //  * one latch per state bit (tree words, persistent atoms, monitor counters, the tick word),
 //    stored XOR its initial value so that every latch starts at 0 as AIGER 1.0 readers assume;
-//  * inputs: the tick's facts, the oracle's answers, and the successor's bits (the relation is
-//    encoded with the next state as inputs that the tick's constraint ties to the current one);
+//  * inputs: the tick's facts, the oracle's answers, the successor's bits (the relation is
+//    encoded with the next state as inputs that the tick's constraint ties to the current one)
+//    and `continues`, which the tick's constraint ties to the continuation;
 //  * a last latch `valid` (starts at 1): the run so far satisfied every constraint (dynamics,
 //    ontology, oracle domains, the tick's result) and has not ended. Folding the constraints into
 //    it means a checker that ignores AIGER invariant constraints still answers right;
