@@ -6,6 +6,7 @@
 #include <unordered_set>
 
 #include "aig_builder.hpp"
+#include "held_numbers.hpp"
 #include "pdbt/mc/diagnostic_codes.hpp"
 #include "symbolic_relation.hpp"
 
@@ -22,13 +23,20 @@ logic::Result<std::string> failure(const std::string& message) {
 }
 
 // The symbol of a tick input: `fact ATOM` for the environment's choice (the unrolling names it
-// r_t0_fA), the Z3 name otherwise (oracle answers, the hit literals).
+// r_t0_fA), `number NAME[B]` for bit B of a held number's value less its range's lower end
+// (r_t0_numK@B, K-th held number), the Z3 name otherwise (oracle answers, the hit literals).
 std::string input_name(const Expr& c, const McModel& model) {
   std::string name = c.decl().name().str();
-  const std::string fact = "r_t0_f";
-  if (name.rfind(fact, 0) == 0 && name.find('@') == std::string::npos) {
+  const std::string fact = "r_t0_f", number = "r_t0_num";
+  const auto at = name.find('@');
+  if (name.rfind(fact, 0) == 0 && at == std::string::npos) {
     auto atom = std::stoul(name.substr(fact.size()));
     return "fact " + model.spec().policies->atoms[atom].name;
+  }
+  if (name.rfind(number, 0) == 0 && at != std::string::npos) {
+    auto held = std::stoul(name.substr(number.size(), at - number.size()));
+    auto n = static_cast<std::size_t>(model.held_numbers().numbers()[held]);
+    return "number " + model.spec().policies->numbers[n].name + "[" + name.substr(at + 1) + "]";
   }
   return name;
 }

@@ -82,6 +82,11 @@ struct TickOutputs {
   Expr error;                    // BT.CPP would throw (TickResult::error non-empty)
   std::vector<Expr> domain;      // constraints on the oracle variables (allowed outcomes)
   std::vector<OracleVar> oracle;
+  /// Per policy number some leaf `sets` (shorter when the last ones are set by none): a node's
+  /// SUCCESS this tick set it (Bool), and the value the last such SUCCESS gave (32-bit), as
+  /// detail::HeldNumbers::sets_of reads the tick's events.
+  std::vector<Expr> number_set;
+  std::vector<Expr> number_value;
 };
 
 /// Thrown by the encoding (TickEncoder, Unrolling) when its deadline passes while a tick is
@@ -141,6 +146,8 @@ class TickEncoder {
   Expr gate_open(int n, const Expr& g);
   Expr question(OracleVar v, const Expr& g);  // records v, returns the answer by ask count
   Expr leaf_outcome(int n, std::uint8_t allowed, const Expr& g);
+  /// Node n returned `s` under g: its `sets` take effect when s is SUCCESS.
+  void record_sets(int n, const Expr& s, const Expr& g);
   void fail(const Expr& g) { error_ = t_.disj(error_, g); }
 
   // tickOnce's wake-up loop (symbolic_wake_up.cpp).
@@ -259,6 +266,7 @@ class TickEncoder {
   std::vector<int> instances_;  // per node: oracle variables created so far
   bool reticking_ = false;      // an inner executeTick of tickOnce: timers do not advance
   std::vector<Wake> wakes_;     // the wake-up signals emitted, under their guards
+  std::vector<Expr> number_set_, number_value_;  // TickOutputs::number_set / number_value
 };
 
 /// pdbt::logic's semantics (logic/src/evaluator.cpp) over symbolic facts: which policies fire,
@@ -279,7 +287,7 @@ Expr encode_formula(const Terms& t, const logic::Expr& formula, const std::vecto
 Expr situation(const Terms& t, const logic::PolicySet& set, const std::vector<Expr>& facts);
 
 /// Why the symbolic engines cannot check `model`, or "": the encoder's refusal, else a held
-/// number's (the Z3 encoding keeps no number values yet; the explicit engine does).
+/// number's whose values do not fit 32 bits (symbolic_numbers.hpp).
 std::string refusal(const McModel& model, const TickEncoder& encoder);
 
 }  // namespace pdbt::mc::symbolic

@@ -2,6 +2,7 @@
 #include "symbolic_probe.hpp"
 
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "pdbt/logic/evaluator.hpp"
@@ -104,6 +105,20 @@ std::string SymbolicTickProbe::Impl::compare(const bt::TreeState& state,
     expect(out.next_facts[a], result.next_facts[a] ? 1 : 0, "next fact " + policies.atoms[a].name);
   expect(out.error, result.ok() ? 0 : 1, "error flag");
   expect(out.root, static_cast<std::uint64_t>(result.root), "root return");
+  // The numbers leaves set, as detail::HeldNumbers::sets_of reads the tick's events.
+  std::vector<std::optional<std::int64_t>> sets(out.number_set.size());
+  for (const bt::TickEvent& e : result.events) {
+    if (e.status != bt::Status::Success) continue;
+    for (const bt::NumberSet& s : tree.nodes[static_cast<std::size_t>(e.node)].leaf.sets)
+      sets[static_cast<std::size_t>(s.number)] = s.value.floor();
+  }
+  for (std::size_t n = 0; n < sets.size(); ++n) {
+    const std::string number = policies.numbers[n].name;
+    expect(out.number_set[n], sets[n] ? 1 : 0, "a leaf sets " + number);
+    if (sets[n])
+      expect(out.number_value[n], static_cast<std::uint32_t>(*sets[n]),
+             "the value set to " + number);
+  }
   logic::Evaluation eval = logic::Evaluator(policies).evaluate(values);
   for (std::size_t x = 0; x < policy.status.size(); ++x)
     expect(policy.status[x], static_cast<std::uint64_t>(eval.status[x]),

@@ -5,8 +5,9 @@
 // A probe encodes one tick of `tree` once, over free state words, facts and oracle variables.
 // compare() fixes the state, the facts and the oracle's answers (in the order the executor
 // asked them, as bt::for_each_successor reports them), and checks in Z3 that the symbolic
-// successor, every node's return, executing(x), the next facts, the error flag and every
-// action's effective status equal what the executor and logic::Evaluator computed, and that no
+// successor, every node's return, executing(x), the next facts, the error flag, the numbers
+// leaves set (and to which value) and every action's effective status equal what the executor
+// and logic::Evaluator computed, and that no
 // other value is possible (the encoding is a function of its inputs).
 #include <memory>
 #include <string>
@@ -31,7 +32,8 @@ class SymbolicTickProbe {
   int inner_ticks() const;
 
   /// Empty when the symbolic tick from `state` with `facts` and the oracle answers `choices`
-  /// yields exactly `next`, `result` (returned, executing, next_facts, ok(), root) and the
+  /// yields exactly `next`, `result` (returned, executing, next_facts, ok(), root, the `sets` of
+  /// its SUCCESS events) and the
   /// evaluator's statuses; otherwise a description of the first difference.
   std::string compare(const bt::TreeState& state, const logic::Valuation& facts,
                       const std::vector<bt::OracleChoice>& choices, const bt::TreeState& next,

@@ -140,6 +140,8 @@ std::vector<std::string> word_names(const McModel& model) {
   for (std::size_t a = 0; a < l.persistent_atoms.size(); ++a)
     names[static_cast<std::size_t>(l.persistent_begin) + a] =
         model.spec().policies->atoms[static_cast<std::size_t>(l.persistent_atoms[a])].name;
+  auto numbers = NumberTerms(model).names();
+  std::copy(numbers.begin(), numbers.end(), names.begin() + l.number_begin);
   for (const bt::Property& p : model.spec().properties->properties) {
     if (p.counter >= 0)
       names[static_cast<std::size_t>(l.counter_begin + p.counter)] = "pending(" + p.name + ")";

@@ -44,7 +44,9 @@ BitRelation bit_blast(z3::context& ctx, const TransitionRelation& r);
 std::vector<Expr> free_constants(const Expr& e);
 
 /// A name per state word, over the mission's names: `status(PATH)`, `PATH.memory[J]`, the
-/// blackboard key, `type[K]`, `sequence[K]`, `wake-up`, the persistent atom's name,
+/// blackboard key, `type[K]`, `sequence[K]`, `wake-up`, the persistent atom's name, a held
+/// number's `NAME` (`NAME - LOW`: the word holds the value less its range's lower end) and
+/// `set(NAME)`,
 /// `pending(PROPERTY)` for a respond property's counter, `ticks`.
 std::vector<std::string> word_names(const McModel& model);
 

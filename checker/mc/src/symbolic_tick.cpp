@@ -337,6 +337,17 @@ void TickEncoder::begin(const TickInputs& in, const std::string& prefix) {
   instances_.assign(nodes, 0);
   reticking_ = false;
   wakes_.clear();
+  number_set_.clear();
+  number_value_.clear();
+  for (const bt::Node& n : tree_.nodes) {
+    for (const bt::NumberSet& s : n.leaf.sets) {
+      const auto number = static_cast<std::size_t>(s.number);
+      if (number >= number_set_.size()) {
+        number_set_.resize(number + 1, t_.truth(false));
+        number_value_.resize(number + 1, i32(0));
+      }
+    }
+  }
 }
 
 TickOutputs TickEncoder::encode(const TickInputs& in, const std::string& prefix) {
@@ -352,6 +363,8 @@ TickOutputs TickEncoder::encode(const TickInputs& in, const std::string& prefix)
   out.error = error_;
   out.domain = domain_;
   out.oracle = oracle_;
+  out.number_set = number_set_;
+  out.number_value = number_value_;
   in_ = nullptr;
   return out;
 }
@@ -381,7 +394,19 @@ Expr TickEncoder::execute(int n, const Expr& g) {
   }
   auto i = static_cast<std::size_t>(n);
   returned_[i] = t_.ite(g, s, returned_[i]);
+  record_sets(n, s, g);
   return s;
+}
+
+void TickEncoder::record_sets(int n, const Expr& s, const Expr& g) {
+  const auto& sets = node(n).leaf.sets;
+  if (sets.empty()) return;
+  const Expr success = t_.conj(g, is(s, Status::Success));
+  for (const bt::NumberSet& set : sets) {  // in tick order: the last SUCCESS's value stays
+    const auto number = static_cast<std::size_t>(set.number);
+    number_set_[number] = t_.disj(number_set_[number], success);
+    number_value_[number] = t_.ite(success, i32(set.value.floor()), number_value_[number]);
+  }
 }
 
 Expr TickEncoder::check_pre(int n, const Expr& prev, const Expr& g, Expr& decided) {

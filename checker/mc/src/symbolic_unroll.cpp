@@ -95,10 +95,18 @@ Expr formula(const Terms& t, const bt::Formula& f, const View& v) {
 
 Unrolling::Unrolling(z3::context& ctx, z3::solver& solver, const McModel& model,
                      TickEncoder& encoder, bool from_initial, const char* name)
-    : ctx_(ctx), solver_(solver), model_(model), encoder_(encoder), t_(ctx), name_(name) {
+    : ctx_(ctx),
+      solver_(solver),
+      model_(model),
+      encoder_(encoder),
+      t_(ctx),
+      name_(name),
+      numbers_(model) {
   const McLayout& l = model.layout();
   widths_ = encoder.widths();
   widths_.resize(static_cast<std::size_t>(l.words), 1);
+  auto number_widths = numbers_.widths();
+  std::copy(number_widths.begin(), number_widths.end(), widths_.begin() + l.number_begin);
   for (int c = 0; c < l.counter_count; ++c)
     widths_[static_cast<std::size_t>(l.counter_begin + c)] = kCounterBits;
   widths_[static_cast<std::size_t>(l.tick_word)] = bits_for(l.tick_cap);
@@ -158,6 +166,9 @@ void Unrolling::extend() {
         break;
     }
   }
+  std::vector<Expr> chosen;
+  std::vector<Expr> numbers = numbers_.choose(t_, s, first, prefix, facts, chosen);
+  for (const Expr& c : chosen) solver_.add(c);
   solver_.add(situation(t_, *spec.policies, facts));
   // (2) the policies, (3) the tree.
   PolicyTerms policy = encode_policies(t_, *spec.policies, facts);
@@ -204,6 +215,7 @@ void Unrolling::extend() {
   for (int atom : l.persistent_atoms)
     tick.next.push_back(
         t_.ite(out.next_facts[static_cast<std::size_t>(atom)], t_.bv(1, 1), t_.bv(0, 1)));
+  numbers_.next(t_, numbers, out, tick.next);
   for (const Expr& c : counters) tick.next.push_back(c);
   tick.next.push_back(t_.narrow(view.tick, widths_[static_cast<std::size_t>(l.tick_word)]));
   ticks_.push_back(tick);
@@ -244,6 +256,7 @@ std::vector<Expr> Unrolling::candidates(const std::vector<Expr>& s) const {
                           t_.bv(limits[static_cast<std::size_t>(c)], kCounterBits)));
   out.push_back(z3::ule(s[static_cast<std::size_t>(l.tick_word)],
                         t_.bv(l.tick_cap, widths_[static_cast<std::size_t>(l.tick_word)])));
+  numbers_.candidates(t_, s, out);
   return out;
 }
 
@@ -256,6 +269,7 @@ void Unrolling::assume_invariants(const std::vector<int>& kept) {
 }
 
 std::vector<std::vector<std::int32_t>> Unrolling::path(const z3::model& m) const {
+  const McLayout& l = model_.layout();
   std::vector<std::vector<std::int32_t>> out;
   for (const auto& s : states_) {
     std::vector<std::int32_t> words;
@@ -263,6 +277,11 @@ std::vector<std::vector<std::int32_t>> Unrolling::path(const z3::model& m) const
       std::uint64_t v = 0;
       m.eval(w, true).is_numeral_u64(v);
       words.push_back(static_cast<std::int32_t>(static_cast<std::uint32_t>(v)));
+    }
+    const bool first = words[static_cast<std::size_t>(l.tick_word)] == 0;
+    for (int i = l.number_begin; i < l.number_begin + l.number_words; ++i) {
+      auto& word = words[static_cast<std::size_t>(i)];
+      word = numbers_.decode(i, static_cast<std::uint32_t>(word), first);
     }
     out.push_back(std::move(words));
   }

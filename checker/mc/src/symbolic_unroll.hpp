@@ -1,14 +1,15 @@
 #pragma once
 // Private to the symbolic engines: McModel's transition system unrolled tick by tick into one
-// Z3 solver. States are McLayout word vectors (tree words, persistent atoms, monitor counters,
-// the tick word) as bit-vectors; each tick chooses fresh facts within their dynamics and the
-// ontology, evaluates the policies, ticks the tree (TickEncoder) and advances the monitor
-// exactly as McModel::for_each_transition does.
+// Z3 solver. States are McLayout word vectors (tree words, persistent atoms, held numbers,
+// monitor counters, the tick word) as bit-vectors; each tick chooses the held numbers' values
+// and fresh facts within their dynamics and the ontology, evaluates the policies, ticks the tree
+// (TickEncoder) and advances the monitor exactly as McModel::for_each_transition does.
 #include <cstdint>
 #include <vector>
 
 #include "pdbt/mc/model.hpp"
 #include "symbolic_encoder.hpp"
+#include "symbolic_numbers.hpp"
 
 namespace pdbt::mc::symbolic {
 
@@ -47,7 +48,8 @@ class Unrolling {
   const McModel& model() const { return model_; }
   Terms& terms() { return t_; }
 
-  /// The state words of s_0 .. s_{states()-1} in a model of the solver.
+  /// The state words of s_0 .. s_{states()-1} in a model of the solver, as McModel's states
+  /// hold them (the held numbers' values decoded).
   std::vector<std::vector<std::int32_t>> path(const z3::model& m) const;
 
  private:
@@ -64,6 +66,7 @@ class Unrolling {
   std::vector<std::vector<Expr>> states_;
   std::vector<EncodedTick> ticks_;
   std::vector<int> kept_;  // invariant candidates asserted on every state
+  NumberTerms numbers_;
 };
 
 }  // namespace pdbt::mc::symbolic

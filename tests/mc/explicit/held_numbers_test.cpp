@@ -1,5 +1,6 @@
-// Held numbers in the explicit engine: a decreasing int's value is kept in the state, a leaf's
-// "sets" gives the next tick's value, and the engines that keep no values refuse at the entry.
+// Held numbers: a decreasing int's value is kept in the state, a leaf's "sets" gives the next
+// tick's value; the explicit engine's verdicts, and BMC's, k-induction's and PDR's with the same
+// trace lengths; the engines that keep no values refuse at the entry.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -59,16 +60,26 @@ struct BatteryMission {
     std::ofstream(dir / name) << text;
   }
   McSpec spec() const { return properties ? spec_of(*loaded, *properties) : McSpec{}; }
-  // The verdict of "moves" and the length of its counterexample (0 when it holds).
+  // The explicit engine's verdict of "moves" and the length of its counterexample (0 when it
+  // holds); BMC, k-induction and PDR must give the same.
   std::pair<Verdict, std::size_t> moves() const {
     if (!properties) return {Verdict::Unknown, 0};
     auto model = McModel::create(spec());
     EXPECT_TRUE(model.ok());
     if (!model.ok()) return {Verdict::Unknown, 0};
-    McResult r = check_explicit(**model.value);
+    const auto explicit_moves = of_moves(check_explicit(**model.value));
+    for (SymbolicEngine engine : {SymbolicEngine::Bmc, SymbolicEngine::Kind, SymbolicEngine::Pdr}) {
+      SymbolicOptions options;
+      options.engine = engine;
+      options.depth = 12;
+      EXPECT_EQ(of_moves(verify_symbolic(**model.value, options)), explicit_moves)
+          << "engine " << static_cast<int>(engine);
+    }
+    return explicit_moves;
+  }
+  static std::pair<Verdict, std::size_t> of_moves(const McResult& r) {
     for (const auto& p : r.properties) {
-      if (p.name != "moves") continue;
-      return {p.verdict, p.trace ? p.trace->steps.size() : 0};
+      if (p.name == "moves") return {p.verdict, p.trace ? p.trace->steps.size() : 0};
     }
     return {Verdict::Unknown, 0};
   }
@@ -134,20 +145,8 @@ TEST(HeldNumbers, AHeldRealIsRefusedAtItsEntry) {
   EXPECT_NE(model.diagnostics.front().message.find("'level' is a real"), std::string::npos);
 }
 
-TEST(HeldNumbers, TheSymbolicEnginesAndThePromelaExportRefuseAHeldNumber) {
+TEST(HeldNumbers, ThePromelaExportRefusesAHeldNumber) {
   BatteryMission m(R"({ "battery": { "decreasing": [1, 1], "initial": [5, 5] } })");
-  auto model = McModel::create(m.spec());
-  ASSERT_TRUE(model.ok());
-  for (SymbolicEngine engine : {SymbolicEngine::Bmc, SymbolicEngine::Kind, SymbolicEngine::Pdr}) {
-    SymbolicOptions options;
-    options.engine = engine;
-    McResult r = verify_symbolic(**model.value, options);
-    for (const auto& p : r.properties) {
-      EXPECT_EQ(p.verdict, Verdict::Unknown);
-      EXPECT_NE(p.message.find("m.json:4:"), std::string::npos) << p.message;
-      EXPECT_NE(p.message.find("the symbolic engines"), std::string::npos) << p.message;
-    }
-  }
   auto promela = to_promela(m.spec(), "held");
   ASSERT_FALSE(promela.ok());
   EXPECT_NE(promela.diagnostics.front().message.find("the Promela export"), std::string::npos);

@@ -15,9 +15,11 @@
 
 #include <unistd.h>
 
+#include "pdbt/bt/number_dynamics.hpp"
 #include "pdbt/bt/property.hpp"
 #include "pdbt/mc/aiger.hpp"
 #include "pdbt/mc/explicit.hpp"
+#include "pdbt/mc/number_regions.hpp"
 #include "random_models.hpp"
 
 namespace pdbt::mc::test {
@@ -30,13 +32,35 @@ struct Generated {
   std::shared_ptr<McModel> mc;
 };
 
+// Holds n0 (int [0, 6]): a drop in [0, 2], an initial interval, leaves that set it; its
+// comparisons are free atoms read through the regions, as spec_of makes them.
+void hold_n0(std::mt19937& rng, Generated& g) {
+  bt::NumberDynamics held;
+  held.free = false;
+  held.drop_min = static_cast<std::int64_t>(rng() % 2);
+  held.drop_max = held.drop_min + logic::Rational(static_cast<std::int64_t>(rng() % 2));
+  held.initial_min = static_cast<std::int64_t>(rng() % 5);
+  held.initial_max = held.initial_min + logic::Rational(static_cast<std::int64_t>(rng() % 3));
+  g.spec.numbers.assign(g.model.policies->numbers.size(), bt::NumberDynamics{});
+  g.spec.numbers[0] = held;
+  for (bt::Node& n : g.model.tree.nodes) {
+    if (n.kind == bt::NodeKind::Action && rng() % 2 == 0)
+      n.leaf.sets.push_back({0, logic::Rational(static_cast<std::int64_t>(rng() % 7))});
+  }
+  for (const auto& c : g.model.policies->comparisons)
+    g.spec.dynamics[static_cast<std::size_t>(c.atom)] = Dynamics::Free;
+  add_number_regions(g.spec);
+}
+
 // A generated mission (symbolic_test's models) with an always, a reachable and a respond
-// property; false when it does not build or the symbolic encoding refuses its tree.
-bool generate(std::mt19937& rng, Generated& g) {
+// property, and with `held` a held number n0 (hold_n0); false when it does not build or the
+// symbolic encoding refuses its tree.
+bool generate(std::mt19937& rng, Generated& g, bool held = false) {
   symbolic_test::ModelShape shape;
   shape.max_depth = 2;
   shape.scripts = false;
   shape.bounded = true;
+  shape.numbers = held ? 2 : 0;
   std::string why;
   if (!symbolic_test::random_model(rng, shape, g.model, why)) return false;
   bt::PropertyScope scope;
@@ -62,6 +86,7 @@ bool generate(std::mt19937& rng, Generated& g) {
   for (std::size_t a = 0; a < g.model.policies->atoms.size(); ++a)
     g.spec.dynamics.push_back(static_cast<Dynamics>(rng() % 5));
   g.spec.repeat = rng() % 2 == 0;
+  if (held) hold_n0(rng, g);
   auto created = McModel::create(g.spec);
   if (!created.ok()) return false;
   g.mc = *created.value;
@@ -145,13 +170,15 @@ TEST(Aiger, ReadsBackWhatItWroteInTextAndBinary) {
 }
 
 // 1,000 random ticks over generated missions: each one, from its state with its facts, its
-// successor and its property outcomes, satisfies the circuit read back from the file.
-TEST(Aiger, EveryExecutorTickIsAStepOfTheCircuitReadBack) {
-  std::mt19937 rng(7);
+// successor and its property outcomes, satisfies the circuit read back from the file. With
+// `held`, the state's words of n0 are its value and "set" bit: the circuit's latches hold
+// value - 0 (the range's lower end) and the bit.
+void walk_circuits(unsigned seed, bool held) {
+  std::mt19937 rng(seed);
   int steps = 0;
-  while (steps < 1000) {
+  while (steps < 1000 && !::testing::Test::HasFailure()) {
     Generated g;
-    if (!generate(rng, g)) continue;
+    if (!generate(rng, g, held)) continue;
     auto parsed = parse_aiger(*to_aiger(*g.mc).value, "m.aag");
     ASSERT_TRUE(parsed.ok());
     const Aig& aig = *parsed.value;
@@ -201,6 +228,14 @@ TEST(Aiger, EveryExecutorTickIsAStepOfTheCircuitReadBack) {
   }
 }
 
+TEST(Aiger, EveryExecutorTickIsAStepOfTheCircuitReadBack) {
+  walk_circuits(7, false);
+}
+
+TEST(Aiger, EveryExecutorTickOfAMissionWithAHeldNumberIsAStepOfTheCircuit) {
+  walk_circuits(8, true);
+}
+
 // ABC's verdict on the circuit of one property: "proved" (the output never rises) or "hit".
 std::string abc_pdr(const std::string& file) {
   std::string command = "berkeley-abc -c \"read_aiger " + file + "; pdr\" 2>&1";
@@ -213,20 +248,24 @@ std::string abc_pdr(const std::string& file) {
   return "unknown: " + out;
 }
 
-TEST(Aiger, AbcPdrGivesTheExplicitEnginesVerdictOnGeneratedMissions) {
-  if (std::system("berkeley-abc -h >/dev/null 2>&1 < /dev/null") != 0 &&
-      std::system("command -v berkeley-abc >/dev/null 2>&1") != 0)
-    GTEST_SKIP() << "berkeley-abc is not installed (scripts/setup.sh --tests installs it)";
+bool abc_installed() {
+  return std::system("berkeley-abc -h >/dev/null 2>&1 < /dev/null") == 0 ||
+         std::system("command -v berkeley-abc >/dev/null 2>&1") == 0;
+}
+
+// ABC's pdr on the circuit of each property of `count` generated missions gives the explicit
+// engine's verdict. Returns the number of properties checked.
+int abc_agrees(unsigned seed, int count, bool held) {
   // A folder of this process's own: runs of the suite from several build trees at once would
   // otherwise write and read each other's files.
   auto dir = std::filesystem::temp_directory_path() /
              ("pdbt-aiger-test-" + std::to_string(static_cast<long>(getpid())));
   std::filesystem::create_directories(dir);
-  std::mt19937 rng(11);
+  std::mt19937 rng(seed);
   int checked = 0;
-  for (int missions = 0; missions < 12;) {
+  for (int missions = 0; missions < count;) {
     Generated g;
-    if (!generate(rng, g)) continue;
+    if (!generate(rng, g, held)) continue;
     ++missions;
     McResult reference = check_explicit(*g.mc);
     for (std::size_t p = 0; p < g.properties.properties.size(); ++p) {
@@ -246,7 +285,20 @@ TEST(Aiger, AbcPdrGivesTheExplicitEnginesVerdictOnGeneratedMissions) {
     }
   }
   std::filesystem::remove_all(dir);
-  EXPECT_GE(checked, 12 * 6);  // three properties and at least three built-in ones each
+  return checked;
+}
+
+TEST(Aiger, AbcPdrGivesTheExplicitEnginesVerdictOnGeneratedMissions) {
+  if (!abc_installed())
+    GTEST_SKIP() << "berkeley-abc is not installed (scripts/setup.sh --tests installs it)";
+  // Three properties and at least three built-in ones each.
+  EXPECT_GE(abc_agrees(11, 12, false), 12 * 6);
+}
+
+TEST(Aiger, AbcPdrGivesTheExplicitEnginesVerdictOnMissionsWithAHeldNumber) {
+  if (!abc_installed())
+    GTEST_SKIP() << "berkeley-abc is not installed (scripts/setup.sh --tests installs it)";
+  EXPECT_GE(abc_agrees(12, 8, true), 8 * 6);
 }
 
 }  // namespace

@@ -304,14 +304,6 @@ struct Agreement {
   int proved_by_pdr = 0, pdr_properties = 0;
 };
 
-// The symbolic engines keep no number's value: with a held number they say so, located.
-void expect_refuses_held(const char* engine, const mc::McResult& result) {
-  for (const mc::PropertyResult& r : result.properties) {
-    EXPECT_EQ(r.verdict, Verdict::Unknown) << engine;
-    EXPECT_NE(r.message.find("'n0' is held"), std::string::npos) << engine << ": " << r.message;
-  }
-}
-
 Agreement agree_on_generated_missions(bt::TickMode mode, int numbers = 0, bool held = false) {
   std::mt19937 rng(5);
   Agreement a;
@@ -336,14 +328,6 @@ Agreement agree_on_generated_missions(bt::TickMode mode, int numbers = 0, bool h
     kind.engine = mc::SymbolicEngine::Kind;
     kind.depth = ref.diameter + 2;
     mc::McResult by_kind = mc::verify_symbolic(**model.value, kind);
-    a.properties += static_cast<int>(m.properties.properties.size());
-    if (held) {
-      expect_refuses_held("bmc", by_bmc);
-      expect_refuses_held("kind", by_kind);
-      ++a.refused;
-      continue;
-    }
-    a.properties -= static_cast<int>(m.properties.properties.size());
     if (refuses_wake_up(by_bmc)) {
       expect_refuses_wake_up("bmc", by_bmc);
       expect_refuses_wake_up("kind", by_kind);
@@ -353,9 +337,9 @@ Agreement agree_on_generated_missions(bt::TickMode mode, int numbers = 0, bool h
     a.with_emitter += m.model.tree.wake_words;
     expect_agrees("bmc", m, ref, by_bmc);
     expect_agrees("kind", m, ref, by_kind, &a.proved);
-    // PDR on every twentieth mission of the Boolean exactly_once run: Spacer takes about 2 s
-    // per mission here, and the suite must stay fast on 2 cores.
-    if (mode == bt::TickMode::ExactlyOnce && numbers == 0 && a.missions % 20 == 0) {
+    // PDR on every twentieth mission of the Boolean and the held exactly_once runs: Spacer
+    // takes about 2 s per mission here, and the suite must stay fast on 2 cores.
+    if (mode == bt::TickMode::ExactlyOnce && (numbers == 0 || held) && a.missions % 20 == 0) {
       mc::SymbolicOptions pdr;
       pdr.engine = mc::SymbolicEngine::Pdr;
       pdr.timeout_ms = 0;
@@ -387,12 +371,15 @@ TEST(SymbolicEngines, AgreeWithBruteForceAndExplicitOnGeneratedNumericMissions) 
 }
 
 // A held n0 that drops, is set by leaves, read by conditions and compared by properties: the
-// explicit engine agrees with the reference, which chooses n0's value every tick; BMC and
-// k-induction refuse it (unknown, naming the number).
-TEST(SymbolicEngines, ExplicitAgreesWithBruteForceOnGeneratedMissionsWithHeldNumbers) {
+// explicit engine, BMC, k-induction and PDR agree with the reference, which chooses n0's value
+// every tick, on verdicts and trace lengths.
+TEST(SymbolicEngines, AgreeWithBruteForceAndExplicitOnGeneratedMissionsWithHeldNumbers) {
   Agreement a = agree_on_generated_missions(bt::TickMode::ExactlyOnce, 3, true);
   EXPECT_EQ(a.missions, 200);
-  EXPECT_EQ(a.refused, 200);
+  EXPECT_EQ(a.refused, 0);
+  EXPECT_GT(a.proved, a.properties / 2);
+  EXPECT_GT(a.pdr_properties, 0);
+  EXPECT_EQ(a.proved_by_pdr, a.pdr_properties);
 }
 
 // The brute-force reference ticks the executor in mode once too (its successors continue into

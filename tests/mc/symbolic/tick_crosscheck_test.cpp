@@ -72,6 +72,33 @@ TEST(SymbolicTick, EqualsExecutorOnDeepTreesWithoutScripts) {
   EXPECT_GT(compared, 200);
 }
 
+// Leaves that set the number n0 on SUCCESS, to values that differ, so that the last SUCCESS of a
+// tick must win: the symbolic tick sets n0 exactly when a SUCCESS event of such a leaf does,
+// to that event's value (as the model checker reads the events).
+TEST(SymbolicTick, EqualsExecutorOnTheNumbersLeavesSet) {
+  std::mt19937 rng(20261218);
+  ModelShape shape;
+  shape.scripts = false;
+  shape.numbers = 1;
+  int compared = 0, trees_with_two = 0;
+  for (int i = 0; i < 80 && !HasFailure(); ++i) {
+    RandomModel m;
+    std::string why;
+    ASSERT_TRUE(random_model(rng, shape, m, why)) << why;
+    int setting = 0;
+    for (bt::Node& n : m.tree.nodes) {
+      const bool leaf = n.kind == bt::NodeKind::Action || n.kind == bt::NodeKind::Condition;
+      if (!leaf || rng() % 3 == 0) continue;
+      n.leaf.sets.push_back({0, logic::Rational(static_cast<std::int64_t>(rng() % 7))});
+      ++setting;
+    }
+    trees_with_two += setting >= 2;
+    compared += check_model(rng, m, 5);
+  }
+  EXPECT_GT(trees_with_two, 30);
+  EXPECT_GT(compared, 400);
+}
+
 // Tick mode once: the encoding unrolls tickOnce's inner root ticks and equals the executor on
 // every tree with an emitter whose inner ticks Z3 bounds; a tree it cannot bound is refused,
 // located at an emitter, naming the engines and the mode.

@@ -75,7 +75,8 @@ struct McSpec {
 /// number is refused (mc/inexact-numbers, at its "environment" entry).
 McSpec spec_of(const bt::LoadedMission& mission, const bt::PropertySet& properties);
 
-/// For an engine that keeps no number's value (all but the explicit one): a located error
+/// For an engine that keeps no number's value (the Promela export, the probabilistic model;
+/// the explicit and the symbolic engines keep a held int's): a located error
 /// (mc/inexact-numbers, at the "environment" entry) naming `engine` and the first held number
 /// of `spec`; nullopt when every number is free.
 std::optional<logic::Diagnostic> held_number_refusal(const McSpec& spec, const std::string& engine);
