@@ -97,6 +97,16 @@ TEST(HeldNumbers, TheShortestCounterexampleTakesTheLargestDrops) {
   EXPECT_EQ(m.moves(), std::make_pair(Verdict::Violated, std::size_t{4}));
 }
 
+TEST(HeldNumbers, ADropMayBeAnyWholeNumberOfItsInterval) {
+  // From 5 at tick 1, tick 2 may keep 5, or drop to 4 or to 3.
+  const char* drain = R"({ "battery": { "decreasing": [0, 2], "initial": [5, 5] } })";
+  for (const char* after : {"battery < 5", "battery != 4", "battery != 3"}) {
+    BatteryMission m(drain, R"("outcomes": ["SUCCESS"])",
+                     std::string(R"("always": "ticks <= 1 | )") + after + "\"");
+    EXPECT_EQ(m.moves(), std::make_pair(Verdict::Violated, std::size_t{2})) << after;
+  }
+}
+
 TEST(HeldNumbers, ANumberThatDoesNotDropKeepsItsInitialValue) {
   BatteryMission m(R"({ "battery": { "initial": [3, 10] } })");
   EXPECT_EQ(m.moves().first, Verdict::Holds);
