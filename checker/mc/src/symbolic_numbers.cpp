@@ -26,21 +26,19 @@ NumberTerms::NumberTerms(const McModel& model) {
         most = std::max(most, s.value.floor());
       }
     }
-    h.low = h.var->min ? h.var->min->ceil() : least;
-    h.high = h.var->max ? h.var->max->floor() : most;
-    if (h.low < std::numeric_limits<std::int32_t>::min() ||
-        h.high > std::numeric_limits<std::int32_t>::max()) {
-      if (refusal_.empty()) {
-        refusal_ = logic::format(logic::Diagnostic{
-            logic::Severity::Error,
-            h.dynamics.location,
-            "'" + h.var->name + "' is held with values beyond 32-bit integers; " +
-                "the model checker keeps a held int in a 32-bit word: narrow its range",
-            {},
-            codes::kModelInexactNumbers});
-      }
-      h.low = h.high = 0;
+    // Drops stop at the range's lower end (a number that drops has one); nothing else goes
+    // below the least initial or set value, or above the largest.
+    const bool drops = logic::Rational(0) < h.dynamics.drop_max;
+    h.low = drops && h.var->min ? h.var->min->ceil() : least;
+    h.high = most;
+    if (drops && !h.var->min) {  // bt::load_mission refuses it; a spec built by hand may not
+      refuse(h, "drops without a lower end to stop at");
+    } else if (h.low < std::numeric_limits<std::int32_t>::min() ||
+               h.high > std::numeric_limits<std::int32_t>::max()) {
+      refuse(h, "is held with values beyond 32-bit integers; the model checker keeps a held " +
+                    std::string("int in a 32-bit word: narrow its range"));
     }
+    if (!refusal_.empty()) h.low = h.high = 0;
     h.width = bits_for(h.high - h.low);
     for (const auto& c : spec.policies->comparisons) {
       if (c.comparison.terms.size() == 1 && c.comparison.terms.front().variable == number)
@@ -48,6 +46,15 @@ NumberTerms::NumberTerms(const McModel& model) {
     }
     held_.push_back(std::move(h));
   }
+}
+
+void NumberTerms::refuse(const Held& h, const std::string& why) {
+  if (!refusal_.empty()) return;
+  refusal_ = logic::format(logic::Diagnostic{logic::Severity::Error,
+                                             h.dynamics.location,
+                                             "'" + h.var->name + "' " + why,
+                                             {},
+                                             codes::kModelInexactNumbers});
 }
 
 std::vector<unsigned> NumberTerms::widths() const {

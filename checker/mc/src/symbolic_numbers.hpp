@@ -3,8 +3,8 @@
 // with the explicit engine's meaning rule for rule. Per held number the state has the explicit
 // engine's two words: its value, stored as value - low in a bit-vector of bits_for(high - low)
 // bits, and 1 when a leaf's `sets` gave that value. [low, high] holds every value the number
-// can take: its declared range, or where the range is open, the initial interval and the values
-// leaves set (a number without a lower end cannot drop). Bit-vectors, not Z3 integers: every
+// can take: from its range's lower end (where drops stop; a number that never drops: its least
+// initial or set value) to its largest initial or set value. Bit-vectors, not Z3 integers: every
 // other state word is one, and PDR's frames, the bit-blasting and the AIGER export need the
 // state finite and bit-level; over [low, high] the offset bit-vector is exact.
 #include <cstdint>
@@ -20,7 +20,8 @@ class NumberTerms {
  public:
   explicit NumberTerms(const McModel& model);
 
-  /// A located error when a held number's values do not fit the state's int32 words; else "".
+  /// A located error when a held number's values do not fit the state's int32 words (or it drops
+  /// without a lower end, which bt::load_mission refuses); else "".
   const std::string& refusal() const { return refusal_; }
   /// The widths of the number words, in McLayout order (value, set, per held number).
   std::vector<unsigned> widths() const;
@@ -53,6 +54,7 @@ class NumberTerms {
     std::vector<const logic::NumericAtom*> comparisons;
   };
   Expr holds(const Terms& t, const Held& h, const logic::NumericAtom& c, const Expr& x) const;
+  void refuse(const Held& h, const std::string& why);  // keeps the first refusal
 
   std::vector<Held> held_;
   std::size_t numbers_ = 0;  // the policies' numbers

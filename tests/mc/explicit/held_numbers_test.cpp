@@ -25,16 +25,17 @@ struct BatteryMission {
   std::optional<bt::LoadedMission> loaded;
   std::optional<bt::PropertySet> properties;
 
-  explicit BatteryMission(const std::string& environment,
-                          const std::string& charge = R"("outcomes": ["SUCCESS"])",
-                          const std::string& property = R"js("always": "executing(move)")js") {
+  explicit BatteryMission(
+      const std::string& environment, const std::string& charge = R"("outcomes": ["SUCCESS"])",
+      const std::string& property = R"js("always": "executing(move)")js",
+      const std::string& numbers = "battery: int [0, 10]; level: real [0, 1];") {
     dir = fs::temp_directory_path() /
           ("pdbt_held_" + std::to_string(::getpid()) + "_" +
            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir);
-    write("p.policy",
-          "numbers { battery: int [0, 10]; level: real [0, 1]; }\n"
-          "actions { move }\npolicy Low: battery < 3 -> F move;\n");
+    write("p.policy", "numbers { " + numbers +
+                          " }\n"
+                          "actions { move }\npolicy Low: battery < 3 -> F move;\n");
     write("t.xml",
           "<root BTCPP_format=\"4\"><BehaviorTree ID=\"M\"><Sequence>"
           "<Move/><Charge/></Sequence></BehaviorTree></root>");
@@ -105,6 +106,15 @@ TEST(HeldNumbers, ADropMayBeAnyWholeNumberOfItsInterval) {
                      std::string(R"("always": "ticks <= 1 | )") + after + "\"");
     EXPECT_EQ(m.moves(), std::make_pair(Verdict::Violated, std::size_t{2})) << after;
   }
+}
+
+TEST(HeldNumbers, AnIntWithoutARangeIsHeldBetweenItsInitialAndItsSetValues) {
+  // 5 at tick 1, then Charge's 1 at tick 2: the gate stops the move. The symbolic engines keep
+  // it in [1, 5], as value - 1.
+  BatteryMission m(R"({ "battery": { "initial": [5, 5] } })",
+                   R"("outcomes": ["SUCCESS"], "sets": { "battery": 1 })",
+                   R"js("always": "executing(move)")js", "battery: int;");
+  EXPECT_EQ(m.moves(), std::make_pair(Verdict::Violated, std::size_t{2}));
 }
 
 TEST(HeldNumbers, ANumberThatDoesNotDropKeepsItsInitialValue) {

@@ -32,13 +32,14 @@ struct Generated {
   std::shared_ptr<McModel> mc;
 };
 
-// Holds n0 (int [0, 6]): a drop in [0, 2], an initial interval, leaves that set it; its
-// comparisons are free atoms read through the regions, as spec_of makes them.
+// Holds n0 (int [0, 6]): a drop in [0, 2] (at most 1 or 2, so that its word holds value - 0),
+// an initial interval, leaves that set it; its comparisons are free atoms read through the
+// regions, as spec_of makes them.
 void hold_n0(std::mt19937& rng, Generated& g) {
   bt::NumberDynamics held;
   held.free = false;
   held.drop_min = static_cast<std::int64_t>(rng() % 2);
-  held.drop_max = held.drop_min + logic::Rational(static_cast<std::int64_t>(rng() % 2));
+  held.drop_max = held.drop_min + logic::Rational(1);
   held.initial_min = static_cast<std::int64_t>(rng() % 5);
   held.initial_max = held.initial_min + logic::Rational(static_cast<std::int64_t>(rng() % 3));
   g.spec.numbers.assign(g.model.policies->numbers.size(), bt::NumberDynamics{});
