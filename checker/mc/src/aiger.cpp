@@ -23,8 +23,9 @@ logic::Result<std::string> failure(const std::string& message) {
 }
 
 // The symbol of a tick input: `fact ATOM` for the environment's choice (the unrolling names it
-// r_t0_fA), `number NAME[B]` for bit B of a held number's value less its range's lower end
-// (r_t0_numK@B, K-th held number), the Z3 name otherwise (oracle answers, the hit literals).
+// r_t0_fA), `number NAME[B]` for bit B of a held number's value as its word stores it (value -
+// low, symbolic_numbers.hpp; r_t0_numK@B for the K-th held number), the Z3 name otherwise (oracle
+// answers, the hit literals).
 std::string input_name(const Expr& c, const McModel& model) {
   std::string name = c.decl().name().str();
   const std::string fact = "r_t0_f", number = "r_t0_num";
