@@ -1,5 +1,6 @@
 #pragma once
-// A test mission with a held number: `battery: int [0, 10]` (and a real `level`), move forbidden
+// A test mission with a held number: `battery: int [0, 10]` (and a real `level`; or the
+// `numbers` declared), move forbidden
 // below 3, a tree that moves and then charges (a leaf whose binding the test gives), each tick
 // afresh, one property "moves". Written to a temporary folder of its own.
 #include <gtest/gtest.h>
@@ -26,16 +27,17 @@ struct BatteryMission {
   std::optional<bt::LoadedMission> loaded;
   std::optional<bt::PropertySet> properties;
 
-  explicit BatteryMission(const std::string& environment,
-                          const std::string& charge = R"("outcomes": ["SUCCESS"])",
-                          const std::string& property = R"js("always": "executing(move)")js") {
+  explicit BatteryMission(
+      const std::string& environment, const std::string& charge = R"("outcomes": ["SUCCESS"])",
+      const std::string& property = R"js("always": "executing(move)")js",
+      const std::string& numbers = "battery: int [0, 10]; level: real [0, 1];") {
     dir = fs::temp_directory_path() /
           ("pdbt_held_" + std::to_string(::getpid()) + "_" +
            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir);
-    write("p.policy",
-          "numbers { battery: int [0, 10]; level: real [0, 1]; }\n"
-          "actions { move }\npolicy Low: battery < 3 -> F move;\n");
+    write("p.policy", "numbers { " + numbers +
+                          " }\n"
+                          "actions { move }\npolicy Low: battery < 3 -> F move;\n");
     write("t.xml",
           "<root BTCPP_format=\"4\"><BehaviorTree ID=\"M\"><Sequence>"
           "<Move/><Charge/></Sequence></BehaviorTree></root>");
