@@ -201,6 +201,15 @@ SimResult run_house(const std::string& path) {
   return Simulation((*r.value)->model(), c).run();
 }
 
+// The first diagnostic whose message contains `text`, or nullptr.
+const logic::Diagnostic* find_message(const std::vector<logic::Diagnostic>& diagnostics,
+                                      const std::string& text) {
+  for (const auto& d : diagnostics) {
+    if (d.message.find(text) != std::string::npos) return &d;
+  }
+  return nullptr;
+}
+
 int first_forbidden(const SimResult& r) {
   for (const auto& t : r.ticks) {
     if (t.move_forbidden) return t.tick;
@@ -247,14 +256,10 @@ TEST(Measurements, TheOperatorCannotSetAMeasuredNumber) {
                             {{{"at_s", 20.0}, {"orders", {{"battery", 10}}}}});
   auto r = load_sim_mission(path);
   ASSERT_FALSE(r.ok());
-  bool found = false;
-  for (const auto& d : r.diagnostics) {
-    if (d.message.find("sets number 'battery'") == std::string::npos) continue;
-    found = true;
-    EXPECT_EQ(d.code, codes::kSimInvalidValue);
-    EXPECT_GT(d.location.line, 1);
-  }
-  EXPECT_TRUE(found);
+  const logic::Diagnostic* d = find_message(r.diagnostics, "sets number 'battery'");
+  ASSERT_NE(d, nullptr);
+  EXPECT_EQ(d->code, codes::kSimInvalidValue);
+  EXPECT_GT(d->location.line, 1);
 }
 
 TEST(Measurements, ALeafCannotSetANumberTheGeometryMeasures) {
@@ -270,13 +275,9 @@ TEST(Measurements, ALeafCannotSetANumberTheGeometryMeasures) {
   std::ofstream(path) << m.dump(2);
   auto r = load_sim_mission(path);
   ASSERT_FALSE(r.ok());
-  bool found = false;
-  for (const auto& d : r.diagnostics) {
-    if (d.message.find("'Search' sets number 'near'") == std::string::npos) continue;
-    found = true;
-    EXPECT_EQ(d.code, codes::kSimInvalidValue);
-    EXPECT_GT(d.location.line, 1);
-    EXPECT_NE(d.message.find("by distance"), std::string::npos) << d.message;
-  }
-  EXPECT_TRUE(found) << logic::format(r.diagnostics.front());
+  const logic::Diagnostic* d = find_message(r.diagnostics, "'Search' sets number 'near'");
+  ASSERT_NE(d, nullptr) << logic::format(r.diagnostics.front());
+  EXPECT_EQ(d->code, codes::kSimInvalidValue);
+  EXPECT_GT(d->location.line, 1);
+  EXPECT_NE(d->message.find("by distance"), std::string::npos) << d->message;
 }
