@@ -1,7 +1,29 @@
 // Held numbers in the explicit state (held_numbers.hpp).
 #include "held_numbers.hpp"
 
+#include <algorithm>
+#include <limits>
+
 namespace pdbt::mc::detail {
+
+bool HeldRange::fits_int32() const {
+  return low >= std::numeric_limits<std::int32_t>::min() &&
+         high <= std::numeric_limits<std::int32_t>::max();
+}
+
+HeldRange held_int_range(const logic::NumberVar& var, const bt::NumberDynamics& dynamics,
+                         const bt::Tree& tree, int number) {
+  std::int64_t least = dynamics.initial_min.ceil(), most = dynamics.initial_max.floor();
+  for (const bt::Node& n : tree.nodes) {
+    for (const bt::NumberSet& s : n.leaf.sets) {
+      if (s.number != number) continue;
+      least = std::min(least, s.value.floor());
+      most = std::max(most, s.value.floor());
+    }
+  }
+  const bool drops = logic::Rational(0) < dynamics.drop_max;
+  return {drops && var.min ? var.min->ceil() : least, most};
+}
 
 HeldNumbers::HeldNumbers(const logic::PolicySet& policies,
                          const std::vector<bt::NumberDynamics>& dynamics, const bt::Tree& tree)

@@ -15,6 +15,16 @@
 
 namespace pdbt::mc::detail {
 
+/// The least and largest value held int `number` takes in any run of a mission with this tree:
+/// a drop stops at the range's lower end (a number that drops has one); nothing else goes below
+/// the least value of `initial` or of a leaf's `sets`, or above the largest.
+struct HeldRange {
+  std::int64_t low = 0, high = 0;
+  bool fits_int32() const;
+};
+HeldRange held_int_range(const logic::NumberVar& var, const bt::NumberDynamics& dynamics,
+                         const bt::Tree& tree, int number);
+
 class HeldNumbers {
  public:
   /// `dynamics`: per policy number. Only held int numbers are kept (the spec refuses the rest).

@@ -31,16 +31,28 @@ void refuse_comparison_dynamics(McSpec& spec, const bt::LoadedMission& mission) 
   }
 }
 
-// The explicit state keeps an int's value; a real's values are not finitely many.
-void refuse_held_reals(McSpec& spec) {
+// The explicit state keeps an int's value in a 32-bit word; a real's values are not finitely
+// many.
+void refuse_inexact_held(McSpec& spec) {
   for (std::size_t n = 0; n < spec.numbers.size(); ++n) {
     const logic::NumberVar& var = spec.policies->numbers[n];
-    if (spec.numbers[n].free || var.kind == logic::NumberKind::Int) continue;
+    if (spec.numbers[n].free) continue;
+    std::string why;
+    if (var.kind != logic::NumberKind::Int) {
+      why =
+          "is a real that is not free: the model checker (every engine) keeps the value of an "
+          "int number only; declare it int, or leave it free";
+    } else if (!detail::held_int_range(var, spec.numbers[n], *spec.tree, static_cast<int>(n))
+                    .fits_int32()) {
+      why =
+          "is held with values beyond 32-bit integers: the model checker keeps a held int in a "
+          "32-bit word; narrow its range or its initial and set values";
+    } else {
+      continue;
+    }
     spec.refusals.push_back({logic::Severity::Error,
                              spec.numbers[n].location,
-                             "'" + var.name + "' is a real that is not free: the model " +
-                                 "checker (every engine) keeps the value of an int number only; " +
-                                 "declare it int, or leave it free",
+                             "'" + var.name + "' " + why,
                              {},
                              codes::kModelInexactNumbers});
   }
@@ -57,7 +69,7 @@ McSpec spec_of(const bt::LoadedMission& mission, const bt::PropertySet& properti
   spec.repeat = mission.mission.repeat;
   spec.numbers = mission.numbers;
   refuse_comparison_dynamics(spec, mission);
-  refuse_held_reals(spec);
+  refuse_inexact_held(spec);
   add_number_regions(spec);
   return spec;
 }

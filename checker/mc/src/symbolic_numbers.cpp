@@ -18,23 +18,13 @@ NumberTerms::NumberTerms(const McModel& model) {
     h.number = number;
     h.var = &spec.policies->numbers[static_cast<std::size_t>(number)];
     h.dynamics = spec.numbers[static_cast<std::size_t>(number)];
-    std::int64_t least = h.dynamics.initial_min.ceil(), most = h.dynamics.initial_max.floor();
-    for (const bt::Node& n : spec.tree->nodes) {
-      for (const bt::NumberSet& s : n.leaf.sets) {
-        if (s.number != number) continue;
-        least = std::min(least, s.value.floor());
-        most = std::max(most, s.value.floor());
-      }
-    }
-    // Drops stop at the range's lower end (a number that drops has one); nothing else goes
-    // below the least initial or set value, or above the largest.
+    const detail::HeldRange range = detail::held_int_range(*h.var, h.dynamics, *spec.tree, number);
+    h.low = range.low;
+    h.high = range.high;
     const bool drops = logic::Rational(0) < h.dynamics.drop_max;
-    h.low = drops && h.var->min ? h.var->min->ceil() : least;
-    h.high = most;
     if (drops && !h.var->min) {  // bt::load_mission refuses it; a spec built by hand may not
       refuse(h, "drops without a lower end to stop at");
-    } else if (h.low < std::numeric_limits<std::int32_t>::min() ||
-               h.high > std::numeric_limits<std::int32_t>::max()) {
+    } else if (!range.fits_int32()) {
       refuse(h, "is held with values beyond 32-bit integers; the model checker keeps a held " +
                     std::string("int in a 32-bit word: narrow its range"));
     }

@@ -112,5 +112,21 @@ TEST(HeldNumbers, AHeldRealIsRefusedAtItsEntry) {
   EXPECT_NE(model.diagnostics.front().message.find("'level' is a real"), std::string::npos);
 }
 
+// The explicit state keeps a held value in a 32-bit word: a value beyond it would wrap and the
+// verdict would be the wrapped number's. Refused at the entry, for every engine.
+TEST(HeldNumbers, AHeldIntBeyond32BitsIsRefusedAtItsEntry) {
+  BatteryMission m(
+      R"({ "battery": { "decreasing": [1, 1], "initial": [4294967299, 4294967299] } })",
+      R"("outcomes": ["SUCCESS"])", R"js("always": "executing(move)")js",
+      "battery: int [0, 10000000000];");
+  ASSERT_TRUE(m.properties);
+  auto model = McModel::create(m.spec());
+  ASSERT_FALSE(model.ok());
+  EXPECT_EQ(model.diagnostics.front().code, std::string("mc/inexact-numbers"));
+  EXPECT_EQ(model.diagnostics.front().location.line, 4);
+  EXPECT_NE(model.diagnostics.front().message.find("32-bit"), std::string::npos)
+      << model.diagnostics.front().message;
+}
+
 }  // namespace
 }  // namespace pdbt::mc
