@@ -52,60 +52,59 @@ double value(const logic::PolicySet& set, const logic::NumberValues& v, const ch
   return v[static_cast<std::size_t>(*set.find_number(name))].to_double();
 }
 
+// kMeasured's world with the robot at rest and no object known yet: what a tick measures.
+struct MeasuredWorld {
+  logic::PolicySet set = policies();
+  test::Rig rig{world_with(kMeasured)};
+  Measurements m{set, rig.def};
+  FactModel facts{set};
+  std::vector<bool> known = std::vector<bool>(rig.world.objects().size(), false);
+
+  logic::NumberValues at(double time_s) {
+    return m.measure({rig.world, rig.robot, known, time_s}, facts);
+  }
+  double value_at(double time_s, const char* name) { return value(set, at(time_s), name); }
+  int number(const char* name) const { return *set.find_number(name); }
+};
+
 }  // namespace
 
 TEST(Measurements, EachSourceGivesItsValueExactly) {
-  auto set = policies();
-  test::Rig rig(world_with(kMeasured));
-  Measurements m(set, rig.def);
-  ASSERT_TRUE(m.check().empty()) << logic::format(m.check().front());
-  FactModel facts(set);
-  std::vector<bool> known(rig.world.objects().size(), false);
-  auto v = m.measure({rig.world, rig.robot, known, 3.0}, facts);
+  MeasuredWorld w;
+  ASSERT_TRUE(w.m.check().empty()) << logic::format(w.m.check().front());
+  auto v = w.at(3.0);
   // 80.7 - 0.5 * 3 s = 79.2, an int number: rounded down.
-  EXPECT_EQ(value(set, v, "battery"), 79.0);
-  EXPECT_EQ(value(set, v, "dist"), 50.0);  // nothing dangerous known yet
+  EXPECT_EQ(value(w.set, v, "battery"), 79.0);
+  EXPECT_EQ(value(w.set, v, "dist"), 50.0);  // nothing dangerous known yet
   // The fire 2 m away: 20 + 400 * exp(-1) = 167.15..., to the nearest 1/1000.
-  EXPECT_EQ(value(set, v, "temp"), 167.152);
-  EXPECT_EQ(value(set, v, "reserve"), 25.0);
-  known[0] = true;  // Gun, a Weapon (a DangerousObject), 5 m away, radius 0.15 m
-  v = m.measure({rig.world, rig.robot, known, 3.0}, facts);
-  EXPECT_EQ(value(set, v, "dist"), 4.85);
+  EXPECT_EQ(value(w.set, v, "temp"), 167.152);
+  EXPECT_EQ(value(w.set, v, "reserve"), 25.0);
+  w.known[0] = true;  // Gun, a Weapon (a DangerousObject), 5 m away, radius 0.15 m
+  EXPECT_EQ(w.value_at(3.0, "dist"), 4.85);
 }
 
 TEST(Measurements, ASetValueIsReadAtTheNextMeasurementAndTheBatteryDrainsFromThere) {
-  auto set = policies();
-  test::Rig rig(world_with(kMeasured));
-  Measurements m(set, rig.def);
-  FactModel facts(set);
-  std::vector<bool> known(rig.world.objects().size(), false);
-  const int battery = *set.find_number("battery");
-  EXPECT_EQ(value(set, m.measure({rig.world, rig.robot, known, 3.0}, facts), "battery"), 79.0);
-  EXPECT_TRUE(m.set_value(battery, 100));
-  EXPECT_TRUE(m.set_value(*set.find_number("reserve"), 40));
-  auto v = m.measure({rig.world, rig.robot, known, 4.0}, facts);
-  EXPECT_EQ(value(set, v, "battery"), 100.0);  // the set value, not 100 less a drain since t = 3
-  EXPECT_EQ(value(set, v, "reserve"), 40.0);
+  MeasuredWorld w;
+  EXPECT_EQ(w.value_at(3.0, "battery"), 79.0);
+  EXPECT_TRUE(w.m.set_value(w.number("battery"), 100));
+  EXPECT_TRUE(w.m.set_value(w.number("reserve"), 40));
+  auto v = w.at(4.0);
+  EXPECT_EQ(value(w.set, v, "battery"), 100.0);  // the set value, not 100 less a drain since t = 3
+  EXPECT_EQ(value(w.set, v, "reserve"), 40.0);
   // Two seconds later: 0.5 per second drained from the set value.
-  EXPECT_EQ(value(set, m.measure({rig.world, rig.robot, known, 6.0}, facts), "battery"), 99.0);
+  EXPECT_EQ(w.value_at(6.0, "battery"), 99.0);
   // The geometry decides a distance and a temperature: a set would be overwritten.
-  EXPECT_FALSE(m.set_value(*set.find_number("dist"), 1.0));
-  EXPECT_FALSE(m.set_value(*set.find_number("temp"), 1.0));
-  EXPECT_EQ(value(set, m.measure({rig.world, rig.robot, known, 6.0}, facts), "dist"), 50.0);
+  EXPECT_FALSE(w.m.set_value(w.number("dist"), 1.0));
+  EXPECT_FALSE(w.m.set_value(w.number("temp"), 1.0));
+  EXPECT_EQ(w.value_at(6.0, "dist"), 50.0);
 }
 
 TEST(Measurements, ValuesAreClippedToTheDeclaredRange) {
-  auto set = policies();
-  test::Rig rig(world_with(kMeasured));
-  Measurements m(set, rig.def);
-  FactModel facts(set);
-  std::vector<bool> known(rig.world.objects().size(), false);
-  auto v = m.measure({rig.world, rig.robot, known, 1000.0}, facts);
-  EXPECT_EQ(value(set, v, "battery"), 0.0);  // 80.7 - 500 would be far below the range
-  ASSERT_TRUE(m.set_constant("reserve", 250));
-  v = m.measure({rig.world, rig.robot, known, 0.0}, facts);
-  EXPECT_EQ(value(set, v, "reserve"), 100.0);
-  EXPECT_FALSE(m.set_constant("battery", 10));  // measured, not a constant
+  MeasuredWorld w;
+  EXPECT_EQ(w.value_at(1000.0, "battery"), 0.0);  // 80.7 - 500 would be far below the range
+  ASSERT_TRUE(w.m.set_constant("reserve", 250));
+  EXPECT_EQ(w.value_at(0.0, "reserve"), 100.0);
+  EXPECT_FALSE(w.m.set_constant("battery", 10));  // measured, not a constant
 }
 
 TEST(Measurements, ANumberTheWorldDoesNotMeasureIsAnErrorAtItsDeclaration) {
