@@ -13,6 +13,7 @@
 #include "pdbt/bt/property_monitor.hpp"
 #include "pdbt/logic/evaluator.hpp"
 #include "random_models.hpp"
+#include "reference_view.hpp"
 
 namespace pdbt::mc::test {
 namespace {
@@ -50,19 +51,11 @@ struct Reference {
       bt::for_each_successor(m.model->executor(), state, &facts, &evaluation.status,
                              [&](const bt::TreeState& next, const bt::TickResult& r,
                                  const std::vector<bt::OracleChoice>&) {
-                               std::vector<bool> executing(m.policies.actions.size());
-                               for (std::size_t x = 0; x < executing.size(); ++x)
-                                 executing[x] = r.executing[x] != 0;
-                               bt::TickView view;
-                               view.tick = std::min(tick, m.model->layout().tick_cap);
-                               view.facts = &facts;
-                               view.statuses = &evaluation.status;
-                               view.any_conflict = !evaluation.unresolved.empty();
-                               view.executing = &executing;
-                               view.node_status = r.returned.data();
-                               view.blackboard =
-                                   next.words.data() + m.tree.status_words + m.tree.memory_words;
-                               view.tick_ended = r.ok();
+                               const std::vector<bool> executing =
+                                   symbolic_test::executing_of(r, m.policies.actions.size());
+                               const bt::TickView view = symbolic_test::reference_view(
+                                   std::min(tick, m.model->layout().tick_cap), facts, evaluation,
+                                   executing, r, next, m.tree);
                                bool last = !r.ok() || bt::is_completed(r.root);
                                bt::MonitorState after = monitor;
                                bt::MonitorResult outcomes;

@@ -18,6 +18,7 @@
 #include "pdbt/mc/portfolio.hpp"
 #include "pdbt/mc/symbolic.hpp"
 #include "random_models.hpp"
+#include "reference_view.hpp"
 
 namespace pdbt::symbolic_test {
 namespace {
@@ -213,18 +214,9 @@ Reference brute_force(const RandomMission& m, std::size_t max_states) {
               executor, n.tree, &facts, &eval.status,
               [&](const bt::TreeState& next, const bt::TickResult& r,
                   const std::vector<bt::OracleChoice>&) {
-                std::vector<bool> executing(set.actions.size());
-                for (std::size_t x = 0; x < executing.size(); ++x) executing[x] = r.executing[x];
-                bt::TickView view;
-                view.tick = std::min(n.tick + 1, tick_cap);
-                view.facts = &facts;
-                view.statuses = &eval.status;
-                view.any_conflict = !eval.unresolved.empty();
-                view.executing = &executing;
-                view.node_status = r.returned.data();
-                view.blackboard =
-                    next.words.data() + spec.tree->status_words + spec.tree->memory_words;
-                view.tick_ended = r.ok();
+                const std::vector<bool> executing = executing_of(r, set.actions.size());
+                const bt::TickView view = reference_view(std::min(n.tick + 1, tick_cap), facts,
+                                                         eval, executing, r, next, *spec.tree);
                 bool last = !r.ok() || (!spec.repeat && bt::is_completed(r.root));
                 Node succ{next, {}, n.monitor, view.tick};
                 bt::MonitorResult outcomes;
